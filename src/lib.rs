@@ -1,0 +1,12 @@
+//! grasp-viz: power-grasp planning as an infinite program under complementary constraints
+//! (Pan et al., "Planning of Power Grasps Using Infinite Program Under Complementary
+//! Constraints"; equation numbers in the docs refer to that paper).
+//!
+//! Data flows one way: [`scene`] -> [`robot`] + [`mesh`] samples ([`setup`]) -> planner.
+
+pub mod cli;
+pub mod kinematics;
+pub mod mesh;
+pub mod robot;
+pub mod scene;
+pub mod setup;

@@ -1,0 +1,43 @@
+//! Helpers shared by the integration tests.
+#![allow(dead_code)] // each test binary uses a different subset
+
+use std::path::PathBuf;
+
+/// The repository root.
+pub fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// A third-party hand description in `../shared/fixtures/robots/` (present in CI beside the
+/// clone). `None`, with a note on stderr, when it is absent.
+pub fn fixture(relative: &str) -> Option<PathBuf> {
+    let path = repo().join("../shared/fixtures/robots").join(relative);
+    if path.is_file() {
+        Some(path)
+    } else {
+        eprintln!(
+            "SKIPPED: fixture {} is absent (expected at ../shared/fixtures/robots)",
+            path.display()
+        );
+        None
+    }
+}
+
+/// A small deterministic generator (splitmix64) for random test configurations.
+pub struct TestRng(pub u64);
+
+impl TestRng {
+    pub fn next_f64(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        (z >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// Uniform in [lo, hi].
+    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.next_f64()
+    }
+}
