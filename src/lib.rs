@@ -5,8 +5,11 @@
 //! Data flows one way: [`scene`] -> [`robot`] + [`mesh`] samples ([`setup`]) -> planner.
 
 pub mod cli;
+pub mod kernel;
 pub mod kinematics;
 pub mod mesh;
+pub mod quality;
 pub mod robot;
 pub mod scene;
 pub mod setup;
+pub mod wrench;

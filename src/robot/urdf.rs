@@ -261,8 +261,18 @@ fn resolve_drives(
         .filter_map(|j| j.mimic.as_ref().map(|m| (j.name.as_str(), m)))
         .collect();
 
+    // DOFs in the URDF's joint order, which is the order a user reads them in.
+    let file_order: HashMap<&str, usize> = urdf
+        .joints
+        .iter()
+        .enumerate()
+        .map(|(i, j)| (j.name.as_str(), i))
+        .collect();
+    let mut by_file_order: Vec<usize> = (0..joints.len()).collect();
+    by_file_order.sort_by_key(|&i| file_order[joints[i].name.as_str()]);
     let mut dofs = Vec::new();
-    for (i, j) in joints.iter_mut().enumerate() {
+    for i in by_file_order {
+        let j = &mut joints[i];
         if matches!(j.drive, Drive::Dof { .. }) && j.mimics.is_none() {
             j.drive = Drive::Dof {
                 dof: dofs.len(),
