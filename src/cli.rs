@@ -11,7 +11,11 @@ use crate::scene::{Scene, DEFAULT_RADIUS};
 use crate::setup::Setup;
 
 #[derive(Parser, Debug)]
-#[command(name = "grasp-viz", version, about = "Power-grasp planner (IPCC) and visual debugger")]
+#[command(
+    name = "grasp-viz",
+    version,
+    about = "Power-grasp planner (IPCC) and visual debugger"
+)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,
@@ -73,7 +77,10 @@ fn inspect_urdf(
     let clock = Instant::now();
     let samples = robot.sample_hulls(radius, seed)?;
     let sampling = clock.elapsed();
-    let counts: Vec<Option<usize>> = samples.iter().map(|s| s.as_ref().map(|s| s.len())).collect();
+    let counts: Vec<Option<usize>> = samples
+        .iter()
+        .map(|s| s.as_ref().map(|s| s.len()))
+        .collect();
     Ok(describe_robot(&robot, &counts, radius, load, sampling))
 }
 
@@ -153,7 +160,12 @@ fn describe_robot(
         robot.joints.len(),
         robot.dofs.len()
     );
-    let _ = writeln!(out, "  load {}, hull sampling {} at r = {radius} m", ms(load), ms(sampling));
+    let _ = writeln!(
+        out,
+        "  load {}, hull sampling {} at r = {radius} m",
+        ms(load),
+        ms(sampling)
+    );
     let _ = writeln!(out, "free joints (bounds):");
     for d in &robot.dofs {
         let kind = format!("{:?}", robot.joints[d.joint].kind).to_lowercase();

@@ -36,7 +36,12 @@ impl Configuration {
         let spin = UnitQuaternion::from_scaled_axis(Vector3::new(delta[3], delta[4], delta[5]));
         Configuration {
             base: Isometry3::from_parts(Translation3::from(t), spin * self.base.rotation),
-            q: self.q.iter().zip(&delta[BASE_DOFS..]).map(|(a, b)| a + b).collect(),
+            q: self
+                .q
+                .iter()
+                .zip(&delta[BASE_DOFS..])
+                .map(|(a, b)| a + b)
+                .collect(),
         }
     }
 }

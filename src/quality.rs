@@ -30,16 +30,16 @@ pub struct Quality {
 impl Quality {
     /// `Q_inf = min_d G_d` and the binding direction `d`.
     pub fn q_inf(&self) -> (f64, usize) {
-        self.g
-            .iter()
-            .enumerate()
-            .fold((f64::INFINITY, 0), |best, (d, &v)| {
+        self.g.iter().enumerate().fold(
+            (f64::INFINITY, 0),
+            |best, (d, &v)| {
                 if v < best.0 {
                     (v, d)
                 } else {
                     best
                 }
-            })
+            },
+        )
     }
 }
 
@@ -56,7 +56,11 @@ pub fn evaluate(
     alpha: f64,
 ) -> Quality {
     let (d_count, n_samples) = (support.direction_count(), support.sample_count());
-    assert_eq!(moments.target_count(), n_samples, "moments and support differ");
+    assert_eq!(
+        moments.target_count(),
+        n_samples,
+        "moments and support differ"
+    );
     let dimension = jacobians.first().map_or(0, |j| j.linear.ncols());
     let row_len = moments.row_len();
     // P^T (7L x D) = M^T (7L x N) * S^T (N x D); both are the stored buffers read column-major.

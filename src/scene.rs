@@ -227,34 +227,33 @@ impl Scene {
         for (i, v) in robot.base_translation.iter().enumerate() {
             check.finite(&format!("robot.base_translation[{i}]"), *v, "m")?;
         }
-        let rotation = match (robot.base_rpy, robot.base_rotation_xyzw) {
-            (Some(_), Some(_)) => {
-                return Err(fail(
+        let rotation =
+            match (robot.base_rpy, robot.base_rotation_xyzw) {
+                (Some(_), Some(_)) => return Err(fail(
                     "field `robot.base_rpy` and `robot.base_rotation_xyzw` both given: give one \
                      of them (roll-pitch-yaw in radians, or a unit quaternion x y z w)"
                         .into(),
-                ))
-            }
-            (None, None) => UnitQuaternion::identity(),
-            (Some(rpy), None) => {
-                for (i, v) in rpy.iter().enumerate() {
-                    check.finite(&format!("robot.base_rpy[{i}]"), *v, "rad")?;
+                )),
+                (None, None) => UnitQuaternion::identity(),
+                (Some(rpy), None) => {
+                    for (i, v) in rpy.iter().enumerate() {
+                        check.finite(&format!("robot.base_rpy[{i}]"), *v, "rad")?;
+                    }
+                    UnitQuaternion::from_euler_angles(rpy[0], rpy[1], rpy[2])
                 }
-                UnitQuaternion::from_euler_angles(rpy[0], rpy[1], rpy[2])
-            }
-            (None, Some([x, y, z, w])) => {
-                let q = Quaternion::new(w, x, y, z);
-                let norm = q.norm();
-                if !norm.is_finite() || (norm - 1.0).abs() > 1e-3 {
-                    return Err(fail(format!(
+                (None, Some([x, y, z, w])) => {
+                    let q = Quaternion::new(w, x, y, z);
+                    let norm = q.norm();
+                    if !norm.is_finite() || (norm - 1.0).abs() > 1e-3 {
+                        return Err(fail(format!(
                         "field `robot.base_rotation_xyzw` = [{x}, {y}, {z}, {w}] is not a unit \
                          quaternion (norm {norm}): give x y z w with x^2+y^2+z^2+w^2 = 1, \
                          e.g. [0, 0, 0, 1] for no rotation"
                     )));
+                    }
+                    UnitQuaternion::from_quaternion(q)
                 }
-                UnitQuaternion::from_quaternion(q)
-            }
-        };
+            };
         let base_pose = Isometry3::from_parts(
             Translation3::from(nalgebra::Vector3::from(robot.base_translation)),
             rotation,

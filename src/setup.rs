@@ -76,7 +76,11 @@ impl Setup {
 
     /// Total number of hand samples over all links.
     pub fn hand_sample_count(&self) -> usize {
-        self.hand_samples.iter().flatten().map(SurfaceSamples::len).sum()
+        self.hand_samples
+            .iter()
+            .flatten()
+            .map(SurfaceSamples::len)
+            .sum()
     }
 }
 

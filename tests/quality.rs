@@ -62,7 +62,14 @@ impl Fixture {
             })
             .unzip();
         let moments = brute_force_moments(self.alpha, &self.object, &sources);
-        evaluate(&self.support, 2e-4, &moments, &weights, &jacobians, self.alpha)
+        evaluate(
+            &self.support,
+            2e-4,
+            &moments,
+            &weights,
+            &jacobians,
+            self.alpha,
+        )
     }
 }
 

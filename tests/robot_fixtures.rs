@@ -16,7 +16,11 @@ fn load(relative: &str) -> Option<Robot> {
 fn mid(robot: &Robot) -> Configuration {
     Configuration {
         base: Isometry3::identity(),
-        q: robot.dofs.iter().map(|d| 0.5 * (d.lower + d.upper)).collect(),
+        q: robot
+            .dofs
+            .iter()
+            .map(|d| 0.5 * (d.lower + d.upper))
+            .collect(),
     }
 }
 
@@ -81,7 +85,12 @@ fn bh282_structure_mimic_and_kinematics() {
     assert_eq!(robot.links.len(), 12);
     let names: Vec<&str> = robot.dofs.iter().map(|d| d.name.as_str()).collect();
     assert_eq!(names.len(), 4, "{names:?}");
-    for n in ["bh_j11_joint", "bh_j12_joint", "bh_j22_joint", "bh_j32_joint"] {
+    for n in [
+        "bh_j11_joint",
+        "bh_j12_joint",
+        "bh_j22_joint",
+        "bh_j32_joint",
+    ] {
         assert!(names.contains(&n), "{n} missing from {names:?}");
     }
     let j21 = &robot.joints[robot.joint_index("bh_j21_joint").unwrap()];
@@ -117,11 +126,36 @@ fn bh282_structure_mimic_and_kinematics() {
          mid bh_finger_33_link [-0.0, 0.07122, 0.12581]",
     );
     // Section 1.4: convex-hull volumes of the STL parts.
-    assert_close(hull_volume(&robot, "bh_base_link"), 3.44e-4, 0.01, "palm_282");
-    assert_close(hull_volume(&robot, "bh_finger_11_link"), 7.60e-5, 0.01, "knuckle");
-    assert_close(hull_volume(&robot, "bh_finger_31_link"), 2.32e-5, 0.01, "knuckle_fixed");
-    assert_close(hull_volume(&robot, "bh_finger_12_link"), 3.86e-5, 0.01, "finger");
-    assert_close(hull_volume(&robot, "bh_finger_13_link"), 2.40e-5, 0.01, "finger_tip");
+    assert_close(
+        hull_volume(&robot, "bh_base_link"),
+        3.44e-4,
+        0.01,
+        "palm_282",
+    );
+    assert_close(
+        hull_volume(&robot, "bh_finger_11_link"),
+        7.60e-5,
+        0.01,
+        "knuckle",
+    );
+    assert_close(
+        hull_volume(&robot, "bh_finger_31_link"),
+        2.32e-5,
+        0.01,
+        "knuckle_fixed",
+    );
+    assert_close(
+        hull_volume(&robot, "bh_finger_12_link"),
+        3.86e-5,
+        0.01,
+        "finger",
+    );
+    assert_close(
+        hull_volume(&robot, "bh_finger_13_link"),
+        2.40e-5,
+        0.01,
+        "finger_tip",
+    );
 }
 
 #[test]
@@ -139,7 +173,12 @@ fn bh280_kinematics() {
          mid bh_finger_23_link [-0.09622, -0.0, 0.14211]
          mid bh_finger_33_link [0.0, -0.07122, 0.14211]",
     );
-    assert_close(hull_volume(&robot, "bh_base_link"), 5.55e-4, 0.01, "palm_280");
+    assert_close(
+        hull_volume(&robot, "bh_base_link"),
+        5.55e-4,
+        0.01,
+        "palm_280",
+    );
 }
 
 #[test]
@@ -163,7 +202,12 @@ fn shadow_dexurdf_kinematics_and_mm_meshes() {
          mid thtip [0.06108, 0.05095, 0.35797]",
     );
     // The distal collision mesh is in mm with scale 0.001 (section 2.2: hull 4.47e-6 m^3).
-    assert_close(hull_volume(&robot, "ffdistal"), 4.47e-6, 0.01, "f_distal_pst");
+    assert_close(
+        hull_volume(&robot, "ffdistal"),
+        4.47e-6,
+        0.01,
+        "f_distal_pst",
+    );
     // Every link with geometry got a hull of metre scale (a missed scale would give 1e9 x).
     for link in &robot.links {
         if let Some(h) = &link.hull {
@@ -174,10 +218,18 @@ fn shadow_dexurdf_kinematics_and_mm_meshes() {
 
 /// A random configuration inside the bounds, with a random base pose.
 fn random_configuration(robot: &Robot, rng: &mut TestRng) -> Configuration {
-    let axis = Vector3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0));
+    let axis = Vector3::new(
+        rng.range(-1.0, 1.0),
+        rng.range(-1.0, 1.0),
+        rng.range(-1.0, 1.0),
+    );
     Configuration {
         base: Isometry3::from_parts(
-            Translation3::new(rng.range(-0.3, 0.3), rng.range(-0.3, 0.3), rng.range(-0.3, 0.3)),
+            Translation3::new(
+                rng.range(-0.3, 0.3),
+                rng.range(-0.3, 0.3),
+                rng.range(-0.3, 0.3),
+            ),
             UnitQuaternion::from_scaled_axis(axis * 1.5),
         ),
         q: robot
@@ -254,5 +306,59 @@ fn bh282_pose_derivatives_match_finite_differences() {
 fn shadow_pose_derivatives_match_finite_differences() {
     if let Some(robot) = load("shadow_hand_dexurdf/shadow_hand_right.urdf") {
         check_jacobians(&robot, 2);
+    }
+}
+
+/// Our own Barrett URDF has bh282's kinematics: every link pose agrees for random
+/// configurations (its DOFs map one to one onto bh282's).
+#[test]
+fn our_barrett_matches_bh282() {
+    let Some(reference) = load("barrett_bh282_robotnik/bh282.urdf") else {
+        return;
+    };
+    let ours = Robot::load(&common::repo().join("robots/barrett/barrett.urdf")).unwrap();
+    let dofs = [
+        ("spread_1", "bh_j11_joint"),
+        ("flex_1", "bh_j12_joint"),
+        ("flex_2", "bh_j22_joint"),
+        ("flex_3", "bh_j32_joint"),
+    ];
+    let links = [("palm", "bh_base_link")]
+        .into_iter()
+        .map(|(a, b)| (a.to_string(), b.to_string()))
+        .chain((1..=3).flat_map(|f| {
+            [("knuckle", 1), ("proximal", 2), ("distal", 3)]
+                .map(|(name, k)| (format!("{name}_{f}"), format!("bh_finger_{f}{k}_link")))
+        }));
+    let links: Vec<(String, String)> = links.collect();
+    assert_eq!(ours.dofs.len(), 4);
+    let mut rng = TestRng(5);
+    for _ in 0..50 {
+        let cfg = random_configuration(&ours, &mut rng);
+        let mut q_ref = vec![0.0; reference.dofs.len()];
+        for (mine, theirs) in dofs {
+            let i = ours.dofs.iter().position(|d| d.name == mine).unwrap();
+            let j = reference
+                .dofs
+                .iter()
+                .position(|d| d.name == theirs)
+                .unwrap();
+            q_ref[j] = cfg.q[i];
+        }
+        let cfg_ref = Configuration {
+            base: cfg.base,
+            q: q_ref,
+        };
+        let (a, b) = (link_poses(&ours, &cfg), link_poses(&reference, &cfg_ref));
+        for (mine, theirs) in &links {
+            let pa = a[ours.link_index(mine).unwrap()];
+            let pb = b[reference.link_index(theirs).unwrap()];
+            let err = (pa.translation.vector - pb.translation.vector).amax().max(
+                (pa.rotation.to_rotation_matrix().into_inner()
+                    - pb.rotation.to_rotation_matrix().into_inner())
+                .amax(),
+            );
+            assert!(err < 1e-9, "{mine} vs {theirs}: {err}");
+        }
     }
 }

@@ -109,9 +109,21 @@ fn mesh_scale_package_paths_and_visual_fallback() {
     let dir = tempfile::tempdir().unwrap();
     // A package `my_hand` two levels above the URDF, found by its folder name, and a
     // package `other` found by its package.xml although its folder is named differently.
-    write(dir.path(), "my_hand/meshes/part.stl", &box_stl([0.0; 3], [10.0, 20.0, 30.0]));
-    write(dir.path(), "renamed/package.xml", "<package><name>other</name></package>");
-    write(dir.path(), "renamed/m/part.STL", &box_stl([0.0; 3], [1.0, 1.0, 1.0]));
+    write(
+        dir.path(),
+        "my_hand/meshes/part.stl",
+        &box_stl([0.0; 3], [10.0, 20.0, 30.0]),
+    );
+    write(
+        dir.path(),
+        "renamed/package.xml",
+        "<package><name>other</name></package>",
+    );
+    write(
+        dir.path(),
+        "renamed/m/part.STL",
+        &box_stl([0.0; 3], [1.0, 1.0, 1.0]),
+    );
     let urdf = robot_with(
         r#"<link name="palm"><visual><geometry><mesh filename="package://my_hand/meshes/part.stl" scale="0.001 0.001 0.001"/></geometry></visual></link>
 <link name="f"><collision><geometry><mesh filename="package://other/m/part.STL" scale="0.01 0.02 0.03"/></geometry></collision>
@@ -160,7 +172,10 @@ fn mimic_chains_continuous_and_prismatic_joints() {
     // lead is continuous, but m1's limits [-1, 1] bound it to [(-1 - 0.1) / 2, (1 - 0.1) / 2].
     assert!((robot.dofs[0].lower + 0.55).abs() < 1e-12);
     assert!((robot.dofs[0].upper - 0.45).abs() < 1e-12);
-    assert_eq!(robot.joints[robot.joint_index("slide").unwrap()].kind, JointKind::Prismatic);
+    assert_eq!(
+        robot.joints[robot.joint_index("slide").unwrap()].kind,
+        JointKind::Prismatic
+    );
     let cfg = Configuration {
         base: Isometry3::identity(),
         q: vec![0.3, 0.04],
@@ -184,16 +199,22 @@ fn malformed_xml_is_named() {
 #[test]
 fn missing_urdf_and_mesh_are_named() {
     let dir = tempfile::tempdir().unwrap();
-    let err = Robot::load(&dir.path().join("none.urdf")).unwrap_err().to_string();
+    let err = Robot::load(&dir.path().join("none.urdf"))
+        .unwrap_err()
+        .to_string();
     assert_mentions(&err, &["none.urdf", "no such file"]);
     let msg = load_err(
         dir.path(),
-        &robot_with(r#"<link name="palm"><collision><geometry><mesh filename="meshes/palm.stl"/></geometry></collision></link>"#),
+        &robot_with(
+            r#"<link name="palm"><collision><geometry><mesh filename="meshes/palm.stl"/></geometry></collision></link>"#,
+        ),
     );
     assert_mentions(&msg, &["link `palm`", "meshes/palm.stl", "no such file"]);
     let msg = load_err(
         dir.path(),
-        &robot_with(r#"<link name="palm"><collision><geometry><mesh filename="package://nopkg/palm.stl"/></geometry></collision></link>"#),
+        &robot_with(
+            r#"<link name="palm"><collision><geometry><mesh filename="package://nopkg/palm.stl"/></geometry></collision></link>"#,
+        ),
     );
     assert_mentions(&msg, &["link `palm`", "package `nopkg`", "not found"]);
 }
@@ -201,10 +222,16 @@ fn missing_urdf_and_mesh_are_named() {
 #[test]
 fn broken_mesh_is_named() {
     let dir = tempfile::tempdir().unwrap();
-    write(dir.path(), "bad.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
+    write(
+        dir.path(),
+        "bad.obj",
+        "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n",
+    );
     let msg = load_err(
         dir.path(),
-        &robot_with(r#"<link name="palm"><collision><geometry><mesh filename="bad.obj"/></geometry></collision></link>"#),
+        &robot_with(
+            r#"<link name="palm"><collision><geometry><mesh filename="bad.obj"/></geometry></collision></link>"#,
+        ),
     );
     assert_mentions(&msg, &["link `palm`", "bad.obj"]);
 }
@@ -212,7 +239,10 @@ fn broken_mesh_is_named() {
 #[test]
 fn bad_tree_is_named() {
     let dir = tempfile::tempdir().unwrap();
-    let msg = load_err(dir.path(), &robot_with(r#"<link name="a"/><link name="b"/>"#));
+    let msg = load_err(
+        dir.path(),
+        &robot_with(r#"<link name="a"/><link name="b"/>"#),
+    );
     assert_mentions(&msg, &["2 root links", "a, b"]);
     let msg = load_err(
         dir.path(),
@@ -242,32 +272,42 @@ fn unsupported_joints_and_bad_mimics_are_named() {
     };
     let msg = load_err(
         dir.path(),
-        &two(r#"<joint name="free" type="floating"><parent link="a"/><child link="b"/></joint>
-<joint name="x" type="fixed"><parent link="a"/><child link="c"/></joint>"#),
+        &two(
+            r#"<joint name="free" type="floating"><parent link="a"/><child link="b"/></joint>
+<joint name="x" type="fixed"><parent link="a"/><child link="c"/></joint>"#,
+        ),
     );
     assert_mentions(&msg, &["joint `free`", "Floating", "not supported"]);
     let msg = load_err(
         dir.path(),
-        &two(r#"<joint name="m" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/><mimic joint="nobody"/></joint>
-<joint name="x" type="fixed"><parent link="a"/><child link="c"/></joint>"#),
+        &two(
+            r#"<joint name="m" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/><mimic joint="nobody"/></joint>
+<joint name="x" type="fixed"><parent link="a"/><child link="c"/></joint>"#,
+        ),
     );
     assert_mentions(&msg, &["joint `m`", "nobody", "does not exist"]);
     let msg = load_err(
         dir.path(),
-        &two(r#"<joint name="p" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/><mimic joint="q"/></joint>
-<joint name="q" type="revolute"><parent link="a"/><child link="c"/><limit lower="0" upper="1" effort="1" velocity="1"/><mimic joint="p"/></joint>"#),
+        &two(
+            r#"<joint name="p" type="revolute"><parent link="a"/><child link="b"/><limit lower="0" upper="1" effort="1" velocity="1"/><mimic joint="q"/></joint>
+<joint name="q" type="revolute"><parent link="a"/><child link="c"/><limit lower="0" upper="1" effort="1" velocity="1"/><mimic joint="p"/></joint>"#,
+        ),
     );
     assert_mentions(&msg, &["loops"]);
     let msg = load_err(
         dir.path(),
-        &two(r#"<joint name="r" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 0"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint>
-<joint name="x" type="fixed"><parent link="a"/><child link="c"/></joint>"#),
+        &two(
+            r#"<joint name="r" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 0"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint>
+<joint name="x" type="fixed"><parent link="a"/><child link="c"/></joint>"#,
+        ),
     );
     assert_mentions(&msg, &["joint `r`", "axis"]);
     let msg = load_err(
         dir.path(),
-        &two(r#"<joint name="r" type="revolute"><parent link="a"/><child link="b"/><limit lower="1" upper="0" effort="1" velocity="1"/></joint>
-<joint name="x" type="fixed"><parent link="a"/><child link="c"/></joint>"#),
+        &two(
+            r#"<joint name="r" type="revolute"><parent link="a"/><child link="b"/><limit lower="1" upper="0" effort="1" velocity="1"/></joint>
+<joint name="x" type="fixed"><parent link="a"/><child link="c"/></joint>"#,
+        ),
     );
     assert_mentions(&msg, &["joint `r`", "lower must not exceed upper"]);
 }
@@ -290,7 +330,9 @@ fn flat_or_invalid_geometry_is_named() {
     let dir = tempfile::tempdir().unwrap();
     let msg = load_err(
         dir.path(),
-        &robot_with(r#"<link name="plate"><collision><geometry><box size="0.1 0.1 0"/></geometry></collision></link>"#),
+        &robot_with(
+            r#"<link name="plate"><collision><geometry><box size="0.1 0.1 0"/></geometry></collision></link>"#,
+        ),
     );
     assert_mentions(&msg, &["link `plate`", "box size z", "> 0"]);
     write(
@@ -300,7 +342,9 @@ fn flat_or_invalid_geometry_is_named() {
     );
     let msg = load_err(
         dir.path(),
-        &robot_with(r#"<link name="sheet"><collision><geometry><mesh filename="flat.obj"/></geometry></collision></link>"#),
+        &robot_with(
+            r#"<link name="sheet"><collision><geometry><mesh filename="flat.obj"/></geometry></collision></link>"#,
+        ),
     );
     assert_mentions(&msg, &["link `sheet`", "flat or degenerate"]);
 }

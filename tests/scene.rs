@@ -59,7 +59,10 @@ fn error_of(text: &str) -> String {
     let path = write_scene(dir.path(), text);
     let err = Scene::load(&path).expect_err("the scene should be rejected");
     let msg = err.to_string();
-    assert!(msg.contains("test_scene.toml"), "message names no file: {msg}");
+    assert!(
+        msg.contains("test_scene.toml"),
+        "message names no file: {msg}"
+    );
     msg
 }
 
@@ -142,7 +145,9 @@ fn negative_and_out_of_range_values_are_rejected() {
     assert_mentions(&msg, &["wrench.friction", ">= 0"]);
     let msg = error_of(&format!("{GOOD}\n[solver]\narmijo = 1.5\n"));
     assert_mentions(&msg, &["solver.armijo", "between 0 and 1"]);
-    let msg = error_of(&format!("{GOOD}\n[wrench]\ndirections = \"force98\"\ncount = 12\n"));
+    let msg = error_of(&format!(
+        "{GOOD}\n[wrench]\ndirections = \"force98\"\ncount = 12\n"
+    ));
     assert_mentions(&msg, &["wrench.count", "98"]);
     let msg = error_of(&format!("{GOOD}\n[wrench]\ndirections = \"cube\"\n"));
     assert_mentions(&msg, &["cube", "sphere", "force98"]);
@@ -163,7 +168,10 @@ fn rotation_must_be_given_once_and_be_unit() {
         "base_translation",
         "base_rotation_xyzw = [0, 0, 0, 2]\nbase_translation",
     );
-    assert_mentions(&error_of(&not_unit), &["base_rotation_xyzw", "unit quaternion"]);
+    assert_mentions(
+        &error_of(&not_unit),
+        &["base_rotation_xyzw", "unit quaternion"],
+    );
 }
 
 #[test]
@@ -184,7 +192,13 @@ fn bad_joint_entries_are_named() {
         assert_mentions(&msg, parts);
     };
     check("thumb = 0.1", &["robot.joints.thumb", "no joint", "flex"]);
-    check("tip_joint = 0.1", &["robot.joints.tip_joint", "mimics `flex`"]);
-    check("flex = 2.0", &["robot.joints.flex", "outside", "0.2", "1.5"]);
+    check(
+        "tip_joint = 0.1",
+        &["robot.joints.tip_joint", "mimics `flex`"],
+    );
+    check(
+        "flex = 2.0",
+        &["robot.joints.flex", "outside", "0.2", "1.5"],
+    );
     check("flex = \"open\"", &["robot.joints.flex", "not a number"]);
 }

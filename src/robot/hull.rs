@@ -20,8 +20,10 @@ pub struct ConvexHull {
 impl ConvexHull {
     /// The hull of `points`; an error message when the points span no volume.
     pub fn from_points(points: &[Point3<f64>]) -> Result<ConvexHull, String> {
-        let (vertices, triangles) = parry3d_f64::transformation::try_convex_hull(points)
-            .map_err(|e| format!("its geometry is flat or degenerate: it has no convex hull ({e:?})"))?;
+        let (vertices, triangles) =
+            parry3d_f64::transformation::try_convex_hull(points).map_err(|e| {
+                format!("its geometry is flat or degenerate: it has no convex hull ({e:?})")
+            })?;
         let mesh = TriMesh {
             vertices,
             triangles,
@@ -30,15 +32,14 @@ impl ConvexHull {
         let (lo, hi) = mesh.aabb();
         let extent = (hi - lo).max();
         // A flat or degenerate point set: its "hull" has (almost) no volume.
-        if !(volume > 1e-9 * extent.powi(3)) || extent <= 0.0 {
+        if volume.is_nan() || volume <= 1e-9 * extent.powi(3) || extent <= 0.0 {
             return Err(format!(
                 "its geometry is flat or degenerate (hull volume {volume:.3e} m^3 for an extent \
                  of {extent:.3e} m): a link must enclose a volume"
             ));
         }
-        let polyhedron =
-            ConvexPolyhedron::from_convex_mesh(mesh.vertices.clone(), &mesh.triangles)
-                .ok_or_else(|| "parry could not build a polyhedron from its hull".to_string())?;
+        let polyhedron = ConvexPolyhedron::from_convex_mesh(mesh.vertices.clone(), &mesh.triangles)
+            .ok_or_else(|| "parry could not build a polyhedron from its hull".to_string())?;
         Ok(ConvexHull {
             mesh,
             polyhedron,

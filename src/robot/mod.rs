@@ -175,7 +175,11 @@ impl Robot {
     /// Poisson-disk samples (radius `r`, m) of every link's hull surface, in the link frame;
     /// `None` for links without geometry. Each link's seed derives from `seed` and its index,
     /// so a link's samples do not depend on the other links.
-    pub fn sample_hulls(&self, r: f64, seed: u64) -> Result<Vec<Option<SurfaceSamples>>, RobotError> {
+    pub fn sample_hulls(
+        &self,
+        r: f64,
+        seed: u64,
+    ) -> Result<Vec<Option<SurfaceSamples>>, RobotError> {
         self.links
             .iter()
             .enumerate()

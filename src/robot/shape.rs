@@ -25,12 +25,25 @@ pub struct Geometry {
 /// A URDF shape. Cylinders and capsules lie along the z axis of their frame, centred on it.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Shape {
-    Box { size: Vector3<f64> },
-    Cylinder { radius: f64, length: f64 },
-    Capsule { radius: f64, length: f64 },
-    Sphere { radius: f64 },
+    Box {
+        size: Vector3<f64>,
+    },
+    Cylinder {
+        radius: f64,
+        length: f64,
+    },
+    Capsule {
+        radius: f64,
+        length: f64,
+    },
+    Sphere {
+        radius: f64,
+    },
     /// A mesh file (absolute path) with the URDF's per-axis `scale`.
-    Mesh { path: PathBuf, scale: Vector3<f64> },
+    Mesh {
+        path: PathBuf,
+        scale: Vector3<f64>,
+    },
 }
 
 impl Geometry {

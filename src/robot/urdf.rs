@@ -42,8 +42,11 @@ pub(super) fn load(path: &Path) -> Result<Robot, RobotError> {
             &err,
         )?);
     }
-    let joint_of_child: HashMap<usize, usize> =
-        joints.iter().enumerate().map(|(i, j)| (j.child, i)).collect();
+    let joint_of_child: HashMap<usize, usize> = joints
+        .iter()
+        .enumerate()
+        .map(|(i, j)| (j.child, i))
+        .collect();
     let dofs = resolve_drives(&urdf, &mut joints, &err)?;
 
     let mut links = Vec::with_capacity(link_order.len());
