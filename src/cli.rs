@@ -138,6 +138,13 @@ fn describe_setup(setup: &Setup) -> String {
         "\ninitial base translation [{:.4}, {:.4}, {:.4}] m, rpy [{:.4}, {:.4}, {:.4}] rad",
         base.translation.x, base.translation.y, base.translation.z, rpy.0, rpy.1, rpy.2
     );
+    let (gap, link) = setup.initial_clearance;
+    let _ = writeln!(
+        out,
+        "  closest link to the object: `{}`, {:.1} mm away",
+        setup.robot.links[link].name,
+        gap * 1e3
+    );
     for (d, v) in setup.robot.dofs.iter().zip(&setup.initial.q) {
         let _ = writeln!(out, "  {} = {v:.4}", d.name);
     }

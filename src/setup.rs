@@ -3,7 +3,8 @@
 
 use std::time::{Duration, Instant};
 
-use crate::kinematics::Configuration;
+use crate::collision::ObjectShape;
+use crate::kinematics::{link_poses, Configuration};
 use crate::mesh::{self, MeshError, NormalizedMesh, SurfaceSamples, TriMesh};
 use crate::robot::{Robot, RobotError};
 use crate::scene::{Scene, SceneError};
@@ -19,6 +20,11 @@ pub struct Setup {
     /// Poisson-disk samples of the object surface in the planning frame.
     pub object_samples: SurfaceSamples,
     pub initial: Configuration,
+    /// The object mesh prepared for the independent collision check.
+    pub object_shape: ObjectShape,
+    /// The smallest distance (m) between the object mesh and a link hull at the initial pose,
+    /// and that link's index.
+    pub initial_clearance: (f64, usize),
     pub timing: SetupTiming,
 }
 
@@ -39,6 +45,8 @@ pub enum SetupError {
     Robot(#[from] RobotError),
     #[error("object mesh (scene field `object.mesh`): {0}")]
     Object(#[from] MeshError),
+    #[error("scene {scene}: the initial pose is in collision: {links}; move the hand away from the object (`robot.base_translation`) or open it (`robot.joints`)")]
+    InitialCollision { scene: String, links: String },
 }
 
 impl Setup {
@@ -56,12 +64,50 @@ impl Setup {
         timing.robot_sampling = clock.elapsed();
 
         let clock = Instant::now();
-        let object = mesh::normalize(&TriMesh::load(&scene.object.mesh)?, scene.object.size)?;
+        let mesh_path = scene.object.mesh.display().to_string();
+        let object = mesh::normalize(&TriMesh::load(&scene.object.mesh)?, scene.object.size)
+            .map_err(|e| e.with_origin(&mesh_path))?;
         timing.object_load = clock.elapsed();
 
         let clock = Instant::now();
-        let object_samples = mesh::poisson_disk(&object.mesh, scene.sampling.radius, scene.seed)?;
+        let object_samples = mesh::poisson_disk(&object.mesh, scene.sampling.radius, scene.seed)
+            .map_err(|e| e.with_origin(&mesh_path))?;
         timing.object_sampling = clock.elapsed();
+
+        let object_shape = ObjectShape::new(&object.mesh).map_err(|m| {
+            SetupError::Object(MeshError::Parse {
+                origin: mesh_path.clone(),
+                format: "mesh",
+                reason: m,
+            })
+        })?;
+        let poses = link_poses(&robot, &initial);
+        let clearance = object_shape.hand_clearance(&robot, &poses);
+        let colliding: Vec<String> = robot
+            .links
+            .iter()
+            .zip(&clearance)
+            .filter_map(|(link, c)| {
+                c.filter(|c| c.intersects).map(|c| {
+                    format!(
+                        "link `{}` penetrates the object by {:.1} mm",
+                        link.name,
+                        c.penetration * 1e3
+                    )
+                })
+            })
+            .collect();
+        if !colliding.is_empty() {
+            return Err(SetupError::InitialCollision {
+                scene: scene.path.display().to_string(),
+                links: colliding.join(", "),
+            });
+        }
+        let initial_clearance = clearance
+            .iter()
+            .enumerate()
+            .filter_map(|(i, c)| c.map(|c| (c.distance, i)))
+            .fold((f64::INFINITY, 0), |a, b| if b.0 < a.0 { b } else { a });
 
         Ok(Setup {
             scene,
@@ -70,6 +116,8 @@ impl Setup {
             object,
             object_samples,
             initial,
+            object_shape,
+            initial_clearance,
             timing,
         })
     }

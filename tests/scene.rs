@@ -42,7 +42,7 @@ fn workspace() -> tempfile::TempDir {
 const GOOD: &str = r#"
 [robot]
 urdf = "hand.urdf"
-base_translation = [0.0, 0.0, -0.2]
+base_translation = [0.0, 0.0, -0.3]
 [object]
 mesh = "cube.obj"
 size = 0.3
@@ -86,7 +86,7 @@ fn defaults_and_paths() {
     assert_eq!(scene.wrench.torque_length, 0.15);
     assert_eq!(scene.solver.max_iterations, 1000);
     assert_eq!(scene.seed, 0);
-    assert_eq!(scene.robot.base_pose.translation.vector.z, -0.2);
+    assert_eq!(scene.robot.base_pose.translation.vector.z, -0.3);
 }
 
 #[test]
@@ -133,7 +133,7 @@ fn missing_files_are_named() {
 fn non_finite_values_are_rejected() {
     let msg = error_of(&format!("{GOOD}\n[kernel]\nalpha = nan\n"));
     assert_mentions(&msg, &["kernel.alpha", "> 0"]);
-    let msg = error_of(&GOOD.replace("[0.0, 0.0, -0.2]", "[0.0, inf, -0.2]"));
+    let msg = error_of(&GOOD.replace("[0.0, 0.0, -0.3]", "[0.0, inf, -0.3]"));
     assert_mentions(&msg, &["robot.base_translation[1]", "finite"]);
 }
 

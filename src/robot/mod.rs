@@ -191,7 +191,7 @@ impl Robot {
                             |source| RobotError::Mesh {
                                 path: self.urdf.clone(),
                                 link: link.name.clone(),
-                                source,
+                                source: source.with_origin("its convex hull"),
                             },
                         )
                     })
