@@ -10,31 +10,8 @@ use grasp_viz::scene::Scene;
 use grasp_viz::setup::{Setup, SetupError};
 use nalgebra::{Isometry3, Point3};
 
-/// An axis-aligned box as an outward-wound mesh.
 fn box_mesh(lo: [f64; 3], hi: [f64; 3]) -> TriMesh {
-    let corner = |i: usize| {
-        Point3::new(
-            if i & 1 == 0 { lo[0] } else { hi[0] },
-            if i & 2 == 0 { lo[1] } else { hi[1] },
-            if i & 4 == 0 { lo[2] } else { hi[2] },
-        )
-    };
-    let quads = [
-        [0, 2, 3, 1],
-        [4, 5, 7, 6],
-        [0, 1, 5, 4],
-        [2, 6, 7, 3],
-        [0, 4, 6, 2],
-        [1, 3, 7, 5],
-    ];
-    let triangles = quads
-        .iter()
-        .flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]])
-        .collect();
-    TriMesh {
-        vertices: (0..8).map(corner).collect(),
-        triangles,
-    }
+    common::box_mesh(Point3::from(lo), Point3::from(hi))
 }
 
 fn cube_hull(half: f64) -> ConvexHull {

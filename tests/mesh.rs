@@ -18,43 +18,11 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use tempfile::TempDir;
 
+mod common;
+use common::{box_corners, box_mesh, BOX_QUADS};
+
 // ---------------------------------------------------------------------------------------------
 // Test meshes and writers
-
-/// Corners of the box `[lo, hi]` by bits (x, y, z) of the index.
-fn box_corners(lo: Point3<f64>, hi: Point3<f64>) -> Vec<Point3<f64>> {
-    (0..8)
-        .map(|i| {
-            let pick = |bit: usize, l: f64, h: f64| if i & bit == 0 { l } else { h };
-            Point3::new(
-                pick(1, lo.x, hi.x),
-                pick(2, lo.y, hi.y),
-                pick(4, lo.z, hi.z),
-            )
-        })
-        .collect()
-}
-
-/// The six faces of `box_corners` as quads, counter-clockwise seen from outside.
-const BOX_QUADS: [[u32; 4]; 6] = [
-    [0, 2, 3, 1],
-    [4, 5, 7, 6],
-    [0, 1, 5, 4],
-    [2, 6, 7, 3],
-    [0, 4, 6, 2],
-    [1, 3, 7, 5],
-];
-
-/// A closed box with shared vertices and outward orientation.
-fn box_mesh(lo: Point3<f64>, hi: Point3<f64>) -> TriMesh {
-    TriMesh {
-        vertices: box_corners(lo, hi),
-        triangles: BOX_QUADS
-            .iter()
-            .flat_map(|&[a, b, c, d]| [[a, b, c], [a, c, d]])
-            .collect(),
-    }
-}
 
 /// A cube of side `side` centred at the origin.
 fn cube(side: f64) -> TriMesh {

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 
 use grasp_viz::kinematics::{link_poses, Configuration};
 use grasp_viz::robot::{Drive, JointKind, Robot};
-use nalgebra::{Isometry3, Vector3};
+use nalgebra::{Isometry3, Point3, Vector3};
 
 fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
     let path = dir.join(name);
@@ -19,32 +19,15 @@ fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
 
 /// An ASCII STL of an axis-aligned box with corners `lo`, `hi` (outward winding).
 fn box_stl(lo: [f64; 3], hi: [f64; 3]) -> String {
-    let c = |i: usize| {
-        [
-            if i & 1 == 0 { lo[0] } else { hi[0] },
-            if i & 2 == 0 { lo[1] } else { hi[1] },
-            if i & 4 == 0 { lo[2] } else { hi[2] },
-        ]
-    };
-    // Corner index bits: x = 1, y = 2, z = 4; each face as two outward triangles.
-    let quads = [
-        [0, 2, 3, 1],
-        [4, 5, 7, 6],
-        [0, 1, 5, 4],
-        [2, 6, 7, 3],
-        [0, 4, 6, 2],
-        [1, 3, 7, 5],
-    ];
+    let mesh = common::box_mesh(Point3::from(lo), Point3::from(hi));
     let mut s = String::from("solid box\n");
-    for q in quads {
-        for tri in [[q[0], q[1], q[2]], [q[0], q[2], q[3]]] {
-            s += "facet normal 0 0 0\nouter loop\n";
-            for i in tri {
-                let p = c(i);
-                s += &format!("vertex {} {} {}\n", p[0], p[1], p[2]);
-            }
-            s += "endloop\nendfacet\n";
+    for tri in &mesh.triangles {
+        s += "facet normal 0 0 0\nouter loop\n";
+        for &i in tri {
+            let p = mesh.vertices[i as usize];
+            s += &format!("vertex {} {} {}\n", p.x, p.y, p.z);
         }
+        s += "endloop\nendfacet\n";
     }
     s + "endsolid box\n"
 }
