@@ -1,0 +1,176 @@
+//! The object barrier `L_o` (Eq. 7) with local support: object samples against link hulls.
+
+use nalgebra::{Isometry3, Point3, Vector3};
+
+use super::{Accumulator, BarrierValue, HullFaces};
+use crate::kinematics::LinkJacobian;
+use crate::robot::Robot;
+
+/// `L_o(theta) = weight * sum_x sum_l b(d_l(x, theta))`: `d_l` is the Euclidean distance (m)
+/// from the object sample `x` (fixed, world frame) to the solid convex hull of link `l`, `b` the
+/// clamped log barrier [`super::barrier`] with support `d0`. `+inf` as soon as a sample touches
+/// or lies inside a hull.
+///
+/// Gradient: `dd/dtheta_k = -n . (v_k + w_k x p)` with `p` the closest hull point (moving with
+/// the link) and `n = (x - p) / |x - p|`.
+///
+/// Broad phase: the samples sit in a uniform grid built once; per link only the samples within
+/// `radius + d0` of the hull's bounding-sphere centre are visited, and of those only the ones
+/// inside the link-frame box of the hull grown by `d0` are projected.
+#[derive(Clone, Debug)]
+pub struct ObjectBarrier {
+    /// Support (m): samples at least `d0` from a hull cost nothing.
+    pub d0: f64,
+    /// Scale of the barrier (dimensionless).
+    pub weight: f64,
+    /// The samples, sorted by grid cell.
+    points: Vec<Point3<f64>>,
+    /// Grid origin (m), cell side (m) and cells per axis.
+    origin: Point3<f64>,
+    cell: f64,
+    dims: [usize; 3],
+    /// `points[starts[c]..starts[c + 1]]` lie in cell `c = (i * dims[1] + j) * dims[2] + k`.
+    starts: Vec<usize>,
+    /// Skip the broad phase (every sample against every hull), for tests.
+    #[doc(hidden)]
+    pub brute_force: bool,
+}
+
+impl ObjectBarrier {
+    /// The barrier over the object samples `object_points` (world frame, m) with support `d0`
+    /// (m, > 0) and scale `weight`.
+    pub fn new(object_points: &[Point3<f64>], d0: f64, weight: f64) -> ObjectBarrier {
+        assert!(
+            d0 > 0.0,
+            "the barrier support d0 must be positive, got {d0}"
+        );
+        let (mut lo, mut hi) = (Point3::origin(), Point3::origin());
+        if let Some(first) = object_points.first() {
+            lo = *first;
+            hi = *first;
+            for p in object_points {
+                lo = lo.inf(p);
+                hi = hi.sup(p);
+            }
+        }
+        let extent = (hi - lo).max();
+        // About one cell per sample over the bounding box, never smaller than d0.
+        let n = object_points.len().max(1) as f64;
+        let cell = (extent / n.cbrt()).max(d0);
+        let dims = [0, 1, 2].map(|a| (((hi[a] - lo[a]) / cell).floor() as usize + 1).max(1));
+        let mut barrier = ObjectBarrier {
+            d0,
+            weight,
+            points: Vec::new(),
+            origin: lo,
+            cell,
+            dims,
+            starts: Vec::new(),
+            brute_force: false,
+        };
+        let mut keyed: Vec<(usize, Point3<f64>)> = object_points
+            .iter()
+            .map(|p| (barrier.cell_index(barrier.coords(p)), *p))
+            .collect();
+        keyed.sort_by_key(|(c, _)| *c);
+        let cells = dims[0] * dims[1] * dims[2];
+        let mut starts = vec![0; cells + 1];
+        for (c, _) in &keyed {
+            starts[c + 1] += 1;
+        }
+        for c in 0..cells {
+            starts[c + 1] += starts[c];
+        }
+        barrier.points = keyed.into_iter().map(|(_, p)| p).collect();
+        barrier.starts = starts;
+        barrier
+    }
+
+    /// The object samples (in grid order, not the order given to [`new`](Self::new)).
+    pub fn points(&self) -> &[Point3<f64>] {
+        &self.points
+    }
+
+    fn coords(&self, p: &Point3<f64>) -> [usize; 3] {
+        [0, 1, 2].map(|a| {
+            let c = ((p[a] - self.origin[a]) / self.cell).floor();
+            (c.max(0.0) as usize).min(self.dims[a] - 1)
+        })
+    }
+
+    fn cell_index(&self, [i, j, k]: [usize; 3]) -> usize {
+        (i * self.dims[1] + j) * self.dims[2] + k
+    }
+
+    /// Calls `f` on every sample in the grid cells overlapping the box `centre +- reach`.
+    fn for_near(&self, centre: &Point3<f64>, reach: f64, mut f: impl FnMut(&Point3<f64>)) {
+        let r = Vector3::repeat(reach);
+        let lo = centre - r;
+        let hi = centre + r;
+        for a in 0..3 {
+            if hi[a] < self.origin[a] || lo[a] > self.origin[a] + self.dims[a] as f64 * self.cell {
+                return;
+            }
+        }
+        let [i0, j0, k0] = self.coords(&lo);
+        let [i1, j1, k1] = self.coords(&hi);
+        for i in i0..=i1 {
+            for j in j0..=j1 {
+                let row = self.cell_index([i, j, 0]);
+                let (s, e) = (self.starts[row + k0], self.starts[row + k1 + 1]);
+                self.points[s..e].iter().for_each(&mut f);
+            }
+        }
+    }
+
+    /// `L_o` at the link poses `poses` with their Jacobians `jacobians` (both from
+    /// [`crate::kinematics::link_jacobians`]).
+    pub fn evaluate(
+        &self,
+        robot: &Robot,
+        poses: &[Isometry3<f64>],
+        jacobians: &[LinkJacobian],
+    ) -> BarrierValue {
+        assert_eq!(poses.len(), robot.links.len(), "one pose per link");
+        assert_eq!(jacobians.len(), robot.links.len(), "one Jacobian per link");
+        let dimension = jacobians.first().map_or(0, |j| j.linear.ncols());
+        let mut acc = Accumulator::new(robot.links.len(), self.weight);
+        let d0 = self.d0;
+        for (l, link) in robot.links.iter().enumerate() {
+            let Some(hull) = &link.hull else { continue };
+            let faces = HullFaces::new(hull);
+            let pose = &poses[l];
+            let centre = pose * faces.centre;
+            let reach = faces.radius + d0;
+            let grow = Vector3::repeat(d0);
+            let (lo, hi) = (faces.lo - grow, faces.hi + grow);
+            let mut visit = |x: &Point3<f64>| {
+                if !self.brute_force {
+                    if (x - centre).norm_squared() > reach * reach {
+                        return;
+                    }
+                    let local = pose.inverse_transform_point(x);
+                    if (0..3).any(|a| local[a] < lo[a] || local[a] > hi[a]) {
+                        return;
+                    }
+                }
+                let local = pose.inverse_transform_point(x);
+                match faces.distance(&local, d0) {
+                    None => acc.add_infeasible(),
+                    Some((d, _)) if d >= d0 => {}
+                    Some((d, p)) => {
+                        let p = pose * p;
+                        let n = (x - p) / d;
+                        acc.add(l, d, d0, -n, -p.coords.cross(&n));
+                    }
+                }
+            };
+            if self.brute_force {
+                self.points.iter().for_each(visit);
+            } else {
+                self.for_near(&centre, reach, &mut visit);
+            }
+        }
+        acc.finish(jacobians, dimension)
+    }
+}
