@@ -6,9 +6,59 @@ use std::time::{Duration, Instant};
 
 use clap::{Parser, Subcommand};
 
+use std::io::IsTerminal;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use crate::metrics::GraspMetrics;
+use crate::planner::{Iterate, Planner};
+use crate::report::{write_atomically, PlanReport};
 use crate::robot::{Drive, Robot};
 use crate::scene::{Scene, DEFAULT_RADIUS};
 use crate::setup::Setup;
+
+/// Plans `setup` and measures the result; `observer` sees every iterate.
+pub fn plan(
+    setup: &Setup,
+    stop: &AtomicBool,
+    observer: &mut dyn FnMut(&Iterate),
+) -> Result<PlanReport, String> {
+    let mut planner = Planner::new(setup)?;
+    let outcome = planner.run(stop, observer);
+    let metrics = GraspMetrics::measure(
+        setup,
+        &outcome.configuration,
+        setup.scene.solver.contact_tolerance,
+    );
+    Ok(PlanReport::new(setup, &outcome, &metrics))
+}
+
+/// The terminal progress line: rewritten in place on a terminal, one line per 10 iterations
+/// otherwise (logs).
+fn progress_line() -> impl FnMut(&Iterate) {
+    let tty = std::io::stderr().is_terminal();
+    move |it: &Iterate| {
+        let line = format!(
+            "iter {:>5}  Q_inf {:.4e}  merit {:+.6e}  step {:.3}  alpha {:.2e}  min dist {:.2} mm",
+            it.iteration,
+            it.q_inf,
+            it.merit,
+            it.step,
+            it.alpha,
+            it.min_distance.min(1.0) * 1e3
+        );
+        if tty {
+            eprint!("\r{line}");
+        } else if it.iteration.is_multiple_of(10) {
+            eprintln!("{line}");
+        }
+        for note in &it.notes {
+            if tty {
+                eprintln!();
+            }
+            eprintln!("  {note}");
+        }
+    }
+}
 
 #[derive(Parser, Debug)]
 #[command(
@@ -23,6 +73,16 @@ pub struct Cli {
 
 #[derive(Subcommand, Debug)]
 pub enum Command {
+    /// Plan a grasp for a scene and write the result file (JSON).
+    Plan {
+        /// The scene file.
+        scene: PathBuf,
+        /// Where to write the result (default: `<scene name>.result.json` here).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        #[command(flatten)]
+        overrides: Overrides,
+    },
     /// Load a scene (or a bare URDF) and print the robot and the object as the planner sees them.
     Inspect {
         /// A scene file (`scenes/*.toml`) or a URDF file (`*.urdf`).
@@ -36,9 +96,82 @@ pub enum Command {
     },
 }
 
+/// Command-line values that win over the scene's, for tuning.
+#[derive(clap::Args, Debug, Default, Clone)]
+pub struct Overrides {
+    /// SQP iteration limit (overrides `solver.max_iterations`).
+    #[arg(long = "max-iters")]
+    pub max_iterations: Option<usize>,
+    /// Initial kernel width alpha in m^2 (overrides `kernel.alpha`; the continuation never
+    /// goes above it).
+    #[arg(long)]
+    pub alpha: Option<f64>,
+    /// Poisson-disk radius in m (overrides `sampling.radius`).
+    #[arg(long)]
+    pub radius: Option<f64>,
+    /// Random seed (overrides `seed`).
+    #[arg(long)]
+    pub seed: Option<u64>,
+}
+
+impl Overrides {
+    /// Applies the overrides to a loaded scene; a bad value is an error naming the flag.
+    pub fn apply(&self, scene: &mut Scene) -> Result<(), String> {
+        let positive = |flag: &str, v: f64, unit: &str| {
+            if v.is_finite() && v > 0.0 {
+                Ok(v)
+            } else {
+                Err(format!("{flag} {v}: give a finite value > 0 in {unit}"))
+            }
+        };
+        if let Some(n) = self.max_iterations {
+            scene.solver.max_iterations = n;
+        }
+        if let Some(a) = self.alpha {
+            scene.kernel.alpha = positive("--alpha", a, "m^2")?;
+        }
+        if let Some(r) = self.radius {
+            scene.sampling.radius = positive("--radius", r, "m")?;
+        }
+        if let Some(s) = self.seed {
+            scene.seed = s;
+        }
+        Ok(())
+    }
+}
+
+/// Set by Ctrl-C: the planner stops at the end of the current iteration.
+static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+
 /// Runs a command; the error is a message for the user.
 pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
     match cli.command {
+        Command::Plan {
+            scene,
+            out,
+            overrides,
+        } => {
+            let mut scene = Scene::load(&scene)?;
+            overrides.apply(&mut scene)?;
+            let out = out.unwrap_or_else(|| PathBuf::from(format!("{}.result.json", scene.name)));
+            let setup = Setup::load(scene)?;
+            // A second Ctrl-C (or a handler that cannot be installed) falls back to the default.
+            let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::Relaxed));
+            let report = plan(&setup, &INTERRUPTED, &mut progress_line())?;
+            write_atomically(&out, &report.to_json())
+                .map_err(|e| format!("cannot write the result {}: {e}", out.display()))?;
+            eprintln!();
+            println!(
+                "{}: {} after {} iterations, Q_inf {:.4e} -> {:.4e}; result in {}",
+                setup.scene.name,
+                report.status,
+                report.iterations,
+                report.q_inf.initial,
+                report.q_inf.final_,
+                out.display()
+            );
+            Ok(())
+        }
         Command::Inspect { path, radius, seed } => {
             if let Some(r) = radius {
                 if !(r.is_finite() && r > 0.0) {

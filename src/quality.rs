@@ -99,3 +99,18 @@ pub fn world_samples(
         })
         .collect()
 }
+
+/// `G_d` alone (no Jacobian), for line-search trials: `A_o S c` with the kernel integral `c`.
+pub fn values(support: &SupportTable, object_weight: f64, kernel_integral: &[f64]) -> Vec<f64> {
+    (0..support.direction_count())
+        .map(|d| {
+            object_weight
+                * support
+                    .row(d)
+                    .iter()
+                    .zip(kernel_integral)
+                    .map(|(g, c)| g * c)
+                    .sum::<f64>()
+        })
+        .collect()
+}

@@ -18,6 +18,19 @@ pub const DEFAULT_RADIUS: f64 = 0.005;
 pub const DEFAULT_FRICTION: f64 = 0.1;
 /// Number of wrench directions D of the paper.
 pub const DEFAULT_DIRECTION_COUNT: usize = 128;
+/// Default `kernel.alpha_min` in units of r^2: the kernel's width shrinks to about the sample
+/// spacing, below which the discrete sums stop resolving the surface.
+pub const DEFAULT_ALPHA_MIN_PER_R2: f64 = 1.0;
+/// Default factor of each continuation stage.
+pub const DEFAULT_ALPHA_SHRINK: f64 = 0.5;
+/// Default number of SQP iterations per continuation stage.
+pub const DEFAULT_ALPHA_STAGE_ITERATIONS: usize = 40;
+/// Default reach of the object barrier in units of r (the reference: between r/2 and r).
+pub const DEFAULT_OBJECT_D0_PER_R: f64 = 0.5;
+/// Default reach of the self-collision barrier, m.
+pub const DEFAULT_SELF_D0: f64 = 0.002;
+/// Default weight of the barriers relative to the normalised quality.
+pub const DEFAULT_BARRIER_WEIGHT: f64 = 1e-4;
 
 /// A validated scene. Paths are absolute (resolved against the scene file's folder).
 #[derive(Clone, Debug, PartialEq)]
@@ -30,6 +43,7 @@ pub struct Scene {
     pub object: ObjectSpec,
     pub sampling: Sampling,
     pub kernel: Kernel,
+    pub barrier: Barrier,
     pub wrench: Wrench,
     pub solver: Solver,
     /// Seed of every random choice (Poisson-disk sampling): same scene and seed, same result.
@@ -61,8 +75,27 @@ pub struct Sampling {
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Kernel {
-    /// Kernel width alpha, m^2.
+    /// Kernel width alpha at the start, m^2.
     pub alpha: f64,
+    /// The continuation's last alpha, m^2 (Lemma 4.1 holds as alpha -> 0): alpha is multiplied
+    /// by `alpha_shrink` whenever the SQP has converged at the current alpha or spent
+    /// `alpha_stage_iterations` on it, until it reaches `alpha_min`. `alpha_min = alpha`
+    /// switches the continuation off. `None`: r^2 (see [`Scene::alpha_min`]).
+    pub alpha_min: Option<f64>,
+    pub alpha_shrink: f64,
+    pub alpha_stage_iterations: usize,
+}
+
+/// The collision barriers (Eq. 7 and the separating planes of Sec. IV-A).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Barrier {
+    /// Reach of the object barrier: it is zero for samples farther than this from a link, m.
+    /// `None`: r / 2 (see [`Scene::object_d0`]).
+    pub object_d0: Option<f64>,
+    /// Reach of the self-collision barrier (hull vertices to separating planes), m.
+    pub self_d0: f64,
+    /// Weight of both barriers relative to the normalised grasp quality.
+    pub weight: f64,
 }
 
 /// Which unit wrench directions w_o^d sample the sphere of Eq. 1.
@@ -101,6 +134,13 @@ pub struct Solver {
     pub tolerance: f64,
     /// Largest condition number allowed for the Hessian approximation.
     pub max_hessian_condition: f64,
+    /// Largest step per iteration of the base translation (m), of the base rotation (rad) and
+    /// of each joint (rad or m): a trust box that keeps the linearisation honest.
+    pub max_step_translation: f64,
+    pub max_step_rotation: f64,
+    pub max_step_joint: f64,
+    /// Distance under which a link counts as touching the object in the result, m.
+    pub contact_tolerance: f64,
 }
 
 impl Default for Solver {
@@ -112,6 +152,10 @@ impl Default for Solver {
             merit_gamma: 0.1,
             tolerance: 1e-10,
             max_hessian_condition: 1e5,
+            max_step_translation: 0.01,
+            max_step_rotation: 0.1,
+            max_step_joint: 0.1,
+            contact_tolerance: 1e-3,
         }
     }
 }
@@ -142,6 +186,8 @@ struct SceneFile {
     sampling: SamplingFile,
     #[serde(default)]
     kernel: KernelFile,
+    #[serde(default)]
+    barrier: BarrierFile,
     #[serde(default)]
     wrench: WrenchFile,
     #[serde(default)]
@@ -179,6 +225,17 @@ struct SamplingFile {
 #[serde(deny_unknown_fields)]
 struct KernelFile {
     alpha: Option<f64>,
+    alpha_min: Option<f64>,
+    alpha_shrink: Option<f64>,
+    alpha_stage_iterations: Option<usize>,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct BarrierFile {
+    object_d0: Option<f64>,
+    self_d0: Option<f64>,
+    weight: Option<f64>,
 }
 
 #[derive(Deserialize, Default)]
@@ -199,6 +256,10 @@ struct SolverFile {
     merit_gamma: Option<f64>,
     tolerance: Option<f64>,
     max_hessian_condition: Option<f64>,
+    max_step_translation: Option<f64>,
+    max_step_rotation: Option<f64>,
+    max_step_joint: Option<f64>,
+    contact_tolerance: Option<f64>,
 }
 
 impl Scene {
@@ -292,11 +353,48 @@ impl Scene {
                 DEFAULT_RADIUS.min(object.size / 20.0)
             )));
         }
+        let alpha = check.positive(
+            "kernel.alpha",
+            file.kernel.alpha.unwrap_or(DEFAULT_ALPHA),
+            "m^2",
+        )?;
         let kernel = Kernel {
-            alpha: check.positive(
-                "kernel.alpha",
-                file.kernel.alpha.unwrap_or(DEFAULT_ALPHA),
-                "m^2",
+            alpha,
+            alpha_min: file
+                .kernel
+                .alpha_min
+                .map(|a| check.positive("kernel.alpha_min", a, "m^2"))
+                .transpose()?,
+            alpha_shrink: check.open_unit(
+                "kernel.alpha_shrink",
+                file.kernel.alpha_shrink.unwrap_or(DEFAULT_ALPHA_SHRINK),
+            )?,
+            alpha_stage_iterations: file
+                .kernel
+                .alpha_stage_iterations
+                .unwrap_or(DEFAULT_ALPHA_STAGE_ITERATIONS),
+        };
+        if let Some(min) = kernel.alpha_min.filter(|&m| m > alpha) {
+            return Err(fail(format!(
+                "field `kernel.alpha_min` = {min} is larger than `kernel.alpha` = {alpha}: the \
+                 continuation only shrinks alpha; set alpha_min <= alpha (equal switches it off)"
+            )));
+        }
+        let b = file.barrier;
+        let barrier = Barrier {
+            object_d0: b
+                .object_d0
+                .map(|d| check.positive("barrier.object_d0", d, "m"))
+                .transpose()?,
+            self_d0: check.positive(
+                "barrier.self_d0",
+                b.self_d0.unwrap_or(DEFAULT_SELF_D0),
+                "m",
+            )?,
+            weight: check.positive(
+                "barrier.weight",
+                b.weight.unwrap_or(DEFAULT_BARRIER_WEIGHT),
+                "",
             )?,
         };
         let w = file.wrench;
@@ -361,6 +459,27 @@ impl Scene {
                     .unwrap_or(defaults.max_hessian_condition),
                 "",
             )?,
+            max_step_translation: check.positive(
+                "solver.max_step_translation",
+                s.max_step_translation
+                    .unwrap_or(defaults.max_step_translation),
+                "m",
+            )?,
+            max_step_rotation: check.positive(
+                "solver.max_step_rotation",
+                s.max_step_rotation.unwrap_or(defaults.max_step_rotation),
+                "rad",
+            )?,
+            max_step_joint: check.positive(
+                "solver.max_step_joint",
+                s.max_step_joint.unwrap_or(defaults.max_step_joint),
+                "rad or m",
+            )?,
+            contact_tolerance: check.positive(
+                "solver.contact_tolerance",
+                s.contact_tolerance.unwrap_or(defaults.contact_tolerance),
+                "m",
+            )?,
         };
         if solver.max_hessian_condition < 1.0 {
             return Err(fail(format!(
@@ -384,10 +503,28 @@ impl Scene {
             object,
             sampling,
             kernel,
+            barrier,
             wrench,
             solver,
             seed: file.seed,
         })
+    }
+
+    /// The continuation's last alpha, m^2: `kernel.alpha_min`, by default r^2 (the kernel's
+    /// width shrinks to about the sample spacing, below which the discrete sums stop resolving
+    /// the surface), never above `kernel.alpha`.
+    pub fn alpha_min(&self) -> f64 {
+        self.kernel
+            .alpha_min
+            .unwrap_or(DEFAULT_ALPHA_MIN_PER_R2 * self.sampling.radius.powi(2))
+            .min(self.kernel.alpha)
+    }
+
+    /// The object barrier's reach, m: `barrier.object_d0`, by default r / 2.
+    pub fn object_d0(&self) -> f64 {
+        self.barrier
+            .object_d0
+            .unwrap_or(DEFAULT_OBJECT_D0_PER_R * self.sampling.radius)
     }
 
     /// An error about this scene (for checks that need the loaded robot or mesh).

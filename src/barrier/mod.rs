@@ -10,11 +10,13 @@
 //! zero is C3 (in particular C2). It is positive, decreasing and convex on `(0, d0)` (see
 //! [`barrier`]) and tends to `+inf` as `d -> 0+`.
 
+mod mesh;
 mod object;
 mod planes;
 
 use nalgebra::{DMatrix, Matrix6, Point3, Vector3, Vector6};
 
+pub use mesh::hull_vertex_barrier;
 pub use object::ObjectBarrier;
 pub use planes::{non_adjacent_pairs, LinkPair, SelfCollision};
 
@@ -63,6 +65,24 @@ pub struct BarrierValue {
     pub min_distance: f64,
     /// Some term has distance `<= 0`: contact or penetration.
     pub infeasible: bool,
+}
+
+impl BarrierValue {
+    /// The sum of two barrier terms of the same configuration.
+    pub fn plus(&self, other: &BarrierValue) -> BarrierValue {
+        BarrierValue {
+            value: self.value + other.value,
+            gradient: self
+                .gradient
+                .iter()
+                .zip(&other.gradient)
+                .map(|(a, b)| a + b)
+                .collect(),
+            hessian: &self.hessian + &other.hessian,
+            min_distance: self.min_distance.min(other.min_distance),
+            infeasible: self.infeasible || other.infeasible,
+        }
+    }
 }
 
 /// Sums of per-link wrenches `(f, tau)` such that a term's derivative is

@@ -1,0 +1,233 @@
+//! The result file of a plan (JSON), written whole: to a temporary file beside the target,
+//! then renamed, so an interrupted run never leaves a truncated result.
+
+use std::collections::BTreeMap;
+use std::io::Write;
+use std::path::Path;
+
+use serde::Serialize;
+
+use crate::metrics::GraspMetrics;
+use crate::planner::Outcome;
+use crate::robot::Robot;
+use crate::setup::Setup;
+
+#[derive(Serialize)]
+pub struct PlanReport {
+    pub status: String,
+    /// Why the plan failed, when it did.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub failure: Option<String>,
+    pub iterations: usize,
+    pub q_inf: QInf,
+    pub collision: Collision,
+    pub contact: Contact,
+    pub base: Base,
+    /// Every joint by name (mimic joints included), rad or m.
+    pub joints: BTreeMap<String, f64>,
+    pub samples: Samples,
+    pub timing: Timing,
+    pub parameters: Parameters,
+    pub robot: RobotFile,
+    pub object: ObjectFile,
+}
+
+/// Q_inf = min_d G_d (Eq. 1, 6), in the paper's units.
+#[derive(Serialize)]
+pub struct QInf {
+    /// At the initial pose, with the scene's alpha.
+    pub initial: f64,
+    /// At the final pose, with the scene's alpha (comparable with `initial`).
+    #[serde(rename = "final")]
+    pub final_: f64,
+    /// At the final pose, with the last alpha of the continuation.
+    pub final_at_alpha_final: f64,
+    pub alpha_final_m2: f64,
+}
+
+#[derive(Serialize)]
+pub struct Collision {
+    pub min_distance_m: f64,
+    pub max_penetration_m: f64,
+    pub self_collision: bool,
+}
+
+#[derive(Serialize)]
+pub struct Contact {
+    pub tolerance_m: f64,
+    pub links: Vec<String>,
+    pub min_gap_m: f64,
+}
+
+#[derive(Serialize)]
+pub struct Base {
+    pub translation_m: [f64; 3],
+    pub rotation_xyzw: [f64; 4],
+}
+
+#[derive(Serialize)]
+pub struct Samples {
+    pub object: usize,
+    pub hand: usize,
+}
+
+#[derive(Serialize)]
+pub struct Timing {
+    pub total_s: f64,
+    pub mean_iteration_ms: f64,
+    /// Share of the total spent in the kernel sums.
+    pub kernel_share: f64,
+}
+
+#[derive(Serialize)]
+pub struct Parameters {
+    pub radius_m: f64,
+    pub alpha_m2: f64,
+    pub alpha_min_m2: f64,
+    pub alpha_shrink: f64,
+    pub alpha_stage_iterations: usize,
+    pub friction: f64,
+    pub directions: String,
+    pub direction_count: usize,
+    pub torque_length_m: f64,
+    pub barrier_object_d0_m: f64,
+    pub barrier_self_d0_m: f64,
+    pub barrier_weight: f64,
+    pub max_iterations: usize,
+    pub seed: u64,
+}
+
+#[derive(Serialize)]
+pub struct RobotFile {
+    pub urdf: String,
+}
+
+/// What rebuilds the planning frame: `planning = scale * mesh-file coordinates + translation`.
+#[derive(Serialize)]
+pub struct ObjectFile {
+    pub mesh: String,
+    pub scale: f64,
+    pub translation_m: [f64; 3],
+}
+
+impl PlanReport {
+    pub fn new(setup: &Setup, outcome: &Outcome, metrics: &GraspMetrics) -> PlanReport {
+        let scene = &setup.scene;
+        let cfg = &outcome.configuration;
+        let t = cfg.base.translation.vector;
+        let r = cfg.base.rotation.coords; // (x, y, z, w)
+        let total = outcome.total_time.as_secs_f64();
+        PlanReport {
+            status: outcome.status.name().to_string(),
+            failure: match &outcome.status {
+                crate::planner::Status::Failed(why) => Some(why.clone()),
+                _ => None,
+            },
+            iterations: outcome.iterations,
+            q_inf: QInf {
+                initial: outcome.q_inf_initial,
+                final_: outcome.q_inf_final,
+                final_at_alpha_final: outcome.q_inf_final_alpha,
+                alpha_final_m2: outcome.alpha_final,
+            },
+            collision: Collision {
+                min_distance_m: metrics.min_sample_distance,
+                max_penetration_m: metrics.max_penetration,
+                self_collision: metrics.self_collision,
+            },
+            contact: Contact {
+                tolerance_m: scene.solver.contact_tolerance,
+                links: metrics.contact_links.clone(),
+                min_gap_m: metrics.min_gap,
+            },
+            base: Base {
+                translation_m: [t.x, t.y, t.z],
+                rotation_xyzw: [r.x, r.y, r.z, r.w],
+            },
+            joints: joint_values(&setup.robot, &cfg.q),
+            samples: Samples {
+                object: setup.object_samples.len(),
+                hand: setup.hand_sample_count(),
+            },
+            timing: Timing {
+                total_s: total,
+                mean_iteration_ms: if outcome.iterations > 0 {
+                    total * 1e3 / outcome.iterations as f64
+                } else {
+                    0.0
+                },
+                kernel_share: if total > 0.0 {
+                    outcome.kernel_time.as_secs_f64() / total
+                } else {
+                    0.0
+                },
+            },
+            parameters: Parameters {
+                radius_m: scene.sampling.radius,
+                alpha_m2: scene.kernel.alpha,
+                alpha_min_m2: scene.alpha_min(),
+                alpha_shrink: scene.kernel.alpha_shrink,
+                alpha_stage_iterations: scene.kernel.alpha_stage_iterations,
+                friction: scene.wrench.friction,
+                directions: format!("{:?}", scene.wrench.directions).to_lowercase(),
+                direction_count: scene.wrench.count,
+                torque_length_m: scene.wrench.torque_length,
+                barrier_object_d0_m: scene.object_d0(),
+                barrier_self_d0_m: scene.barrier.self_d0,
+                barrier_weight: scene.barrier.weight,
+                max_iterations: scene.solver.max_iterations,
+                seed: scene.seed,
+            },
+            robot: RobotFile {
+                urdf: setup.robot.urdf.display().to_string(),
+            },
+            object: ObjectFile {
+                mesh: scene.object.mesh.display().to_string(),
+                scale: setup.object.scale,
+                translation_m: [
+                    setup.object.translation.x,
+                    setup.object.translation.y,
+                    setup.object.translation.z,
+                ],
+            },
+        }
+    }
+
+    /// The report as pretty JSON.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("the report has only serialisable fields")
+    }
+}
+
+/// Every joint's value for the independent joint values `q`, by name.
+pub fn joint_values(robot: &Robot, q: &[f64]) -> BTreeMap<String, f64> {
+    robot
+        .joints
+        .iter()
+        .filter(|j| j.kind != crate::robot::JointKind::Fixed)
+        .map(|j| (j.name.clone(), j.value(q)))
+        .collect()
+}
+
+/// Writes `contents` to `path` whole: a temporary file in the same folder, then a rename.
+pub fn write_atomically(path: &Path, contents: &str) -> std::io::Result<()> {
+    let folder = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "result".into());
+    let tmp = folder.join(format!(".{name}.tmp-{}", std::process::id()));
+    let result = (|| {
+        let mut file = std::fs::File::create(&tmp)?;
+        file.write_all(contents.as_bytes())?;
+        file.sync_all()?;
+        std::fs::rename(&tmp, path)
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
+}
