@@ -104,10 +104,10 @@ pub struct Overrides {
     pub max_iterations: Option<usize>,
     /// Initial kernel width alpha in m^2 (overrides `kernel.alpha`; the continuation never
     /// goes above it).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub alpha: Option<f64>,
     /// Poisson-disk radius in m (overrides `sampling.radius`).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub radius: Option<f64>,
     /// Random seed (overrides `seed`).
     #[arg(long)]

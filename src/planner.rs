@@ -148,9 +148,11 @@ impl<'a> Planner<'a> {
             scene.wrench.friction,
             scene.wrench.torque_length,
         );
-        // The barrier gets its own, denser samples (spacing d0): between two of them the mesh
-        // bulges by far less than d0, so the barrier sees the surface the exact check tests.
-        let barrier_points = poisson_disk(&setup.object.mesh, scene.object_d0(), scene.seed)
+        // The barrier gets its own, denser samples (spacing max(d0, r / 2)): between two of
+        // them a surface of curvature radius R bulges by about spacing^2 / (2 R), far less than
+        // d0 for any part a hand can hold, so the barrier sees the surface the exact check tests.
+        let spacing = scene.object_d0().max(scene.sampling.radius / 2.0);
+        let barrier_points = poisson_disk(&setup.object.mesh, spacing, scene.seed)
             .map_err(|e| format!("object barrier samples: {e}"))?;
         let object_barrier = ObjectBarrier::new(&barrier_points.points, scene.object_d0(), 1.0);
         let (poses, _) = link_jacobians(&setup.robot, &setup.initial);

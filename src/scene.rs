@@ -25,8 +25,9 @@ pub const DEFAULT_ALPHA_MIN_PER_R2: f64 = 1.0;
 pub const DEFAULT_ALPHA_SHRINK: f64 = 0.5;
 /// Default number of SQP iterations per continuation stage.
 pub const DEFAULT_ALPHA_STAGE_ITERATIONS: usize = 40;
-/// Default reach of the object barrier in units of r (the reference: between r/2 and r).
-pub const DEFAULT_OBJECT_D0_PER_R: f64 = 0.5;
+/// Default reach of the object barrier, m: the contact scale the result calls touching (the
+/// reference used r/2 to r, which leaves every link millimetres off the surface).
+pub const DEFAULT_OBJECT_D0: f64 = 0.001;
 /// Default reach of the self-collision barrier, m.
 pub const DEFAULT_SELF_D0: f64 = 0.002;
 /// Default weight of the barriers relative to the normalised quality.
@@ -90,7 +91,7 @@ pub struct Kernel {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Barrier {
     /// Reach of the object barrier: it is zero for samples farther than this from a link, m.
-    /// `None`: r / 2 (see [`Scene::object_d0`]).
+    /// `None`: 1 mm (see [`Scene::object_d0`]).
     pub object_d0: Option<f64>,
     /// Reach of the self-collision barrier (hull vertices to separating planes), m.
     pub self_d0: f64,
@@ -520,11 +521,9 @@ impl Scene {
             .min(self.kernel.alpha)
     }
 
-    /// The object barrier's reach, m: `barrier.object_d0`, by default r / 2.
+    /// The object barrier's reach, m: `barrier.object_d0`, by default 1 mm.
     pub fn object_d0(&self) -> f64 {
-        self.barrier
-            .object_d0
-            .unwrap_or(DEFAULT_OBJECT_D0_PER_R * self.sampling.radius)
+        self.barrier.object_d0.unwrap_or(DEFAULT_OBJECT_D0)
     }
 
     /// An error about this scene (for checks that need the loaded robot or mesh).

@@ -477,3 +477,39 @@ fn intersecting_links_are_reported_by_name() {
     let err = SelfCollision::new(&robot, &link_poses(&robot, &cfg), PLANE_D0, 1.0).unwrap_err();
     assert!(err.contains("palm") && err.contains("proximal_3"), "{err}");
 }
+
+/// The hull-vertex barrier (hull vertices against the exact object mesh) against central
+/// differences, with a reach that puts many vertices in range.
+#[test]
+fn hull_vertex_barrier_gradient_matches_finite_differences() {
+    use grasp_viz::barrier::hull_vertex_barrier;
+    use grasp_viz::kinematics::link_jacobians;
+    let mut scene =
+        grasp_viz::scene::Scene::load(&common::repo().join("scenes/barrett_bottle.toml")).unwrap();
+    scene.sampling.radius = 0.02;
+    let setup = grasp_viz::setup::Setup::load(scene).unwrap();
+    let d0 = 0.03;
+    let eval = |cfg: &grasp_viz::kinematics::Configuration| {
+        let (poses, jac) = link_jacobians(&setup.robot, cfg);
+        hull_vertex_barrier(&setup.object_shape, &setup.robot, &poses, &jac, d0, 1.0)
+    };
+    let mut cfg = setup.initial.clone();
+    cfg.q = vec![0.2, 0.5, 0.6, 0.7];
+    let b = eval(&cfg);
+    assert!(!b.infeasible && b.value > 0.0, "{b:?}");
+    let scale = b.gradient.iter().fold(0.0f64, |m, g| m.max(g.abs()));
+    let h = 1e-7;
+    for k in 0..cfg.dimension() {
+        let mut delta = vec![0.0; cfg.dimension()];
+        delta[k] = h;
+        let plus = eval(&cfg.step(&delta)).value;
+        delta[k] = -h;
+        let minus = eval(&cfg.step(&delta)).value;
+        let fd = (plus - minus) / (2.0 * h);
+        assert!(
+            (fd - b.gradient[k]).abs() <= 1e-6 * scale,
+            "variable {k}: analytic {} vs fd {fd}",
+            b.gradient[k]
+        );
+    }
+}

@@ -1,0 +1,184 @@
+//! The planner end to end: collision-free iterates, a touching grasp on the default scene,
+//! determinism, interruption, and the result file.
+
+mod common;
+
+use std::sync::atomic::AtomicBool;
+
+use grasp_viz::cli::plan;
+use grasp_viz::metrics::GraspMetrics;
+use grasp_viz::planner::Iterate;
+use grasp_viz::robot::Robot;
+use grasp_viz::scene::Scene;
+use grasp_viz::setup::Setup;
+
+fn setup(scene: &str, radius: f64, iterations: usize) -> Setup {
+    let mut scene = Scene::load(&common::repo().join("scenes").join(scene)).unwrap();
+    scene.sampling.radius = radius;
+    scene.solver.max_iterations = iterations;
+    Setup::load(scene).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The fingers a set of links belongs to: the child of the root on each link's path.
+fn fingers(robot: &Robot, links: &[String]) -> std::collections::BTreeSet<usize> {
+    links
+        .iter()
+        .filter_map(|name| {
+            let mut l = robot.link_index(name)?;
+            loop {
+                let parent = robot.joints[robot.links[l].parent_joint?].parent;
+                if parent == 0 {
+                    return Some(l);
+                }
+                l = parent;
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn every_accepted_iterate_is_collision_free_on_every_scene() {
+    for entry in std::fs::read_dir(common::repo().join("scenes")).unwrap() {
+        let name = entry.unwrap().file_name().into_string().unwrap();
+        if !name.ends_with(".toml") {
+            continue;
+        }
+        let setup = setup(&name, 0.01, 25);
+        let mut checked = 0;
+        let mut check = |it: &Iterate| {
+            let m = GraspMetrics::measure(&setup, &it.configuration, 1e-3);
+            assert_eq!(m.max_penetration, 0.0, "{name} iteration {}", it.iteration);
+            assert!(!m.self_collision, "{name} iteration {}", it.iteration);
+            assert!(
+                m.min_sample_distance > 0.0,
+                "{name} iteration {}",
+                it.iteration
+            );
+            checked += 1;
+        };
+        let report = plan(&setup, &AtomicBool::new(false), &mut check).unwrap();
+        assert_eq!(checked, report.iterations, "{name}");
+        assert!(report.iterations > 0, "{name}: no step was accepted");
+    }
+}
+
+#[test]
+fn the_default_scene_ends_in_a_touching_grasp() {
+    let setup = setup("barrett_mug.toml", 0.01, 150);
+    let report = plan(&setup, &AtomicBool::new(false), &mut |_| {}).unwrap();
+    assert!(
+        report.status == "converged" || report.status == "max_iterations",
+        "{}",
+        report.status
+    );
+    assert!(
+        report.q_inf.final_ > 3.0 * report.q_inf.initial,
+        "Q_inf {} -> {}",
+        report.q_inf.initial,
+        report.q_inf.final_
+    );
+    let links = &report.contact.links;
+    assert!(links.len() >= 3, "links in contact: {links:?}");
+    assert!(
+        fingers(&setup.robot, links).len() >= 2,
+        "links in contact: {links:?}"
+    );
+    assert_eq!(report.collision.max_penetration_m, 0.0);
+    assert!(!report.collision.self_collision);
+}
+
+/// The result without its timings, which are the only thing allowed to differ between runs.
+fn without_timing(json: &str) -> String {
+    let mut v: serde_json::Value = serde_json::from_str(json).unwrap();
+    v.as_object_mut().unwrap().remove("timing");
+    v.to_string()
+}
+
+#[test]
+fn same_scene_and_seed_give_the_same_result() {
+    let run = || {
+        let setup = setup("barrett_torus.toml", 0.012, 15);
+        plan(&setup, &AtomicBool::new(false), &mut |_| {})
+            .unwrap()
+            .to_json()
+    };
+    assert_eq!(without_timing(&run()), without_timing(&run()));
+}
+
+#[test]
+fn a_stop_request_ends_the_run_after_one_iteration() {
+    let setup = setup("barrett_bottle.toml", 0.012, 50);
+    let report = plan(&setup, &AtomicBool::new(true), &mut |_| {}).unwrap();
+    assert_eq!(report.status, "interrupted");
+    assert_eq!(report.iterations, 1);
+}
+
+#[test]
+fn plan_writes_a_complete_result_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("result.json");
+    let status = std::process::Command::new(env!("CARGO_BIN_EXE_grasp-viz"))
+        .args([
+            "plan",
+            "scenes/barrett_torus.toml",
+            "--max-iters",
+            "3",
+            "--radius",
+            "0.012",
+        ])
+        .arg("--out")
+        .arg(&out)
+        .current_dir(common::repo())
+        .output()
+        .unwrap();
+    assert!(
+        status.status.success(),
+        "{}",
+        String::from_utf8_lossy(&status.stderr)
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    for path in [
+        "/status",
+        "/iterations",
+        "/q_inf/initial",
+        "/q_inf/final",
+        "/collision/min_distance_m",
+        "/collision/max_penetration_m",
+        "/collision/self_collision",
+        "/contact/links",
+        "/contact/min_gap_m",
+        "/contact/tolerance_m",
+        "/base/translation_m",
+        "/base/rotation_xyzw",
+        "/joints/tip_1",
+        "/joints/spread_2",
+        "/samples/object",
+        "/samples/hand",
+        "/timing/total_s",
+        "/timing/mean_iteration_ms",
+        "/parameters/alpha_m2",
+        "/parameters/radius_m",
+        "/robot/urdf",
+        "/object/mesh",
+        "/object/scale",
+        "/object/translation_m",
+    ] {
+        assert!(v.pointer(path).is_some(), "result lacks {path}: {v}");
+    }
+    assert_eq!(v["iterations"], 3);
+    assert_eq!(v["parameters"]["radius_m"], 0.012);
+    // Nothing but the result is left in the folder (the temporary file was renamed).
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+}
+
+#[test]
+fn a_bad_override_is_an_error() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_grasp-viz"))
+        .args(["plan", "scenes/barrett_torus.toml", "--alpha", "-1"])
+        .current_dir(common::repo())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--alpha -1"));
+}
