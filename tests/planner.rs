@@ -62,9 +62,10 @@ fn every_accepted_iterate_is_collision_free_on_every_scene() {
     }
 }
 
+/// The README's default scene as it is (r = 5 mm): about 80 s of planning.
 #[test]
 fn the_default_scene_ends_in_a_touching_grasp() {
-    let setup = setup("barrett_mug.toml", 0.01, 150);
+    let setup = setup("barrett_mug.toml", 0.005, 300);
     let report = plan(&setup, &AtomicBool::new(false), &mut |_| {}).unwrap();
     assert!(
         report.status == "converged" || report.status == "max_iterations",
