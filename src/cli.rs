@@ -15,6 +15,7 @@ use crate::report::{write_atomically, PlanReport};
 use crate::robot::{Drive, Robot};
 use crate::scene::{Scene, DEFAULT_RADIUS};
 use crate::setup::Setup;
+use crate::viz;
 
 /// Plans `setup` and measures the result; `observer` sees every iterate.
 pub fn plan(
@@ -64,11 +65,38 @@ fn progress_line() -> impl FnMut(&Iterate) {
 #[command(
     name = "grasp-viz",
     version,
-    about = "Power-grasp planner (IPCC) and visual debugger"
+    about = "Power-grasp planner (IPCC) and visual debugger",
+    args_conflicts_with_subcommands = true,
+    subcommand_negates_reqs = true
 )]
 pub struct Cli {
     #[command(subcommand)]
-    pub command: Command,
+    pub command: Option<Command>,
+    /// `grasp-viz SCENE`: plan the scene and watch it in the Rerun viewer.
+    #[command(flatten)]
+    pub watch: WatchArgs,
+}
+
+/// The default command: plan with the viewer.
+#[derive(clap::Args, Debug)]
+pub struct WatchArgs {
+    /// The scene file.
+    #[arg(required = true)]
+    pub scene: Option<PathBuf>,
+    /// Start a viewer (`rerun` on PATH) and stream to it.
+    #[arg(long)]
+    pub spawn: bool,
+    /// Stream to a running viewer (default address rerun+http://127.0.0.1:9876/proxy).
+    #[arg(long, num_args = 0..=1, default_missing_value = rerun::DEFAULT_CONNECT_URL, value_name = "URL")]
+    pub connect: Option<String>,
+    /// Record to an .rrd file.
+    #[arg(long, value_name = "FILE.rrd")]
+    pub save: Option<PathBuf>,
+    /// Where to write the result (default: `<scene name>.result.json` here).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub overrides: Overrides,
 }
 
 #[derive(Subcommand, Debug)]
@@ -145,32 +173,18 @@ static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 
 /// Runs a command; the error is a message for the user.
 pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
-    match cli.command {
+    let Some(command) = cli.command else {
+        return watch(cli.watch);
+    };
+    match command {
         Command::Plan {
             scene,
             out,
             overrides,
         } => {
-            let mut scene = Scene::load(&scene)?;
-            overrides.apply(&mut scene)?;
-            let out = out.unwrap_or_else(|| PathBuf::from(format!("{}.result.json", scene.name)));
-            let setup = Setup::load(scene)?;
-            // A second Ctrl-C (or a handler that cannot be installed) falls back to the default.
-            let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::Relaxed));
+            let (setup, out) = load_for_planning(&scene, out, &overrides)?;
             let report = plan(&setup, &INTERRUPTED, &mut progress_line())?;
-            write_atomically(&out, &report.to_json())
-                .map_err(|e| format!("cannot write the result {}: {e}", out.display()))?;
-            eprintln!();
-            println!(
-                "{}: {} after {} iterations, Q_inf {:.4e} -> {:.4e}; result in {}",
-                setup.scene.name,
-                report.status,
-                report.iterations,
-                report.q_inf.initial,
-                report.q_inf.final_,
-                out.display()
-            );
-            Ok(())
+            finish_plan(&setup, &report, &out)
         }
         Command::Inspect { path, radius, seed } => {
             if let Some(r) = radius {
@@ -197,6 +211,90 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
             Ok(())
         }
     }
+}
+
+/// Loads a scene with the command-line overrides, installs the Ctrl-C handler, and names the
+/// result file.
+fn load_for_planning(
+    scene: &std::path::Path,
+    out: Option<PathBuf>,
+    overrides: &Overrides,
+) -> Result<(Setup, PathBuf), Box<dyn std::error::Error>> {
+    let mut scene = Scene::load(scene)?;
+    overrides.apply(&mut scene)?;
+    let out = out.unwrap_or_else(|| PathBuf::from(format!("{}.result.json", scene.name)));
+    let setup = Setup::load(scene)?;
+    // A handler that cannot be installed (a second run in one process) leaves the default.
+    let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::Relaxed));
+    Ok((setup, out))
+}
+
+/// Writes the result file and prints the one-line summary.
+fn finish_plan(
+    setup: &Setup,
+    report: &PlanReport,
+    out: &std::path::Path,
+) -> Result<(), Box<dyn std::error::Error>> {
+    write_atomically(out, &report.to_json())
+        .map_err(|e| format!("cannot write the result {}: {e}", out.display()))?;
+    eprintln!();
+    println!(
+        "{}: {} after {} iterations, Q_inf {:.4e} -> {:.4e}; result in {}",
+        setup.scene.name,
+        report.status,
+        report.iterations,
+        report.q_inf.initial,
+        report.q_inf.final_,
+        out.display()
+    );
+    Ok(())
+}
+
+/// `grasp-viz SCENE`: the plan with the viewer (see [`crate::viz`]).
+fn watch(args: WatchArgs) -> Result<(), Box<dyn std::error::Error>> {
+    let scene = args
+        .scene
+        .ok_or("give a scene file: grasp-viz SCENE.toml (or see --help)")?;
+    let (setup, out) = load_for_planning(&scene, args.out, &args.overrides)?;
+    let mut sinks = viz::Sinks {
+        spawn: args.spawn,
+        connect: args.connect,
+        save: args.save,
+    };
+    if sinks.is_empty() {
+        sinks = viz::Sinks::default_for(&setup.scene.name);
+    }
+    let (rec, warnings) = viz::recording(&setup.scene.name, &sinks);
+    for w in &warnings {
+        eprintln!("warning: {w}");
+    }
+    let Some(rec) = rec else {
+        eprintln!("warning: no viewer or recording: planning without one");
+        let report = plan(&setup, &INTERRUPTED, &mut progress_line())?;
+        return finish_plan(&setup, &report, &out);
+    };
+    let viewer = viz::Viewer::start(rec, viz::SceneData::new(&setup));
+    let report = {
+        let mut to_viewer = viewer.observer();
+        let mut progress = progress_line();
+        plan(&setup, &INTERRUPTED, &mut |it: &Iterate| {
+            to_viewer(it);
+            progress(it);
+        })?
+    };
+    let summary = report.summary_markdown(&setup.scene.name);
+    for w in viewer.finish(summary, sinks.save.as_deref()) {
+        eprintln!("warning: {w}");
+    }
+    finish_plan(&setup, &report, &out)?;
+    if let Some(path) = &sinks.save {
+        println!(
+            "recording in {}; open it with: rerun {}",
+            path.display(),
+            path.display()
+        );
+    }
+    Ok(())
 }
 
 fn inspect_urdf(

@@ -18,4 +18,5 @@ pub mod robot;
 pub mod scene;
 pub mod setup;
 pub mod sqp;
+pub mod viz;
 pub mod wrench;

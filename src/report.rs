@@ -193,6 +193,31 @@ impl PlanReport {
         }
     }
 
+    /// The status and main figures as a short markdown document (for the viewer).
+    pub fn summary_markdown(&self, scene: &str) -> String {
+        format!(
+            "{scene}: {} after {} iterations\n\n\
+             - Q_inf: {:.4e} -> {:.4e} (scene alpha)\n\
+             - links in contact: {}\n\
+             - smallest gap to the mesh: {:.3} mm, largest penetration: {:.3} mm, self-collision: {}\n\
+             - time: {:.1} s, {:.1} ms per iteration\n",
+            self.status,
+            self.iterations,
+            self.q_inf.initial,
+            self.q_inf.final_,
+            if self.contact.links.is_empty() {
+                "none".to_string()
+            } else {
+                self.contact.links.join(", ")
+            },
+            self.contact.min_gap_m * 1e3,
+            self.collision.max_penetration_m * 1e3,
+            self.collision.self_collision,
+            self.timing.total_s,
+            self.timing.mean_iteration_ms
+        )
+    }
+
     /// The report as pretty JSON.
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).expect("the report has only serialisable fields")

@@ -1,0 +1,227 @@
+//! Ships [`SceneData`] and planner iterates to a Rerun recording. Entity paths are part of the
+//! interface (tests and users' blueprints rely on them):
+//!
+//! | entity | when | what |
+//! |---|---|---|
+//! | `object/mesh` | static | the normalised object mesh |
+//! | `object/samples` | static positions, colours per iteration | samples coloured by contact strength |
+//! | `hand/<link>` | per iteration | the link's world pose (Transform3D) |
+//! | `hand/<link>/hull`, `hand/<link>/visual` | static | the link's hull and visual meshes |
+//! | `fgt/boxes` | per alpha stage | clustering boxes of side `2 sqrt(alpha)` |
+//! | `planes` | per iteration | separating planes between link pairs, translucent quads |
+//! | `contacts/forces` | per iteration | contact forces of the binding wrench direction |
+//! | `metrics/{q_inf,merit,step,rho,barrier_object,barrier_self}` | per iteration | scalars |
+//! | `log` | per iteration and event | text |
+//! | `result` | at the end | the final status and figures (text document) |
+
+use nalgebra::Point3;
+
+use super::colormap::viridis;
+use super::scene_data::{plane_quad, SceneData};
+use crate::mesh::TriMesh;
+use crate::planner::Iterate;
+
+/// The timeline of SQP iterations.
+pub const TIMELINE: &str = "iteration";
+
+/// Names of the per-iteration scalar series, logged under `metrics/`.
+pub const METRICS: [&str; 6] = [
+    "q_inf",
+    "merit",
+    "step",
+    "rho",
+    "barrier_object",
+    "barrier_self",
+];
+
+/// Contact strengths `c / (pi alpha)` at or above this get a force arrow.
+const FORCE_THRESHOLD: f64 = 0.05;
+/// Length of the arrow of a full-strength unit normal force, m.
+const FORCE_ARROW_LENGTH: f64 = 0.02;
+
+pub struct Logger {
+    rec: rerun::RecordingStream,
+    scene: SceneData,
+    last_alpha: Option<f64>,
+}
+
+fn f32s(p: &Point3<f64>) -> [f32; 3] {
+    [p.x as f32, p.y as f32, p.z as f32]
+}
+
+fn mesh3d(mesh: &TriMesh, rgba: [u8; 4]) -> rerun::Mesh3D {
+    rerun::Mesh3D::new(mesh.vertices.iter().map(f32s))
+        .with_triangle_indices(
+            mesh.triangles
+                .iter()
+                .map(|t| rerun::TriangleIndices::from(*t)),
+        )
+        .with_albedo_factor(rerun::Rgba32::from_unmultiplied_rgba(
+            rgba[0], rgba[1], rgba[2], rgba[3],
+        ))
+}
+
+impl Logger {
+    /// Logs the static scene: coordinates, object, samples (positions), link meshes, series styles.
+    pub fn new(
+        rec: rerun::RecordingStream,
+        scene: SceneData,
+    ) -> rerun::RecordingStreamResult<Logger> {
+        rec.log_static("/", &rerun::ViewCoordinates::RIGHT_HAND_Z_UP())?;
+        rec.log_static(
+            "object/mesh",
+            &mesh3d(&scene.object_mesh, [200, 200, 210, 255]),
+        )?;
+        rec.log_static(
+            "object/samples",
+            &rerun::Points3D::new(scene.object_points.iter().map(f32s))
+                .with_radii([rerun::Radius::new_ui_points(2.0)])
+                .with_colors([viridis(0.0)]),
+        )?;
+        for link in &scene.links {
+            if let Some(hull) = &link.hull {
+                rec.log_static(
+                    format!("hand/{}/hull", link.name),
+                    &mesh3d(hull, [90, 140, 220, 160]),
+                )?;
+            }
+            for (i, visual) in link.visual.iter().enumerate() {
+                rec.log_static(
+                    format!("hand/{}/visual/{i}", link.name),
+                    &mesh3d(visual, [230, 230, 235, 255]),
+                )?;
+            }
+        }
+        for name in METRICS {
+            rec.log_static(
+                format!("metrics/{name}"),
+                &rerun::SeriesLines::new().with_names([name]),
+            )?;
+        }
+        for w in &scene.warnings {
+            rec.log_static(
+                "log",
+                &rerun::TextLog::new(w.clone()).with_level(rerun::TextLogLevel::WARN),
+            )?;
+        }
+        Ok(Logger {
+            rec,
+            scene,
+            last_alpha: None,
+        })
+    }
+
+    /// Logs one accepted iterate on the `iteration` timeline.
+    pub fn iterate(&mut self, it: &Iterate) -> rerun::RecordingStreamResult<()> {
+        let rec = &self.rec;
+        rec.set_time_sequence(TIMELINE, it.iteration as i64);
+        for (link, pose) in self.scene.links.iter().zip(&it.link_poses) {
+            let t = pose.translation.vector;
+            let q = pose.rotation.coords;
+            rec.log(
+                format!("hand/{}", link.name),
+                &rerun::Transform3D::from_translation_rotation(
+                    [t.x as f32, t.y as f32, t.z as f32],
+                    rerun::Quaternion::from_xyzw([q.x as f32, q.y as f32, q.z as f32, q.w as f32]),
+                ),
+            )?;
+        }
+        // Contact strength normalised by pi alpha (a plane touching a sample): one fixed scale
+        // [0, 1] for the whole run, whatever alpha the continuation is at.
+        let norm = std::f64::consts::PI * it.alpha;
+        rec.log(
+            "object/samples",
+            &rerun::Points3D::update_fields()
+                .with_colors(it.contact_strength.iter().map(|c| viridis(c / norm))),
+        )?;
+        if self.last_alpha != Some(it.alpha) {
+            let boxes = self.scene.fgt_boxes(it.alpha);
+            rec.log(
+                "fgt/boxes",
+                &rerun::Boxes3D::from_centers_and_half_sizes(
+                    boxes.iter().map(|(c, _)| f32s(c)),
+                    boxes.iter().map(|(_, h)| [*h as f32; 3]),
+                )
+                .with_colors([rerun::Color::from_unmultiplied_rgba(120, 120, 120, 90)]),
+            )?;
+            self.last_alpha = Some(it.alpha);
+        }
+        self.planes(it)?;
+        let forces = self.scene.contact_forces(
+            it.binding_direction,
+            &it.contact_strength,
+            it.alpha,
+            FORCE_THRESHOLD,
+        );
+        rec.log(
+            "contacts/forces",
+            &rerun::Arrows3D::from_vectors(forces.iter().map(|(_, f)| {
+                let v = f * FORCE_ARROW_LENGTH;
+                [v.x as f32, v.y as f32, v.z as f32]
+            }))
+            .with_origins(forces.iter().map(|(x, _)| f32s(x)))
+            .with_colors([rerun::Color::from_rgb(255, 200, 0)]),
+        )?;
+        let values = [
+            it.q_inf,
+            it.merit,
+            it.step,
+            it.rho,
+            it.barrier_object,
+            it.barrier_self,
+        ];
+        for (name, v) in METRICS.iter().zip(values) {
+            rec.log(format!("metrics/{name}"), &rerun::Scalars::single(v))?;
+        }
+        rec.log(
+            "log",
+            &rerun::TextLog::new(format!(
+                "iteration {}: Q_inf {:.4e}, merit {:+.6e}, step {:.3}, alpha {:.2e} m^2, min distance {:.3} mm",
+                it.iteration,
+                it.q_inf,
+                it.merit,
+                it.step,
+                it.alpha,
+                it.min_distance.min(1.0) * 1e3
+            )),
+        )?;
+        for note in &it.notes {
+            rec.log(
+                "log",
+                &rerun::TextLog::new(note.clone()).with_level(rerun::TextLogLevel::WARN),
+            )?;
+        }
+        Ok(())
+    }
+
+    fn planes(&self, it: &Iterate) -> rerun::RecordingStreamResult<()> {
+        let mut vertices = Vec::with_capacity(4 * it.planes.len());
+        let mut triangles = Vec::with_capacity(2 * it.planes.len());
+        for pair in &it.planes {
+            let p = Point3::from(it.link_poses[pair.p].translation.vector);
+            let q = Point3::from(it.link_poses[pair.q].translation.vector);
+            let base = vertices.len() as u32;
+            vertices.extend(plane_quad(pair, &p, &q, 0.01).iter().map(f32s));
+            triangles.push([base, base + 1, base + 2]);
+            triangles.push([base, base + 2, base + 3]);
+        }
+        self.rec.log(
+            "planes",
+            &rerun::Mesh3D::new(vertices)
+                .with_triangle_indices(triangles.into_iter().map(rerun::TriangleIndices::from))
+                .with_albedo_factor(rerun::Rgba32::from_unmultiplied_rgba(0, 160, 255, 70)),
+        )
+    }
+
+    /// Logs the final status and figures.
+    pub fn finish(&self, summary: &str) -> rerun::RecordingStreamResult<()> {
+        self.rec.log_static(
+            "result",
+            &rerun::TextDocument::from_markdown(summary.to_string()),
+        )?;
+        self.rec.log(
+            "log",
+            &rerun::TextLog::new(summary.lines().next().unwrap_or("done").to_string()),
+        )
+    }
+}

@@ -1,0 +1,135 @@
+//! The live debugger: a short plan recorded to memory decodes into every entity of the
+//! interface; the viewer does not change the result; an unreachable viewer does not hang or
+//! fail the run; `--save` writes a whole `.rrd`.
+
+mod common;
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::sync::atomic::AtomicBool;
+use std::time::{Duration, Instant};
+
+use grasp_viz::cli::plan;
+use grasp_viz::scene::Scene;
+use grasp_viz::setup::Setup;
+use grasp_viz::viz::{SceneData, Viewer, METRICS};
+
+fn setup(iterations: usize) -> Setup {
+    let mut scene = Scene::load(&common::repo().join("scenes/barrett_torus.toml")).unwrap();
+    scene.sampling.radius = 0.012;
+    scene.solver.max_iterations = iterations;
+    Setup::load(scene).unwrap()
+}
+
+fn without_timing(json: &str) -> String {
+    let mut v: serde_json::Value = serde_json::from_str(json).unwrap();
+    v.as_object_mut().unwrap().remove("timing");
+    v.to_string()
+}
+
+#[test]
+fn a_recorded_plan_holds_every_entity() {
+    let setup = setup(6);
+    let (rec, storage) = rerun::RecordingStreamBuilder::new("grasp_viz_test")
+        .memory()
+        .unwrap();
+    let viewer = Viewer::start(rec, SceneData::new(&setup));
+    let report = {
+        let mut observer = viewer.observer();
+        plan(&setup, &AtomicBool::new(false), &mut observer).unwrap()
+    };
+    let with_viewer = report.to_json();
+    assert!(viewer
+        .finish(report.summary_markdown("test"), None)
+        .is_empty());
+
+    let mut rows: BTreeMap<String, usize> = BTreeMap::new();
+    let mut statics: BTreeMap<String, usize> = BTreeMap::new();
+    for msg in storage.take() {
+        if let rerun::log::LogMsg::ArrowMsg(_, m) = &msg {
+            let chunk = rerun::log::Chunk::from_arrow_msg(m).unwrap();
+            let entity = chunk.entity_path().to_string();
+            let table = if chunk.is_static() {
+                &mut statics
+            } else {
+                &mut rows
+            };
+            *table.entry(entity).or_default() += chunk.num_rows();
+        }
+    }
+    let n = report.iterations;
+    assert!(n > 0);
+    let mut per_iteration: Vec<String> = setup
+        .robot
+        .links
+        .iter()
+        .map(|l| format!("/hand/{}", l.name))
+        .collect();
+    per_iteration.extend(["/object/samples", "/planes", "/contacts/forces"].map(String::from));
+    per_iteration.extend(METRICS.iter().map(|m| format!("/metrics/{m}")));
+    for entity in &per_iteration {
+        assert_eq!(rows.get(entity), Some(&n), "{entity}: {rows:?}");
+    }
+    // One text line per iteration, plus notes and the final summary.
+    assert!(rows.get("/log").copied().unwrap_or(0) > n, "{rows:?}");
+    // The clustering boxes are logged once per alpha stage.
+    let stages = rows.get("/fgt/boxes").copied().unwrap_or(0);
+    assert!((1..=n).contains(&stages), "{rows:?}");
+
+    let mut once: BTreeSet<String> = ["/object/mesh", "/object/samples", "/result"]
+        .map(String::from)
+        .into();
+    once.extend(
+        setup
+            .robot
+            .links
+            .iter()
+            .filter(|l| l.hull.is_some())
+            .map(|l| format!("/hand/{}/hull", l.name)),
+    );
+    for entity in &once {
+        assert_eq!(statics.get(entity), Some(&1), "{entity}: {statics:?}");
+    }
+
+    // The same plan without a viewer gives the same result.
+    let without = plan(&setup, &AtomicBool::new(false), &mut |_| {})
+        .unwrap()
+        .to_json();
+    assert_eq!(without_timing(&with_viewer), without_timing(&without));
+}
+
+#[test]
+fn an_unreachable_viewer_neither_hangs_nor_fails_the_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("result.json");
+    let rrd = dir.path().join("run.rrd");
+    let clock = Instant::now();
+    let result = std::process::Command::new(env!("CARGO_BIN_EXE_grasp-viz"))
+        .args([
+            "scenes/barrett_torus.toml",
+            "--max-iters",
+            "3",
+            "--radius",
+            "0.012",
+        ])
+        .args(["--connect", "rerun+http://127.0.0.1:9/proxy"])
+        .arg("--save")
+        .arg(&rrd)
+        .arg("--out")
+        .arg(&out)
+        .current_dir(common::repo())
+        .output()
+        .unwrap();
+    let elapsed = clock.elapsed();
+    let stderr = String::from_utf8_lossy(&result.stderr);
+    assert!(result.status.success(), "{stderr}");
+    assert!(elapsed < Duration::from_secs(60), "took {elapsed:?}");
+    assert!(out.is_file(), "the result is written");
+    // The file sink still got everything, and was moved into place whole.
+    assert!(std::fs::metadata(&rrd).unwrap().len() > 10_000);
+    let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
+    assert_eq!(
+        left.len(),
+        2,
+        "only the result and the recording remain: {left:?}"
+    );
+}
