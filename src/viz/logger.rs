@@ -142,7 +142,7 @@ impl Logger {
                     boxes.iter().map(|(c, _)| f32s(c)),
                     boxes.iter().map(|(_, h)| [*h as f32; 3]),
                 )
-                .with_colors([rerun::Color::from_unmultiplied_rgba(120, 120, 120, 90)]),
+                .with_colors([rerun::Color::from_unmultiplied_rgba(150, 150, 150, 40)]),
             )?;
             self.last_alpha = Some(it.alpha);
         }

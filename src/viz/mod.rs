@@ -73,9 +73,16 @@ pub fn viewer_available() -> bool {
 pub fn blueprint() -> rerun::blueprint::Blueprint {
     use rerun::blueprint::components::{PanelState, PlayState};
     use rerun::blueprint::{
-        Blueprint, BlueprintPanel, Horizontal, Spatial3DView, TextLogView, TimePanel,
-        TimeSeriesView, Vertical,
+        Blueprint, BlueprintPanel, Grid, Horizontal, SelectionPanel, Spatial3DView, TextLogView,
+        TimePanel, TimeSeriesView, Vertical,
     };
+    // One plot per metric: their scales differ by orders of magnitude.
+    let curves = Grid::new(METRICS.iter().map(|m| {
+        TimeSeriesView::new(*m)
+            .with_origin(format!("/metrics/{m}"))
+            .into()
+    }))
+    .with_grid_columns(2);
     Blueprint::new(
         Horizontal::new([
             Spatial3DView::new("grasp")
@@ -89,21 +96,22 @@ pub fn blueprint() -> rerun::blueprint::Blueprint {
                 ])
                 .into(),
             Vertical::new([
-                TimeSeriesView::new("metrics")
-                    .with_origin("/metrics")
-                    .into(),
+                curves.into(),
                 TextLogView::new("log").with_origin("/log").into(),
             ])
+            .with_row_shares([3.0, 2.0])
             .into(),
         ])
-        .with_column_shares([2.0, 1.0]),
+        .with_column_shares([3.0, 2.0]),
     )
     .with_time_panel(
         TimePanel::new()
             .with_timeline(TIMELINE)
+            .with_state(PanelState::Collapsed)
             .with_play_state(PlayState::Following),
     )
-    .with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Collapsed))
+    .with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Hidden))
+    .with_selection_panel(SelectionPanel::new().with_state(PanelState::Hidden))
 }
 
 /// A recording stream to the requested sinks. Sinks that cannot be set up are left out with a
