@@ -38,15 +38,7 @@ pub fn plan(
 fn progress_line() -> impl FnMut(&Iterate) {
     let tty = std::io::stderr().is_terminal();
     move |it: &Iterate| {
-        let line = format!(
-            "iter {:>5}  Q_inf {:.4e}  merit {:+.6e}  step {:.3}  alpha {:.2e}  min dist {:.2} mm",
-            it.iteration,
-            it.q_inf,
-            it.merit,
-            it.step,
-            it.alpha,
-            it.min_distance.min(1.0) * 1e3
-        );
+        let line = it.summary();
         if tty {
             eprint!("\r{line}");
         } else if it.iteration.is_multiple_of(10) {
@@ -274,14 +266,20 @@ fn watch(args: WatchArgs) -> Result<(), Box<dyn std::error::Error>> {
         return finish_plan(&setup, &report, &out);
     };
     let viewer = viz::Viewer::start(rec, viz::SceneData::new(&setup));
-    let report = {
-        let mut to_viewer = viewer.observer();
-        let mut progress = progress_line();
-        plan(&setup, &INTERRUPTED, &mut |it: &Iterate| {
-            to_viewer(it);
-            progress(it);
-        })?
-    };
+    // The planner in a thread of its own; it hands each iterate to the viz thread's channel.
+    let report = std::thread::scope(|s| {
+        let planner = s.spawn(|| {
+            let mut to_viewer = viewer.observer();
+            let mut progress = progress_line();
+            plan(&setup, &INTERRUPTED, &mut |it: &Iterate| {
+                to_viewer(it);
+                progress(it);
+            })
+        });
+        planner
+            .join()
+            .unwrap_or_else(|_| Err("the planner thread stopped unexpectedly".into()))
+    })?;
     let summary = report.summary_markdown(&setup.scene.name);
     for w in viewer.finish(summary, sinks.save.as_deref()) {
         eprintln!("warning: {w}");

@@ -77,6 +77,21 @@ pub struct Iterate {
     pub notes: Vec<String>,
 }
 
+impl Iterate {
+    /// One line: iteration, Q_inf, merit, step, alpha and the smallest distance.
+    pub fn summary(&self) -> String {
+        format!(
+            "iteration {:>5}: Q_inf {:.4e}, merit {:+.6e}, step {:.3}, alpha {:.2e} m^2, min distance {:.3} mm",
+            self.iteration,
+            self.q_inf,
+            self.merit,
+            self.step,
+            self.alpha,
+            self.min_distance.min(1.0) * 1e3
+        )
+    }
+}
+
 /// The outcome of a plan.
 #[derive(Clone, Debug)]
 pub struct Outcome {

@@ -173,18 +173,7 @@ impl Logger {
         for (name, v) in METRICS.iter().zip(values) {
             rec.log(format!("metrics/{name}"), &rerun::Scalars::single(v))?;
         }
-        rec.log(
-            "log",
-            &rerun::TextLog::new(format!(
-                "iteration {}: Q_inf {:.4e}, merit {:+.6e}, step {:.3}, alpha {:.2e} m^2, min distance {:.3} mm",
-                it.iteration,
-                it.q_inf,
-                it.merit,
-                it.step,
-                it.alpha,
-                it.min_distance.min(1.0) * 1e3
-            )),
-        )?;
+        rec.log("log", &rerun::TextLog::new(it.summary()))?;
         for note in &it.notes {
             rec.log(
                 "log",

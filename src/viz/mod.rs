@@ -169,6 +169,8 @@ fn partial_path(path: &Path) -> PathBuf {
 }
 
 enum Event {
+    /// The static scene, sent once, first.
+    Scene(Box<SceneData>),
     Iterate(Box<Iterate>),
     Finished(String),
 }
@@ -180,27 +182,25 @@ pub struct Viewer {
 }
 
 impl Viewer {
-    /// Starts the viz thread: it logs the static scene, then every event it receives.
+    /// Starts the viz thread and sends it the static scene; it then logs every event it
+    /// receives.
     pub fn start(rec: rerun::RecordingStream, scene: SceneData) -> Viewer {
         let (sender, receiver) = unbounded::<Event>();
         let thread = std::thread::spawn(move || {
             let mut warnings = Vec::new();
-            let mut logger = match Logger::new(rec.clone(), scene) {
-                Ok(l) => Some(l),
-                Err(e) => {
-                    warnings.push(format!("viewer: {e}"));
-                    None
-                }
-            };
+            let mut logger: Option<Logger> = None;
             for event in receiver {
-                let Some(l) = logger.as_mut() else { continue };
-                let result = match &event {
-                    Event::Iterate(it) => l.iterate(it),
-                    Event::Finished(summary) => l.finish(summary),
+                let result = match (event, logger.as_mut()) {
+                    (Event::Scene(scene), None) => {
+                        Logger::new(rec.clone(), *scene).map(|l| logger = Some(l))
+                    }
+                    (Event::Iterate(it), Some(l)) => l.iterate(&it),
+                    (Event::Finished(summary), Some(l)) => l.finish(&summary),
+                    _ => Ok(()),
                 };
                 if let Err(e) = result {
                     warnings.push(format!("viewer: {e}; logging stopped"));
-                    logger = None;
+                    break;
                 }
             }
             if let Err(e) = rec.flush_with_timeout(FLUSH_TIMEOUT) {
@@ -208,6 +208,7 @@ impl Viewer {
             }
             warnings
         });
+        let _ = sender.send(Event::Scene(Box::new(scene)));
         Viewer { sender, thread }
     }
 
