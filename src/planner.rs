@@ -26,6 +26,9 @@ use crate::sqp::{
 };
 use crate::wrench::{support_table, SupportTable, WrenchDirections};
 
+const STAGE_FAILURE: &str =
+    "an accepted configuration was not collision-free after an alpha change (a bug: please report)";
+
 /// How a plan ended.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Status {
@@ -365,8 +368,9 @@ impl<'a> Planner<'a> {
         let mut stage_iterations = 0;
         let mut failures = 0;
         let mut g_jac = self.g_jacobian(&current, alpha);
+        // Notable events since the last reported iterate; they go out with the next one.
+        let mut notes = Vec::new();
         while iteration < solver.max_iterations {
-            let mut notes = Vec::new();
             let barrier_gradient = current.barrier_gradient(weight);
             let barrier_hessian =
                 (&current.object.hessian + &current.self_collision.hessian) * weight;
@@ -413,8 +417,12 @@ impl<'a> Planner<'a> {
                 // No descent at this alpha: next stage of the continuation, or done.
                 failures += 1;
                 if alpha > alpha_min && (converged_here || failures >= 2) {
-                    (alpha, current, q, g_jac) =
-                        self.next_stage(&cfg, alpha, alpha_min, &mut notes, &kernel);
+                    let Some(stage) = self.next_stage(&cfg, alpha, alpha_min, &mut notes, &kernel)
+                    else {
+                        status = Status::Failed(STAGE_FAILURE.into());
+                        break;
+                    };
+                    (alpha, current, q, g_jac) = stage;
                     bfgs = fresh_hessian();
                     stage_iterations = 0;
                     failures = 0;
@@ -470,7 +478,7 @@ impl<'a> Planner<'a> {
                 min_distance: current.object.min_distance,
                 contact_strength: current.moments.kernel_integral(&weights),
                 planes: self.self_collision.pairs.clone(),
-                notes,
+                notes: std::mem::take(&mut notes),
             });
 
             if stop.load(Ordering::Relaxed) {
@@ -478,9 +486,12 @@ impl<'a> Planner<'a> {
                 break;
             }
             if alpha > alpha_min && stage_iterations >= kernel.alpha_stage_iterations {
-                let mut stage_notes = Vec::new();
-                (alpha, current, q, g_jac) =
-                    self.next_stage(&cfg, alpha, alpha_min, &mut stage_notes, &kernel);
+                let Some(stage) = self.next_stage(&cfg, alpha, alpha_min, &mut notes, &kernel)
+                else {
+                    status = Status::Failed(STAGE_FAILURE.into());
+                    break;
+                };
+                (alpha, current, q, g_jac) = stage;
                 bfgs = fresh_hessian();
                 stage_iterations = 0;
             }
@@ -529,15 +540,14 @@ impl<'a> Planner<'a> {
         alpha_min: f64,
         notes: &mut Vec<String>,
         kernel: &crate::scene::Kernel,
-    ) -> (f64, Evaluation, f64, DMatrix<f64>) {
+    ) -> Option<(f64, Evaluation, f64, DMatrix<f64>)> {
         let next = (alpha * kernel.alpha_shrink).max(alpha_min);
         notes.push(format!("alpha {alpha:.3e} -> {next:.3e} m^2"));
-        let e = self
-            .evaluate(cfg, next)
-            .expect("an accepted configuration stays collision-free when alpha changes");
+        // Feasibility does not depend on alpha, so this fails only on a broken invariant.
+        let e = self.evaluate(cfg, next)?;
         let q = min(&e.g).0;
         let jac = self.g_jacobian(&e, next);
-        (next, e, q, jac)
+        Some((next, e, q, jac))
     }
 
     #[allow(clippy::too_many_arguments)]

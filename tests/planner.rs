@@ -183,3 +183,30 @@ fn a_bad_override_is_an_error() {
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--alpha -1"));
 }
+
+/// A real Ctrl-C (SIGINT) ends the run at the end of an iteration, and the result is still
+/// written, marked interrupted.
+#[cfg(unix)]
+#[test]
+fn ctrl_c_still_writes_the_result() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("result.json");
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_grasp-viz"))
+        .args(["plan", "scenes/barrett_mug.toml", "--out"])
+        .arg(&out)
+        .current_dir(common::repo())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_secs(4));
+    let killed = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let status = child.wait().unwrap();
+    assert!(status.success(), "{status:?}");
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(v["status"], "interrupted", "{v}");
+}
