@@ -414,6 +414,10 @@ impl<'a> Planner<'a> {
                 self.line_search(&cfg, &step, q, phi, slope, rho, alpha, weight)
             };
             let Some((t, next_cfg, next)) = accepted else {
+                if stop.load(Ordering::Relaxed) {
+                    status = Status::Interrupted;
+                    break;
+                }
                 // No descent at this alpha: next stage of the continuation, or done.
                 failures += 1;
                 if alpha > alpha_min && (converged_here || failures >= 2) {
