@@ -195,16 +195,22 @@ fn ctrl_c_still_writes_the_result() {
         .args(["plan", "scenes/barrett_mug.toml", "--out"])
         .arg(&out)
         .current_dir(common::repo())
-        .stderr(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
-    std::thread::sleep(std::time::Duration::from_secs(4));
+    // Wait for the first progress line: the planner (and its Ctrl-C handler) is running.
+    use std::io::BufRead;
+    let mut progress = std::io::BufReader::new(child.stderr.take().unwrap()).lines();
+    assert!(progress.any(|l| l.is_ok_and(|l| l.contains("iteration"))));
     let killed = std::process::Command::new("kill")
         .args(["-INT", &child.id().to_string()])
         .status()
         .unwrap();
     assert!(killed.success());
+    // Keep draining stderr so the child never blocks on a full pipe.
+    let drain = std::thread::spawn(move || progress.count());
     let status = child.wait().unwrap();
+    drain.join().unwrap();
     assert!(status.success(), "{status:?}");
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
