@@ -370,7 +370,20 @@ impl<'a> Planner<'a> {
         let mut g_jac = self.g_jacobian(&current, alpha);
         // Notable events since the last reported iterate; they go out with the next one.
         let mut notes = Vec::new();
+        // Set when the continuation moves on to the next alpha (at the top of the loop).
+        let mut next_stage = false;
         while iteration < solver.max_iterations {
+            if std::mem::take(&mut next_stage) {
+                let Some(stage) = self.next_stage(&cfg, alpha, alpha_min, &mut notes, &kernel)
+                else {
+                    status = Status::Failed(STAGE_FAILURE.into());
+                    break;
+                };
+                (alpha, current, q, g_jac) = stage;
+                bfgs = fresh_hessian();
+                stage_iterations = 0;
+                failures = 0;
+            }
             let barrier_gradient = current.barrier_gradient(weight);
             let barrier_hessian =
                 (&current.object.hessian + &current.self_collision.hessian) * weight;
@@ -421,15 +434,7 @@ impl<'a> Planner<'a> {
                 // No descent at this alpha: next stage of the continuation, or done.
                 failures += 1;
                 if alpha > alpha_min && (converged_here || failures >= 2) {
-                    let Some(stage) = self.next_stage(&cfg, alpha, alpha_min, &mut notes, &kernel)
-                    else {
-                        status = Status::Failed(STAGE_FAILURE.into());
-                        break;
-                    };
-                    (alpha, current, q, g_jac) = stage;
-                    bfgs = fresh_hessian();
-                    stage_iterations = 0;
-                    failures = 0;
+                    next_stage = true;
                     continue;
                 }
                 if converged_here || failures >= 2 {
@@ -489,16 +494,7 @@ impl<'a> Planner<'a> {
                 status = Status::Interrupted;
                 break;
             }
-            if alpha > alpha_min && stage_iterations >= kernel.alpha_stage_iterations {
-                let Some(stage) = self.next_stage(&cfg, alpha, alpha_min, &mut notes, &kernel)
-                else {
-                    status = Status::Failed(STAGE_FAILURE.into());
-                    break;
-                };
-                (alpha, current, q, g_jac) = stage;
-                bfgs = fresh_hessian();
-                stage_iterations = 0;
-            }
+            next_stage = alpha > alpha_min && stage_iterations >= kernel.alpha_stage_iterations;
         }
         let min_distance = current.object.min_distance;
         let mut outcome =
