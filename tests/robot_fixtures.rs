@@ -126,36 +126,15 @@ fn bh282_structure_mimic_and_kinematics() {
          mid bh_finger_33_link [-0.0, 0.07122, 0.12581]",
     );
     // Section 1.4: convex-hull volumes of the STL parts.
-    assert_close(
-        hull_volume(&robot, "bh_base_link"),
-        3.44e-4,
-        0.01,
-        "palm_282",
-    );
-    assert_close(
-        hull_volume(&robot, "bh_finger_11_link"),
-        7.60e-5,
-        0.01,
-        "knuckle",
-    );
-    assert_close(
-        hull_volume(&robot, "bh_finger_31_link"),
-        2.32e-5,
-        0.01,
-        "knuckle_fixed",
-    );
-    assert_close(
-        hull_volume(&robot, "bh_finger_12_link"),
-        3.86e-5,
-        0.01,
-        "finger",
-    );
-    assert_close(
-        hull_volume(&robot, "bh_finger_13_link"),
-        2.40e-5,
-        0.01,
-        "finger_tip",
-    );
+    for (link, volume, part) in [
+        ("bh_base_link", 3.44e-4, "palm_282"),
+        ("bh_finger_11_link", 7.60e-5, "knuckle"),
+        ("bh_finger_31_link", 2.32e-5, "knuckle_fixed"),
+        ("bh_finger_12_link", 3.86e-5, "finger"),
+        ("bh_finger_13_link", 2.40e-5, "finger_tip"),
+    ] {
+        assert_close(hull_volume(&robot, link), volume, 0.01, part);
+    }
 }
 
 #[test]
