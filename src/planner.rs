@@ -14,7 +14,7 @@ use std::time::{Duration, Instant};
 use nalgebra::{DMatrix, DVector, Isometry3};
 
 use crate::barrier::{hull_vertex_barrier, BarrierValue, LinkPair, ObjectBarrier, SelfCollision};
-use crate::kernel::{brute_force_moments, KernelMoments, SourceLink};
+use crate::kernel::{BruteForce, KernelEvaluator, KernelMoments, SourceLink};
 use crate::kinematics::{link_jacobians, Configuration, LinkJacobian, BASE_DOFS};
 use crate::mesh::poisson_disk;
 use crate::quality;
@@ -221,7 +221,7 @@ impl<'a> Planner<'a> {
                 points: world[link].as_deref().unwrap_or(&[]),
             })
             .collect();
-        let m = brute_force_moments(alpha, &self.setup.object_samples.points, &sources);
+        let m = BruteForce::new(&self.setup.object_samples.points, alpha).moments(&sources);
         self.kernel_time += clock.elapsed();
         m
     }

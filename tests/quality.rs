@@ -3,7 +3,7 @@
 
 mod common;
 
-use grasp_viz::kernel::{brute_force_moments, SourceLink};
+use grasp_viz::kernel::{BruteForce, KernelEvaluator, SourceLink};
 use grasp_viz::kinematics::{link_jacobians, link_poses, Configuration};
 use grasp_viz::mesh::SurfaceSamples;
 use grasp_viz::quality::{evaluate, world_samples, Quality};
@@ -61,7 +61,7 @@ impl Fixture {
                 })
             })
             .unzip();
-        let moments = brute_force_moments(self.alpha, &self.object, &sources);
+        let moments = BruteForce::new(&self.object, self.alpha).moments(&sources);
         evaluate(
             &self.support,
             2e-4,
@@ -83,14 +83,10 @@ fn moments_match_their_definition() {
     let poses = link_poses(&fx.robot, &cfg);
     let world = world_samples(&fx.hand, &poses);
     let palm = world[0].as_ref().unwrap();
-    let moments = brute_force_moments(
-        fx.alpha,
-        &fx.object,
-        &[SourceLink {
-            link: 0,
-            points: palm,
-        }],
-    );
+    let moments = BruteForce::new(&fx.object, fx.alpha).moments(&[SourceLink {
+        link: 0,
+        points: palm,
+    }]);
     for x in [0, 17, 599] {
         let p = fx.object[x];
         let (mut a, mut u) = (0.0, Vector3::zeros());

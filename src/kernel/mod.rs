@@ -1,7 +1,7 @@
 //! Kernel sums between the fixed object samples (targets) and the moving hand samples
 //! (sources), `K(d) = exp(-d^2 / alpha)` with `alpha` in m^2 (Sec. V).
 //!
-//! For every object sample `x` and hand link `l` with world samples `y`, the evaluators return
+//! For every object sample `x` and hand link `l` with world samples `y`, an evaluator returns
 //! the per-link moments (DESIGN.md, "Make D cost nothing in the hot loop"):
 //! - `a_l(x) = sum_y K(|x - y|)` (dimensionless),
 //! - `u_l(x) = sum_y (x - y) K(|x - y|)` (m),
@@ -12,12 +12,18 @@
 //! since `dK/dy = (2 / alpha) (x - y) K`, a link moved with spatial velocity `(v, w)` changes
 //! `sum_x g(x) a_l(x)` at the rate `(2 / alpha) sum_x g(x) [u_l(x) . v + (x cross u_l(x)) . w]`
 //! (using `y cross (x - y) = x cross (x - y)`).
+//!
+//! [`KernelEvaluator`] is the seam between the planner and the ways of computing these sums:
+//! an evaluator is built once over the object samples (they never move), re-prepared when alpha
+//! changes, and asked for the moments of the hand at each configuration.
 
 mod brute;
 
-pub use brute::brute_force_moments;
+use std::sync::Arc;
 
-use nalgebra::Point3;
+pub use brute::BruteForce;
+
+use nalgebra::{Point3, Vector3};
 
 /// Number of moments per (object sample, link): `a`, `u` (3), `x cross u` (3).
 pub const MOMENTS_PER_LINK: usize = 7;
@@ -71,4 +77,41 @@ impl KernelMoments {
             })
             .collect()
     }
+}
+
+/// An axis-aligned box of space an evaluator clusters samples into (the boxes of the fast Gauss
+/// transform, the cells of a grid), for the viewer.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Cell {
+    /// Centre, m.
+    pub centre: Point3<f64>,
+    /// Half the side along each axis, m.
+    pub half_extent: Vector3<f64>,
+}
+
+/// The cells an evaluator used, with a generation number that changes whenever they do, so a
+/// viewer can log them only when they change.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Structure {
+    pub generation: u64,
+    pub cells: Arc<Vec<Cell>>,
+}
+
+/// A way of computing [`KernelMoments`]: built once over the fixed object samples.
+pub trait KernelEvaluator: Send {
+    /// A short name for logs and result files (`"brute"`, ...).
+    fn name(&self) -> &'static str;
+
+    /// Prepares for kernel width `alpha` (m^2): every structure that depends on alpha is
+    /// rebuilt here, not per evaluation.
+    fn prepare(&mut self, alpha: f64);
+
+    /// The kernel width the evaluator is prepared for, m^2.
+    fn alpha(&self) -> f64;
+
+    /// The moments of the hand links `sources` (world frame) at the prepared alpha.
+    fn moments(&mut self, sources: &[SourceLink<'_>]) -> KernelMoments;
+
+    /// The cells used by the last evaluation (empty for evaluators without any).
+    fn structure(&self) -> Structure;
 }
