@@ -1,7 +1,7 @@
-//! The command line: `grasp-viz inspect ...`.
+//! The command line: parsing and printing only; the work is done by [`crate::pipeline`].
 
 use std::fmt::Write as _;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use clap::{Parser, Subcommand};
@@ -9,29 +9,13 @@ use clap::{Parser, Subcommand};
 use std::io::IsTerminal;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use crate::metrics::GraspMetrics;
-use crate::planner::{Iterate, Planner};
-use crate::report::{write_atomically, PlanReport};
+use crate::pipeline::{self, exit, Error, Overrides};
+use crate::planner::Iterate;
+use crate::report::PlanReport;
 use crate::robot::{Drive, Robot};
-use crate::scene::{Scene, DEFAULT_RADIUS};
+use crate::scene::DEFAULT_RADIUS;
 use crate::setup::Setup;
 use crate::viz;
-
-/// Plans `setup` and measures the result; `observer` sees every iterate.
-pub fn plan(
-    setup: &Setup,
-    stop: &AtomicBool,
-    observer: &mut dyn FnMut(&Iterate),
-) -> Result<PlanReport, String> {
-    let mut planner = Planner::new(setup)?;
-    let outcome = planner.run(stop, observer);
-    let metrics = GraspMetrics::measure(
-        setup,
-        &outcome.configuration,
-        setup.scene.solver.contact_tolerance,
-    );
-    Ok(PlanReport::new(setup, &outcome, &metrics))
-}
 
 /// The terminal progress line: rewritten in place on a terminal, one line per 10 iterations
 /// otherwise (logs).
@@ -116,55 +100,11 @@ pub enum Command {
     },
 }
 
-/// Command-line values that win over the scene's, for tuning.
-#[derive(clap::Args, Debug, Default, Clone)]
-pub struct Overrides {
-    /// SQP iteration limit (overrides `solver.max_iterations`).
-    #[arg(long = "max-iters")]
-    pub max_iterations: Option<usize>,
-    /// Initial kernel width alpha in m^2 (overrides `kernel.alpha`; the continuation never
-    /// goes above it).
-    #[arg(long, allow_negative_numbers = true)]
-    pub alpha: Option<f64>,
-    /// Poisson-disk radius in m (overrides `sampling.radius`).
-    #[arg(long, allow_negative_numbers = true)]
-    pub radius: Option<f64>,
-    /// Random seed (overrides `seed`).
-    #[arg(long)]
-    pub seed: Option<u64>,
-}
-
-impl Overrides {
-    /// Applies the overrides to a loaded scene; a bad value is an error naming the flag.
-    pub fn apply(&self, scene: &mut Scene) -> Result<(), String> {
-        let positive = |flag: &str, v: f64, unit: &str| {
-            if v.is_finite() && v > 0.0 {
-                Ok(v)
-            } else {
-                Err(format!("{flag} {v}: give a finite value > 0 in {unit}"))
-            }
-        };
-        if let Some(n) = self.max_iterations {
-            scene.solver.max_iterations = n;
-        }
-        if let Some(a) = self.alpha {
-            scene.kernel.alpha = positive("--alpha", a, "m^2")?;
-        }
-        if let Some(r) = self.radius {
-            scene.sampling.radius = positive("--radius", r, "m")?;
-        }
-        if let Some(s) = self.seed {
-            scene.seed = s;
-        }
-        Ok(())
-    }
-}
-
 /// Set by Ctrl-C: the planner stops at the end of the current iteration.
 static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 
-/// Runs a command; the error is a message for the user.
-pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
+/// Runs a command and returns the exit code ([`exit`]); the error is a message for the user.
+pub fn run(cli: Cli) -> Result<u8, Error> {
     let Some(command) = cli.command else {
         return watch(cli.watch);
     };
@@ -175,60 +115,51 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
             overrides,
         } => {
             let (setup, out) = load_for_planning(&scene, out, &overrides)?;
-            let report = plan(&setup, &INTERRUPTED, &mut progress_line())?;
+            let report = pipeline::plan(&setup, &INTERRUPTED, &mut progress_line())?;
             finish_plan(&setup, &report, &out)
         }
         Command::Inspect { path, radius, seed } => {
-            if let Some(r) = radius {
-                if !(r.is_finite() && r > 0.0) {
-                    return Err(format!("--radius {r}: give a finite radius > 0 in m").into());
-                }
-            }
+            let overrides = Overrides {
+                radius,
+                seed,
+                ..Overrides::default()
+            };
             let is_urdf = path
                 .extension()
                 .is_some_and(|e| e.eq_ignore_ascii_case("urdf"));
             let report = if is_urdf {
-                inspect_urdf(&path, radius.unwrap_or(DEFAULT_RADIUS), seed.unwrap_or(0))?
+                let radius = match radius {
+                    Some(r) => pipeline::positive_flag("--radius", r, "m")?,
+                    None => DEFAULT_RADIUS,
+                };
+                inspect_urdf(&path, radius, seed.unwrap_or(0))?
             } else {
-                let mut scene = Scene::load(&path)?;
-                if let Some(r) = radius {
-                    scene.sampling.radius = r;
-                }
-                if let Some(s) = seed {
-                    scene.seed = s;
-                }
-                describe_setup(&Setup::load(scene)?)
+                describe_setup(&pipeline::load(&path, &overrides)?)
             };
             print!("{report}");
-            Ok(())
+            Ok(exit::SUCCESS)
         }
     }
 }
 
-/// Loads a scene with the command-line overrides, installs the Ctrl-C handler, and names the
-/// result file.
+/// Loads a scene with the command-line overrides, checks that the result can be written,
+/// and installs the Ctrl-C handler.
 fn load_for_planning(
-    scene: &std::path::Path,
+    scene: &Path,
     out: Option<PathBuf>,
     overrides: &Overrides,
-) -> Result<(Setup, PathBuf), Box<dyn std::error::Error>> {
-    let mut scene = Scene::load(scene)?;
-    overrides.apply(&mut scene)?;
-    let out = out.unwrap_or_else(|| PathBuf::from(format!("{}.result.json", scene.name)));
-    let setup = Setup::load(scene)?;
+) -> Result<(Setup, PathBuf), Error> {
+    let setup = pipeline::load(scene, overrides)?;
+    let out = out.unwrap_or_else(|| PathBuf::from(format!("{}.result.json", setup.scene.name)));
+    pipeline::check_writable(&out)?;
     // A handler that cannot be installed (a second run in one process) leaves the default.
     let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::Relaxed));
     Ok((setup, out))
 }
 
-/// Writes the result file and prints the one-line summary.
-fn finish_plan(
-    setup: &Setup,
-    report: &PlanReport,
-    out: &std::path::Path,
-) -> Result<(), Box<dyn std::error::Error>> {
-    write_atomically(out, &report.to_json())
-        .map_err(|e| format!("cannot write the result {}: {e}", out.display()))?;
+/// Writes the result file, prints the one-line summary and returns the exit code of the status.
+fn finish_plan(setup: &Setup, report: &PlanReport, out: &Path) -> Result<u8, Error> {
+    pipeline::write_report(report, out)?;
     eprintln!();
     println!(
         "{}: {} after {} iterations, Q_inf {:.4e} -> {:.4e}; result in {}",
@@ -239,14 +170,21 @@ fn finish_plan(
         report.q_inf.final_,
         out.display()
     );
-    Ok(())
+    if let Some(why) = &report.failure {
+        eprintln!("the plan failed: {why}");
+    }
+    Ok(match report.status.as_str() {
+        "failed" => exit::PLAN_FAILED,
+        "interrupted" => exit::INTERRUPTED,
+        _ => exit::SUCCESS,
+    })
 }
 
 /// `grasp-viz SCENE`: the plan with the viewer (see [`crate::viz`]).
-fn watch(args: WatchArgs) -> Result<(), Box<dyn std::error::Error>> {
+fn watch(args: WatchArgs) -> Result<u8, Error> {
     let scene = args
         .scene
-        .ok_or("give a scene file: grasp-viz SCENE.toml (or see --help)")?;
+        .expect("clap requires the scene when no subcommand is given");
     let (setup, out) = load_for_planning(&scene, args.out, &args.overrides)?;
     let mut sinks = viz::Sinks {
         spawn: args.spawn,
@@ -262,7 +200,7 @@ fn watch(args: WatchArgs) -> Result<(), Box<dyn std::error::Error>> {
     }
     let Some(rec) = rec else {
         eprintln!("warning: no viewer or recording: planning without one");
-        let report = plan(&setup, &INTERRUPTED, &mut progress_line())?;
+        let report = pipeline::plan(&setup, &INTERRUPTED, &mut progress_line())?;
         return finish_plan(&setup, &report, &out);
     };
     let viewer = viz::Viewer::start(rec, viz::SceneData::new(&setup));
@@ -271,20 +209,21 @@ fn watch(args: WatchArgs) -> Result<(), Box<dyn std::error::Error>> {
         let planner = s.spawn(|| {
             let mut to_viewer = viewer.observer();
             let mut progress = progress_line();
-            plan(&setup, &INTERRUPTED, &mut |it: &Iterate| {
+            pipeline::plan(&setup, &INTERRUPTED, &mut |it: &Iterate| {
                 to_viewer(it);
                 progress(it);
             })
         });
-        planner
-            .join()
-            .unwrap_or_else(|_| Err("the planner thread stopped unexpectedly".into()))
+        match planner.join() {
+            Ok(report) => report,
+            Err(panic) => std::panic::resume_unwind(panic),
+        }
     })?;
     let summary = report.summary_markdown(&setup.scene.name);
     for w in viewer.finish(summary, sinks.save.as_deref()) {
         eprintln!("warning: {w}");
     }
-    finish_plan(&setup, &report, &out)?;
+    let code = finish_plan(&setup, &report, &out)?;
     if let Some(path) = &sinks.save {
         println!(
             "recording in {}; open it with: rerun {}",
@@ -292,14 +231,10 @@ fn watch(args: WatchArgs) -> Result<(), Box<dyn std::error::Error>> {
             path.display()
         );
     }
-    Ok(())
+    Ok(code)
 }
 
-fn inspect_urdf(
-    path: &std::path::Path,
-    radius: f64,
-    seed: u64,
-) -> Result<String, Box<dyn std::error::Error>> {
+fn inspect_urdf(path: &Path, radius: f64, seed: u64) -> Result<String, Error> {
     let clock = Instant::now();
     let robot = Robot::load(path)?;
     let load = clock.elapsed();

@@ -9,7 +9,7 @@ use nalgebra::{Isometry3, Point3};
 use parry3d_f64::query::{self, PointProjection, PointQuery, PointQueryWithLocation};
 use parry3d_f64::shape::{TriMesh as ParryTriMesh, TriMeshFlags};
 
-use crate::mesh::TriMesh;
+use crate::mesh::{MeshError, TriMesh, IN_MEMORY};
 use crate::robot::{ConvexHull, Robot};
 
 /// The object mesh prepared for distance and containment queries.
@@ -32,12 +32,16 @@ pub struct LinkClearance {
 impl ObjectShape {
     /// Builds the query structure; duplicate vertices (STL repeats them) are merged so the
     /// surface is oriented and an inside can be told from an outside.
-    pub fn new(mesh: &TriMesh) -> Result<ObjectShape, String> {
+    pub fn new(mesh: &TriMesh) -> Result<ObjectShape, MeshError> {
         let flags = TriMeshFlags::MERGE_DUPLICATE_VERTICES
             | TriMeshFlags::DELETE_DEGENERATE_TRIANGLES
             | TriMeshFlags::ORIENTED;
         let shape = ParryTriMesh::with_flags(mesh.vertices.clone(), mesh.triangles.clone(), flags)
-            .map_err(|e| format!("the object mesh cannot be used for collision checks: {e:?}"))?;
+            .map_err(|e| MeshError::Parse {
+                origin: IN_MEMORY.to_owned(),
+                format: "mesh",
+                reason: format!("it cannot be used for collision checks ({e:?})"),
+            })?;
         Ok(ObjectShape { shape })
     }
 

@@ -7,13 +7,17 @@
 pub mod barrier;
 pub mod cli;
 pub mod collision;
+pub mod continuation;
 pub mod kernel;
 pub mod kinematics;
 pub mod mesh;
 pub mod metrics;
+pub mod pipeline;
 pub mod planner;
+pub mod problem;
 pub mod quality;
 pub mod report;
+pub mod rng;
 pub mod robot;
 pub mod scene;
 pub mod setup;

@@ -3,10 +3,10 @@ use clap::Parser;
 fn main() -> std::process::ExitCode {
     let cli = grasp_viz::cli::Cli::parse();
     match grasp_viz::cli::run(cli) {
-        Ok(()) => std::process::ExitCode::SUCCESS,
+        Ok(code) => std::process::ExitCode::from(code),
         Err(e) => {
             eprintln!("error: {e}");
-            std::process::ExitCode::FAILURE
+            std::process::ExitCode::from(e.exit_code())
         }
     }
 }

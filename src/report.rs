@@ -10,6 +10,7 @@ use serde::Serialize;
 use crate::metrics::GraspMetrics;
 use crate::planner::Outcome;
 use crate::robot::Robot;
+use crate::scene::Scene;
 use crate::setup::Setup;
 
 #[derive(Serialize)]
@@ -97,6 +98,47 @@ pub struct Parameters {
     pub seed: u64,
 }
 
+impl Timing {
+    fn of(outcome: &Outcome) -> Timing {
+        let total = outcome.total_time.as_secs_f64();
+        Timing {
+            total_s: total,
+            mean_iteration_ms: if outcome.iterations > 0 {
+                total * 1e3 / outcome.iterations as f64
+            } else {
+                0.0
+            },
+            kernel_share: if total > 0.0 {
+                outcome.kernel_time.as_secs_f64() / total
+            } else {
+                0.0
+            },
+        }
+    }
+}
+
+impl Parameters {
+    /// The effective values of the scene's parameters.
+    fn of(scene: &Scene) -> Parameters {
+        Parameters {
+            radius_m: scene.sampling.radius,
+            alpha_m2: scene.kernel.alpha,
+            alpha_min_m2: scene.alpha_min(),
+            alpha_shrink: scene.kernel.alpha_shrink,
+            alpha_stage_iterations: scene.kernel.alpha_stage_iterations,
+            friction: scene.wrench.friction,
+            directions: format!("{:?}", scene.wrench.directions).to_lowercase(),
+            direction_count: scene.wrench.count,
+            torque_length_m: scene.wrench.torque_length,
+            barrier_object_d0_m: scene.object_d0(),
+            barrier_self_d0_m: scene.barrier.self_d0,
+            barrier_weight: scene.barrier.weight,
+            max_iterations: scene.solver.max_iterations,
+            seed: scene.seed,
+        }
+    }
+}
+
 #[derive(Serialize)]
 pub struct RobotFile {
     pub urdf: String,
@@ -116,7 +158,6 @@ impl PlanReport {
         let cfg = &outcome.configuration;
         let t = cfg.base.translation.vector;
         let r = cfg.base.rotation.coords; // (x, y, z, w)
-        let total = outcome.total_time.as_secs_f64();
         PlanReport {
             status: outcome.status.name().to_string(),
             failure: match &outcome.status {
@@ -149,35 +190,8 @@ impl PlanReport {
                 object: setup.object_samples.len(),
                 hand: setup.hand_sample_count(),
             },
-            timing: Timing {
-                total_s: total,
-                mean_iteration_ms: if outcome.iterations > 0 {
-                    total * 1e3 / outcome.iterations as f64
-                } else {
-                    0.0
-                },
-                kernel_share: if total > 0.0 {
-                    outcome.kernel_time.as_secs_f64() / total
-                } else {
-                    0.0
-                },
-            },
-            parameters: Parameters {
-                radius_m: scene.sampling.radius,
-                alpha_m2: scene.kernel.alpha,
-                alpha_min_m2: scene.alpha_min(),
-                alpha_shrink: scene.kernel.alpha_shrink,
-                alpha_stage_iterations: scene.kernel.alpha_stage_iterations,
-                friction: scene.wrench.friction,
-                directions: format!("{:?}", scene.wrench.directions).to_lowercase(),
-                direction_count: scene.wrench.count,
-                torque_length_m: scene.wrench.torque_length,
-                barrier_object_d0_m: scene.object_d0(),
-                barrier_self_d0_m: scene.barrier.self_d0,
-                barrier_weight: scene.barrier.weight,
-                max_iterations: scene.solver.max_iterations,
-                seed: scene.seed,
-            },
+            timing: Timing::of(outcome),
+            parameters: Parameters::of(scene),
             robot: RobotFile {
                 urdf: setup.robot.urdf.display().to_string(),
             },

@@ -4,7 +4,6 @@
 //! field; every error names the file, the field and what is allowed. Relative paths resolve
 //! against the folder of the scene file. Defaults are the paper's (see `DESIGN.md`).
 
-use std::fmt;
 use std::path::{Path, PathBuf};
 
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
@@ -162,19 +161,26 @@ impl Default for Solver {
 }
 
 /// A scene that could not be read; the message names the file, the field and the fix.
-#[derive(Debug)]
-pub struct SceneError {
-    pub path: PathBuf,
-    pub message: String,
+#[derive(Debug, thiserror::Error)]
+pub enum SceneError {
+    #[error("scene {}: cannot read the file: {source}", path.display())]
+    Read {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    /// Not TOML, an unknown key, a wrong type or a missing field (toml's own message gives the
+    /// line, the column and the key).
+    #[error("scene {}: {message}\n(see the README's scene reference for every field)", path.display())]
+    Syntax { path: PathBuf, message: String },
+    /// A field with a value that cannot be used.
+    #[error("scene {}: field `{field}` {message}", path.display())]
+    Field {
+        path: PathBuf,
+        field: String,
+        message: String,
+    },
 }
-
-impl fmt::Display for SceneError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "scene {}: {}", self.path.display(), self.message)
-    }
-}
-
-impl std::error::Error for SceneError {}
 
 // ---- The file format: what serde reads before validation. ----
 
@@ -266,9 +272,9 @@ struct SolverFile {
 impl Scene {
     /// Reads and validates a scene file.
     pub fn load(path: &Path) -> Result<Scene, SceneError> {
-        let text = std::fs::read_to_string(path).map_err(|e| SceneError {
+        let text = std::fs::read_to_string(path).map_err(|source| SceneError::Read {
             path: path.to_path_buf(),
-            message: format!("cannot read the file: {e}"),
+            source,
         })?;
         Self::parse(&text, path)
     }
@@ -276,237 +282,29 @@ impl Scene {
     /// Parses and validates scene text as if it were the file `path` (relative paths in it
     /// resolve against `path`'s folder).
     pub fn parse(text: &str, path: &Path) -> Result<Scene, SceneError> {
-        let fail = |message: String| SceneError {
+        let file: SceneFile = toml::from_str(text).map_err(|e| SceneError::Syntax {
             path: path.to_path_buf(),
-            message,
+            message: e.to_string().trim_end().to_string(),
+        })?;
+        let check = Check {
+            path,
+            folder: path.parent().unwrap_or(Path::new(".")),
         };
-        let file: SceneFile = toml::from_str(text).map_err(|e| fail(describe_toml_error(&e)))?;
-        let folder = path.parent().unwrap_or(Path::new("."));
-        let check = Check { fail: &fail };
-
-        let robot = file.robot;
-        let urdf = check.existing_file("robot.urdf", folder, &robot.urdf)?;
-        for (i, v) in robot.base_translation.iter().enumerate() {
-            check.finite(&format!("robot.base_translation[{i}]"), *v, "m")?;
-        }
-        let rotation =
-            match (robot.base_rpy, robot.base_rotation_xyzw) {
-                (Some(_), Some(_)) => return Err(fail(
-                    "field `robot.base_rpy` and `robot.base_rotation_xyzw` both given: give one \
-                     of them (roll-pitch-yaw in radians, or a unit quaternion x y z w)"
-                        .into(),
-                )),
-                (None, None) => UnitQuaternion::identity(),
-                (Some(rpy), None) => {
-                    for (i, v) in rpy.iter().enumerate() {
-                        check.finite(&format!("robot.base_rpy[{i}]"), *v, "rad")?;
-                    }
-                    UnitQuaternion::from_euler_angles(rpy[0], rpy[1], rpy[2])
-                }
-                (None, Some([x, y, z, w])) => {
-                    let q = Quaternion::new(w, x, y, z);
-                    let norm = q.norm();
-                    if !norm.is_finite() || (norm - 1.0).abs() > 1e-3 {
-                        return Err(fail(format!(
-                        "field `robot.base_rotation_xyzw` = [{x}, {y}, {z}, {w}] is not a unit \
-                         quaternion (norm {norm}): give x y z w with x^2+y^2+z^2+w^2 = 1, \
-                         e.g. [0, 0, 0, 1] for no rotation"
-                    )));
-                    }
-                    UnitQuaternion::from_quaternion(q)
-                }
-            };
-        let base_pose = Isometry3::from_parts(
-            Translation3::from(nalgebra::Vector3::from(robot.base_translation)),
-            rotation,
-        );
-        let mut joints = Vec::with_capacity(robot.joints.len());
-        for (name, value) in robot.joints {
-            let field = format!("robot.joints.{name}");
-            let v = value.as_float().or(value.as_integer().map(|i| i as f64));
-            let Some(v) = v else {
-                return Err(fail(format!(
-                    "field `{field}` = {value} is not a number: give the joint value in \
-                     radians (revolute) or metres (prismatic)"
-                )));
-            };
-            check.finite(&field, v, "rad or m")?;
-            joints.push((name, v));
-        }
-
-        let object = ObjectSpec {
-            mesh: check.existing_file("object.mesh", folder, &file.object.mesh)?,
-            size: check.positive("object.size", file.object.size, "m")?,
-        };
-        let sampling = Sampling {
-            radius: check.positive(
-                "sampling.radius",
-                file.sampling.radius.unwrap_or(DEFAULT_RADIUS),
-                "m",
-            )?,
-        };
-        if sampling.radius > object.size {
-            return Err(fail(format!(
-                "field `sampling.radius` = {} m is larger than `object.size` = {} m: the object \
-                 would get a single sample; use a radius well below the size, e.g. {}",
-                sampling.radius,
-                object.size,
-                DEFAULT_RADIUS.min(object.size / 20.0)
-            )));
-        }
-        let alpha = check.positive(
-            "kernel.alpha",
-            file.kernel.alpha.unwrap_or(DEFAULT_ALPHA),
-            "m^2",
-        )?;
-        let kernel = Kernel {
-            alpha,
-            alpha_min: file
-                .kernel
-                .alpha_min
-                .map(|a| check.positive("kernel.alpha_min", a, "m^2"))
-                .transpose()?,
-            alpha_shrink: check.open_unit(
-                "kernel.alpha_shrink",
-                file.kernel.alpha_shrink.unwrap_or(DEFAULT_ALPHA_SHRINK),
-            )?,
-            alpha_stage_iterations: file
-                .kernel
-                .alpha_stage_iterations
-                .unwrap_or(DEFAULT_ALPHA_STAGE_ITERATIONS),
-        };
-        if let Some(min) = kernel.alpha_min.filter(|&m| m > alpha) {
-            return Err(fail(format!(
-                "field `kernel.alpha_min` = {min} is larger than `kernel.alpha` = {alpha}: the \
-                 continuation only shrinks alpha; set alpha_min <= alpha (equal switches it off)"
-            )));
-        }
-        let b = file.barrier;
-        let barrier = Barrier {
-            object_d0: b
-                .object_d0
-                .map(|d| check.positive("barrier.object_d0", d, "m"))
-                .transpose()?,
-            self_d0: check.positive(
-                "barrier.self_d0",
-                b.self_d0.unwrap_or(DEFAULT_SELF_D0),
-                "m",
-            )?,
-            weight: check.positive(
-                "barrier.weight",
-                b.weight.unwrap_or(DEFAULT_BARRIER_WEIGHT),
-                "",
-            )?,
-        };
-        let w = file.wrench;
-        let friction = w.friction.unwrap_or(DEFAULT_FRICTION);
-        check.finite("wrench.friction", friction, "")?;
-        if friction < 0.0 {
-            return Err(fail(format!(
-                "field `wrench.friction` = {friction} is negative: the friction coefficient mu \
-                 must be >= 0 (0 = frictionless, 0.1 = the paper's default)"
-            )));
-        }
-        let directions = w.directions.unwrap_or(DirectionSet::Sphere);
-        let count = w.count.unwrap_or(DEFAULT_DIRECTION_COUNT);
-        if directions == DirectionSet::Force98 && w.count.is_some_and(|c| c != 98) {
-            return Err(fail(format!(
-                "field `wrench.count` = {count} does not fit `wrench.directions = \"force98\"`, \
-                 which has exactly 98 directions: drop `count`, or use `directions = \"sphere\"`"
-            )));
-        }
-        if directions == DirectionSet::Sphere && count < 12 {
-            return Err(fail(format!(
-                "field `wrench.count` = {count} is too small: Q_inf needs directions all over \
-                 the 6-D wrench sphere; use at least 12 (the paper uses 128)"
-            )));
-        }
-        let wrench = Wrench {
-            friction,
-            directions,
-            count: if directions == DirectionSet::Force98 {
-                98
-            } else {
-                count
-            },
-            torque_length: check.positive(
-                "wrench.torque_length",
-                w.torque_length.unwrap_or(object.size / 2.0),
-                "m",
-            )?,
-        };
-
-        let s = file.solver;
-        let defaults = Solver::default();
-        let solver = Solver {
-            max_iterations: s.max_iterations.unwrap_or(defaults.max_iterations),
-            armijo: check.open_unit("solver.armijo", s.armijo.unwrap_or(defaults.armijo))?,
-            backtrack: check.open_unit(
-                "solver.backtrack",
-                s.backtrack.unwrap_or(defaults.backtrack),
-            )?,
-            merit_gamma: check.open_unit(
-                "solver.merit_gamma",
-                s.merit_gamma.unwrap_or(defaults.merit_gamma),
-            )?,
-            tolerance: check.positive(
-                "solver.tolerance",
-                s.tolerance.unwrap_or(defaults.tolerance),
-                "",
-            )?,
-            max_hessian_condition: check.positive(
-                "solver.max_hessian_condition",
-                s.max_hessian_condition
-                    .unwrap_or(defaults.max_hessian_condition),
-                "",
-            )?,
-            max_step_translation: check.positive(
-                "solver.max_step_translation",
-                s.max_step_translation
-                    .unwrap_or(defaults.max_step_translation),
-                "m",
-            )?,
-            max_step_rotation: check.positive(
-                "solver.max_step_rotation",
-                s.max_step_rotation.unwrap_or(defaults.max_step_rotation),
-                "rad",
-            )?,
-            max_step_joint: check.positive(
-                "solver.max_step_joint",
-                s.max_step_joint.unwrap_or(defaults.max_step_joint),
-                "rad or m",
-            )?,
-            contact_tolerance: check.positive(
-                "solver.contact_tolerance",
-                s.contact_tolerance.unwrap_or(defaults.contact_tolerance),
-                "m",
-            )?,
-        };
-        if solver.max_hessian_condition < 1.0 {
-            return Err(fail(format!(
-                "field `solver.max_hessian_condition` = {} is below 1: a condition number is \
-                 >= 1; the reference uses 1e5",
-                solver.max_hessian_condition
-            )));
-        }
-
+        let robot = check.robot(file.robot)?;
+        let object = check.object(file.object)?;
         Ok(Scene {
             path: path.to_path_buf(),
             name: path
                 .file_stem()
                 .map(|s| s.to_string_lossy().into_owned())
                 .unwrap_or_else(|| "scene".into()),
-            robot: RobotSpec {
-                urdf,
-                base_pose,
-                joints,
-            },
+            robot,
+            sampling: check.sampling(file.sampling, &object)?,
+            kernel: check.kernel(file.kernel)?,
+            barrier: check.barrier(file.barrier)?,
+            wrench: check.wrench(file.wrench, &object)?,
+            solver: check.solver(file.solver)?,
             object,
-            sampling,
-            kernel,
-            barrier,
-            wrench,
-            solver,
             seed: file.seed,
         })
     }
@@ -526,29 +324,43 @@ impl Scene {
         self.barrier.object_d0.unwrap_or(DEFAULT_OBJECT_D0)
     }
 
-    /// An error about this scene (for checks that need the loaded robot or mesh).
-    pub fn error(&self, message: String) -> SceneError {
-        SceneError {
+    /// An error about field `field` of this scene (for checks that need the loaded robot or
+    /// mesh).
+    pub fn field_error(&self, field: impl Into<String>, message: String) -> SceneError {
+        SceneError::Field {
             path: self.path.clone(),
+            field: field.into(),
             message,
         }
     }
 }
 
-/// Field checks that turn a bad value into a message naming the field and what is allowed.
-struct Check<'a, F: Fn(String) -> SceneError> {
-    fail: &'a F,
+/// The validation of each section: every bad value becomes an error naming the field and what
+/// is allowed.
+struct Check<'a> {
+    path: &'a Path,
+    /// Relative paths start here.
+    folder: &'a Path,
 }
 
-impl<F: Fn(String) -> SceneError> Check<'_, F> {
+impl Check<'_> {
+    fn fail(&self, field: impl Into<String>, message: String) -> SceneError {
+        SceneError::Field {
+            path: self.path.to_path_buf(),
+            field: field.into(),
+            message,
+        }
+    }
+
     fn finite(&self, field: &str, v: f64, unit: &str) -> Result<f64, SceneError> {
         if v.is_finite() {
             Ok(v)
         } else {
-            Err((self.fail)(format!(
-                "field `{field}` = {v} is not a finite number: give a finite value{}",
+            let why = format!(
+                "= {v} is not a finite number: give a finite value{}",
                 unit_suffix(unit)
-            )))
+            );
+            Err(self.fail(field, why))
         }
     }
 
@@ -556,10 +368,8 @@ impl<F: Fn(String) -> SceneError> Check<'_, F> {
         if v.is_finite() && v > 0.0 {
             Ok(v)
         } else {
-            Err((self.fail)(format!(
-                "field `{field}` = {v} must be a finite number > 0{}",
-                unit_suffix(unit)
-            )))
+            let why = format!("= {v} must be a finite number > 0{}", unit_suffix(unit));
+            Err(self.fail(field, why))
         }
     }
 
@@ -567,24 +377,262 @@ impl<F: Fn(String) -> SceneError> Check<'_, F> {
         if v.is_finite() && v > 0.0 && v < 1.0 {
             Ok(v)
         } else {
-            Err((self.fail)(format!(
-                "field `{field}` = {v} must lie strictly between 0 and 1"
-            )))
+            Err(self.fail(field, format!("= {v} must lie strictly between 0 and 1")))
         }
     }
 
-    fn existing_file(&self, field: &str, folder: &Path, p: &Path) -> Result<PathBuf, SceneError> {
-        let full = folder.join(p);
+    fn existing_file(&self, field: &str, p: &Path) -> Result<PathBuf, SceneError> {
+        let full = self.folder.join(p);
         if full.is_file() {
             Ok(std::path::absolute(&full).unwrap_or(full))
         } else {
-            Err((self.fail)(format!(
-                "field `{field}` = \"{}\": no such file (looked for {}; relative paths start \
-                 at the scene file's folder)",
-                p.display(),
-                full.display()
-            )))
+            Err(self.fail(
+                field,
+                format!(
+                    "= \"{}\": no such file (looked for {}; relative paths start at the scene \
+                     file's folder)",
+                    p.display(),
+                    full.display()
+                ),
+            ))
         }
+    }
+
+    fn robot(&self, robot: RobotFile) -> Result<RobotSpec, SceneError> {
+        let urdf = self.existing_file("robot.urdf", &robot.urdf)?;
+        for (i, v) in robot.base_translation.iter().enumerate() {
+            self.finite(&format!("robot.base_translation[{i}]"), *v, "m")?;
+        }
+        let rotation = self.base_rotation(robot.base_rpy, robot.base_rotation_xyzw)?;
+        let base_pose = Isometry3::from_parts(
+            Translation3::from(nalgebra::Vector3::from(robot.base_translation)),
+            rotation,
+        );
+        let mut joints = Vec::with_capacity(robot.joints.len());
+        for (name, value) in robot.joints {
+            let field = format!("robot.joints.{name}");
+            let v = value.as_float().or(value.as_integer().map(|i| i as f64));
+            let Some(v) = v else {
+                return Err(self.fail(
+                    field,
+                    format!(
+                        "= {value} is not a number: give the joint value in radians (revolute) \
+                         or metres (prismatic)"
+                    ),
+                ));
+            };
+            self.finite(&field, v, "rad or m")?;
+            joints.push((name, v));
+        }
+        Ok(RobotSpec {
+            urdf,
+            base_pose,
+            joints,
+        })
+    }
+
+    fn base_rotation(
+        &self,
+        rpy: Option<[f64; 3]>,
+        xyzw: Option<[f64; 4]>,
+    ) -> Result<UnitQuaternion<f64>, SceneError> {
+        match (rpy, xyzw) {
+            (Some(_), Some(_)) => Err(self.fail(
+                "robot.base_rpy",
+                "and `robot.base_rotation_xyzw` are both given: give one of them (roll-pitch-yaw \
+                 in radians, or a unit quaternion x y z w)"
+                    .into(),
+            )),
+            (None, None) => Ok(UnitQuaternion::identity()),
+            (Some(rpy), None) => {
+                for (i, v) in rpy.iter().enumerate() {
+                    self.finite(&format!("robot.base_rpy[{i}]"), *v, "rad")?;
+                }
+                Ok(UnitQuaternion::from_euler_angles(rpy[0], rpy[1], rpy[2]))
+            }
+            (None, Some([x, y, z, w])) => {
+                let q = Quaternion::new(w, x, y, z);
+                let norm = q.norm();
+                if !norm.is_finite() || (norm - 1.0).abs() > 1e-3 {
+                    return Err(self.fail(
+                        "robot.base_rotation_xyzw",
+                        format!(
+                            "= [{x}, {y}, {z}, {w}] is not a unit quaternion (norm {norm}): give \
+                             x y z w with x^2+y^2+z^2+w^2 = 1, e.g. [0, 0, 0, 1] for no rotation"
+                        ),
+                    ));
+                }
+                Ok(UnitQuaternion::from_quaternion(q))
+            }
+        }
+    }
+
+    fn object(&self, object: ObjectFile) -> Result<ObjectSpec, SceneError> {
+        Ok(ObjectSpec {
+            mesh: self.existing_file("object.mesh", &object.mesh)?,
+            size: self.positive("object.size", object.size, "m")?,
+        })
+    }
+
+    fn sampling(&self, file: SamplingFile, object: &ObjectSpec) -> Result<Sampling, SceneError> {
+        let radius = self.positive(
+            "sampling.radius",
+            file.radius.unwrap_or(DEFAULT_RADIUS),
+            "m",
+        )?;
+        if radius > object.size {
+            return Err(self.fail(
+                "sampling.radius",
+                format!(
+                    "= {radius} m is larger than `object.size` = {} m: the object would get a \
+                     single sample; use a radius well below the size, e.g. {}",
+                    object.size,
+                    DEFAULT_RADIUS.min(object.size / 20.0)
+                ),
+            ));
+        }
+        Ok(Sampling { radius })
+    }
+
+    fn kernel(&self, file: KernelFile) -> Result<Kernel, SceneError> {
+        let alpha = self.positive("kernel.alpha", file.alpha.unwrap_or(DEFAULT_ALPHA), "m^2")?;
+        let alpha_min = file
+            .alpha_min
+            .map(|a| self.positive("kernel.alpha_min", a, "m^2"))
+            .transpose()?;
+        if let Some(min) = alpha_min.filter(|&m| m > alpha) {
+            return Err(self.fail(
+                "kernel.alpha_min",
+                format!(
+                    "= {min} is larger than `kernel.alpha` = {alpha}: the continuation only \
+                     shrinks alpha; set alpha_min <= alpha (equal switches it off)"
+                ),
+            ));
+        }
+        Ok(Kernel {
+            alpha,
+            alpha_min,
+            alpha_shrink: self.open_unit(
+                "kernel.alpha_shrink",
+                file.alpha_shrink.unwrap_or(DEFAULT_ALPHA_SHRINK),
+            )?,
+            alpha_stage_iterations: file
+                .alpha_stage_iterations
+                .unwrap_or(DEFAULT_ALPHA_STAGE_ITERATIONS),
+        })
+    }
+
+    fn barrier(&self, b: BarrierFile) -> Result<Barrier, SceneError> {
+        Ok(Barrier {
+            object_d0: b
+                .object_d0
+                .map(|d| self.positive("barrier.object_d0", d, "m"))
+                .transpose()?,
+            self_d0: self.positive("barrier.self_d0", b.self_d0.unwrap_or(DEFAULT_SELF_D0), "m")?,
+            weight: self.positive(
+                "barrier.weight",
+                b.weight.unwrap_or(DEFAULT_BARRIER_WEIGHT),
+                "",
+            )?,
+        })
+    }
+
+    fn wrench(&self, w: WrenchFile, object: &ObjectSpec) -> Result<Wrench, SceneError> {
+        let friction = self.finite(
+            "wrench.friction",
+            w.friction.unwrap_or(DEFAULT_FRICTION),
+            "",
+        )?;
+        if friction < 0.0 {
+            return Err(self.fail(
+                "wrench.friction",
+                format!(
+                    "= {friction} is negative: the friction coefficient mu must be >= 0 (0 = \
+                     frictionless, 0.1 = the paper's default)"
+                ),
+            ));
+        }
+        let directions = w.directions.unwrap_or(DirectionSet::Sphere);
+        let count = w.count.unwrap_or(DEFAULT_DIRECTION_COUNT);
+        if directions == DirectionSet::Force98 && w.count.is_some_and(|c| c != 98) {
+            return Err(self.fail(
+                "wrench.count",
+                format!(
+                    "= {count} does not fit `wrench.directions = \"force98\"`, which has exactly \
+                     98 directions: drop `count`, or use `directions = \"sphere\"`"
+                ),
+            ));
+        }
+        if directions == DirectionSet::Sphere && count < 12 {
+            return Err(self.fail(
+                "wrench.count",
+                format!(
+                    "= {count} is too small: Q_inf needs directions all over the 6-D wrench \
+                     sphere; use at least 12 (the paper uses 128)"
+                ),
+            ));
+        }
+        Ok(Wrench {
+            friction,
+            directions,
+            count: if directions == DirectionSet::Force98 {
+                98
+            } else {
+                count
+            },
+            torque_length: self.positive(
+                "wrench.torque_length",
+                w.torque_length.unwrap_or(object.size / 2.0),
+                "m",
+            )?,
+        })
+    }
+
+    fn solver(&self, s: SolverFile) -> Result<Solver, SceneError> {
+        let d = Solver::default();
+        let solver = Solver {
+            max_iterations: s.max_iterations.unwrap_or(d.max_iterations),
+            armijo: self.open_unit("solver.armijo", s.armijo.unwrap_or(d.armijo))?,
+            backtrack: self.open_unit("solver.backtrack", s.backtrack.unwrap_or(d.backtrack))?,
+            merit_gamma: self
+                .open_unit("solver.merit_gamma", s.merit_gamma.unwrap_or(d.merit_gamma))?,
+            tolerance: self.positive("solver.tolerance", s.tolerance.unwrap_or(d.tolerance), "")?,
+            max_hessian_condition: self.positive(
+                "solver.max_hessian_condition",
+                s.max_hessian_condition.unwrap_or(d.max_hessian_condition),
+                "",
+            )?,
+            max_step_translation: self.positive(
+                "solver.max_step_translation",
+                s.max_step_translation.unwrap_or(d.max_step_translation),
+                "m",
+            )?,
+            max_step_rotation: self.positive(
+                "solver.max_step_rotation",
+                s.max_step_rotation.unwrap_or(d.max_step_rotation),
+                "rad",
+            )?,
+            max_step_joint: self.positive(
+                "solver.max_step_joint",
+                s.max_step_joint.unwrap_or(d.max_step_joint),
+                "rad or m",
+            )?,
+            contact_tolerance: self.positive(
+                "solver.contact_tolerance",
+                s.contact_tolerance.unwrap_or(d.contact_tolerance),
+                "m",
+            )?,
+        };
+        if solver.max_hessian_condition < 1.0 {
+            return Err(self.fail(
+                "solver.max_hessian_condition",
+                format!(
+                    "= {} is below 1: a condition number is >= 1; the reference uses 1e5",
+                    solver.max_hessian_condition
+                ),
+            ));
+        }
+        Ok(solver)
     }
 }
 
@@ -594,12 +642,4 @@ fn unit_suffix(unit: &str) -> String {
     } else {
         format!(" (in {unit})")
     }
-}
-
-/// toml's own message gives the line, the column, the offending key and what was expected.
-fn describe_toml_error(e: &toml::de::Error) -> String {
-    format!(
-        "{}\n(see the README's scene reference for every field)",
-        e.to_string().trim_end()
-    )
 }

@@ -33,6 +33,8 @@
 
 use nalgebra::{Point3, Unit, Vector3, Vector6};
 
+use crate::rng::SplitMix64;
+
 /// Seed of the starting points of [`WrenchDirections::sphere`].
 const SPHERE_SEED: u64 = 0x6772_6173_702d_7669; // "grasp-vi"
 /// Relaxation steps of [`WrenchDirections::sphere`].
@@ -63,8 +65,8 @@ impl WrenchDirections {
     /// radius about 42°, against 10–15° and 53–55° for independent random points. Costs
     /// `O(count²)` per step, about 20 ms for 128.
     pub fn sphere(count: usize) -> Self {
-        let mut rng = SplitMix64(SPHERE_SEED);
-        let mut points: Vec<Vector6<f64>> = (0..count).map(|_| rng.unit_vector()).collect();
+        let mut rng = SplitMix64::new(SPHERE_SEED);
+        let mut points: Vec<Vector6<f64>> = (0..count).map(|_| unit_vector(&mut rng)).collect();
         let mut push = vec![Vector6::zeros(); count];
         let mut nearest = vec![f64::INFINITY; count];
 
@@ -219,6 +221,31 @@ pub fn optimal_force(
     }
 }
 
+/// The contact forces that resist the wrench direction `direction` best, at the object samples
+/// `points` (outward `normals`) with normalised contact strengths `strength` at least
+/// `min_strength`: the optimal cone force of Eq. 5 ([`optimal_force`], unit normal force) times
+/// the strength. Returns `(point, force)` pairs.
+pub fn contact_forces(
+    direction: &Vector6<f64>,
+    points: &[Point3<f64>],
+    normals: &[Unit<Vector3<f64>>],
+    strength: &[f64],
+    mu: f64,
+    torque_length: f64,
+    min_strength: f64,
+) -> Vec<(Point3<f64>, Vector3<f64>)> {
+    points
+        .iter()
+        .zip(normals)
+        .zip(strength)
+        .filter(|(_, &s)| s >= min_strength)
+        .map(|((x, n), s)| {
+            let a = force_weight(direction, x, torque_length);
+            (*x, optimal_force(&a, n, mu) * *s)
+        })
+        .collect()
+}
+
 /// The supports `g_d(x)` of every direction at every object sample, `D` rows by `N` columns,
 /// stored row-major: row `d` is contiguous.
 ///
@@ -295,32 +322,13 @@ pub fn support_table(
     }
 }
 
-/// The SplitMix64 generator (Steele, Lea and Flood, 2014): a fixed stream for
-/// [`WrenchDirections::sphere`].
-struct SplitMix64(u64);
-
-impl SplitMix64 {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in `[-1, 1)`.
-    fn symmetric(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (2.0 / (1u64 << 53) as f64) - 1.0
-    }
-
-    /// Uniform on `S^5`: a point uniform in the unit ball (by rejection from the cube), normalised.
-    fn unit_vector(&mut self) -> Vector6<f64> {
-        loop {
-            let v = Vector6::from_fn(|_, _| self.symmetric());
-            let r2 = v.norm_squared();
-            if r2 > 1e-4 && r2 <= 1.0 {
-                return v / r2.sqrt();
-            }
+/// Uniform on `S^5`: a point uniform in the unit ball (by rejection from the cube), normalised.
+fn unit_vector(rng: &mut SplitMix64) -> Vector6<f64> {
+    loop {
+        let v = Vector6::from_fn(|_, _| rng.symmetric());
+        let r2 = v.norm_squared();
+        if r2 > 1e-4 && r2 <= 1.0 {
+            return v / r2.sqrt();
         }
     }
 }

@@ -33,7 +33,7 @@ const D0: f64 = 0.01;
 
 /// Hands below the sphere of radius 0.08: the palm top 4 to 6 mm under it, fingers barely bent.
 fn near_configs(robot: &Robot, count: usize, seed: u64) -> Vec<Configuration> {
-    let mut rng = common::TestRng(seed);
+    let mut rng = common::TestRng::new(seed);
     (0..count)
         .map(|_| Configuration {
             base: Isometry3::from_parts(
@@ -59,7 +59,7 @@ fn near_configs(robot: &Robot, count: usize, seed: u64) -> Vec<Configuration> {
 
 /// Fingers wrapped around the sphere of radius 0.08, their distal links a few mm from it.
 fn wrap_configs(count: usize, seed: u64) -> Vec<Configuration> {
-    let mut rng = common::TestRng(seed);
+    let mut rng = common::TestRng::new(seed);
     (0..count)
         .map(|_| Configuration {
             base: Isometry3::from_parts(
@@ -104,7 +104,7 @@ fn brute_distances(robot: &Robot, object: &[Point3<f64>], cfg: &Configuration) -
 
 fn object_value(robot: &Robot, barrier: &ObjectBarrier, cfg: &Configuration) -> BarrierValue {
     let (poses, jacobians) = link_jacobians(robot, cfg);
-    barrier.evaluate(robot, &poses, &jacobians)
+    barrier.evaluate(&poses, &jacobians)
 }
 
 /// Checks `gradient` against central differences of `f` (h = 1e-7), to 1e-6 of its max entry.
@@ -180,7 +180,7 @@ fn barrier_is_zero_beyond_d0_c2_at_d0_and_infinite_at_contact() {
 fn object_barrier_gradient_matches_finite_differences() {
     let robot = barrett();
     let object = sphere_samples(0.08, 2000);
-    let barrier = ObjectBarrier::new(&object, D0, 0.7);
+    let barrier = ObjectBarrier::new(&robot, &object, D0, 0.7);
     let wrapped = wrap_configs(3, 7);
     for cfg in near_configs(&robot, 4, 5)
         .into_iter()
@@ -221,7 +221,7 @@ fn object_barrier_gradient_matches_finite_differences() {
 fn object_barrier_min_distance_and_broad_phase_match_brute_force() {
     let robot = barrett();
     let object = sphere_samples(0.08, 2000);
-    let barrier = ObjectBarrier::new(&object, D0, 1.3);
+    let barrier = ObjectBarrier::new(&robot, &object, D0, 1.3);
     let mut brute = barrier.clone();
     brute.brute_force = true;
     for cfg in near_configs(&robot, 6, 9)
@@ -267,7 +267,7 @@ fn object_barrier_min_distance_and_broad_phase_match_brute_force() {
 fn object_barrier_is_infinite_when_a_sample_is_inside_a_hull() {
     let robot = barrett();
     let object = sphere_samples(0.08, 2000);
-    let barrier = ObjectBarrier::new(&object, D0, 1.0);
+    let barrier = ObjectBarrier::new(&robot, &object, D0, 1.0);
     // The palm top (z = 0.06 in the palm frame) 1 cm into the sphere.
     let cfg = Configuration {
         base: Isometry3::translation(0.0, 0.0, -0.13),
@@ -279,7 +279,7 @@ fn object_barrier_is_infinite_when_a_sample_is_inside_a_hull() {
     assert_eq!(v.value, f64::INFINITY);
     assert_eq!(v.min_distance, 0.0);
     // A single sample inside the palm.
-    let inside = ObjectBarrier::new(&[Point3::new(0.0, 0.0, 0.03)], D0, 1.0);
+    let inside = ObjectBarrier::new(&robot, &[Point3::new(0.0, 0.0, 0.03)], D0, 1.0);
     let home = Configuration {
         base: Isometry3::identity(),
         q: robot.default_dofs(),
@@ -351,7 +351,7 @@ fn links_without_hulls_do_not_separate_adjacent_links() {
 
 /// Fingers bent towards each other so several hull vertices lie within the plane barrier's reach.
 fn self_configs(count: usize, seed: u64) -> Vec<Configuration> {
-    let mut rng = common::TestRng(seed);
+    let mut rng = common::TestRng::new(seed);
     (0..count)
         .map(|_| Configuration {
             base: Isometry3::from_parts(
@@ -475,6 +475,7 @@ fn intersecting_links_are_reported_by_name() {
         q: vec![0.0, 0.0, 0.0, 2.44],
     };
     let err = SelfCollision::new(&robot, &link_poses(&robot, &cfg), PLANE_D0, 1.0).unwrap_err();
+    let err = err.to_string();
     assert!(err.contains("palm") && err.contains("proximal_3"), "{err}");
 }
 

@@ -58,7 +58,8 @@ fn a_bad_scene_exits_non_zero_with_a_message() {
         .args(["inspect".as_ref(), path.as_os_str()])
         .output()
         .unwrap();
-    assert_eq!(out.status.code(), Some(1));
+    // Exit code 2: bad input (see `grasp_viz::pipeline::exit`).
+    assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("broken.toml") && err.contains("urdf"), "{err}");
 }

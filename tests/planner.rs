@@ -5,8 +5,8 @@ mod common;
 
 use std::sync::atomic::AtomicBool;
 
-use grasp_viz::cli::plan;
 use grasp_viz::metrics::GraspMetrics;
+use grasp_viz::pipeline::plan;
 use grasp_viz::planner::Iterate;
 use grasp_viz::robot::Robot;
 use grasp_viz::scene::Scene;
@@ -180,8 +180,33 @@ fn a_bad_override_is_an_error() {
         .current_dir(common::repo())
         .output()
         .unwrap();
-    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(
+        out.status.code(),
+        Some(grasp_viz::pipeline::exit::BAD_INPUT as i32)
+    );
     assert!(String::from_utf8_lossy(&out.stderr).contains("--alpha -1"));
+}
+
+/// A result path that cannot be written is found before planning, not after it.
+#[test]
+fn an_unwritable_result_path_fails_before_planning() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_grasp-viz"))
+        .args([
+            "plan",
+            "scenes/barrett_mug.toml",
+            "--out",
+            "/nonexistent/dir/x.json",
+        ])
+        .current_dir(common::repo())
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(grasp_viz::pipeline::exit::OUTPUT as i32)
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("/nonexistent/dir/x.json"), "{err}");
+    assert!(!err.contains("iteration"), "it planned first: {err}");
 }
 
 /// A real Ctrl-C (SIGINT) ends the run at the end of an iteration, and the result is still
@@ -211,7 +236,11 @@ fn ctrl_c_still_writes_the_result() {
     let drain = std::thread::spawn(move || progress.count());
     let status = child.wait().unwrap();
     drain.join().unwrap();
-    assert!(status.success(), "{status:?}");
+    assert_eq!(
+        status.code(),
+        Some(grasp_viz::pipeline::exit::INTERRUPTED as i32),
+        "{status:?}"
+    );
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     assert_eq!(v["status"], "interrupted", "{v}");

@@ -105,7 +105,7 @@ fn moments_match_their_definition() {
 #[test]
 fn objective_gradient_matches_finite_differences() {
     let fx = Fixture::new();
-    let mut rng = common::TestRng(11);
+    let mut rng = common::TestRng::new(11);
     for _ in 0..3 {
         let cfg = Configuration {
             base: Isometry3::from_parts(

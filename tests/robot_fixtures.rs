@@ -221,7 +221,7 @@ fn random_configuration(robot: &Robot, rng: &mut TestRng) -> Configuration {
 
 /// dR/dtheta and dt/dtheta of every link against central differences, 1e-6 relative.
 fn check_jacobians(robot: &Robot, seed: u64) {
-    let mut rng = TestRng(seed);
+    let mut rng = TestRng::new(seed);
     let h = 1e-6;
     for _ in 0..5 {
         let cfg = random_configuration(robot, &mut rng);
@@ -311,7 +311,7 @@ fn our_barrett_matches_bh282() {
         }));
     let links: Vec<(String, String)> = links.collect();
     assert_eq!(ours.dofs.len(), 4);
-    let mut rng = TestRng(5);
+    let mut rng = TestRng::new(5);
     for _ in 0..50 {
         let cfg = random_configuration(&ours, &mut rng);
         let mut q_ref = vec![0.0; reference.dofs.len()];

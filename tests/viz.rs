@@ -8,7 +8,7 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
 
-use grasp_viz::cli::plan;
+use grasp_viz::pipeline::plan;
 use grasp_viz::scene::Scene;
 use grasp_viz::setup::Setup;
 use grasp_viz::viz::{SceneData, Viewer, METRICS};

@@ -18,7 +18,7 @@ use nalgebra::{DMatrix, Matrix6, Point3, Vector3, Vector6};
 
 pub use mesh::hull_vertex_barrier;
 pub use object::ObjectBarrier;
-pub use planes::{non_adjacent_pairs, LinkPair, SelfCollision};
+pub use planes::{non_adjacent_pairs, LinkPair, PlaneError, SelfCollision};
 
 use crate::kinematics::LinkJacobian;
 use crate::robot::ConvexHull;
@@ -166,6 +166,7 @@ impl Accumulator {
 }
 
 /// A link hull prepared for exact distance queries, in the link frame.
+#[derive(Clone, Debug)]
 pub(crate) struct HullFaces {
     /// Per triangle: its corners, unit outward normal and plane offset (`n . x = offset` on it).
     pub(crate) faces: Vec<([Point3<f64>; 3], Vector3<f64>, f64)>,

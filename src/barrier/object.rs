@@ -25,6 +25,8 @@ pub struct ObjectBarrier {
     pub weight: f64,
     /// The samples, sorted by grid cell.
     points: Vec<Point3<f64>>,
+    /// Every link's hull prepared for distance queries (`None` without a hull), built once.
+    hulls: Vec<Option<HullFaces>>,
     /// Grid origin (m), cell side (m) and cells per axis.
     origin: Point3<f64>,
     cell: f64,
@@ -37,9 +39,14 @@ pub struct ObjectBarrier {
 }
 
 impl ObjectBarrier {
-    /// The barrier over the object samples `object_points` (world frame, m) with support `d0`
-    /// (m, > 0) and scale `weight`.
-    pub fn new(object_points: &[Point3<f64>], d0: f64, weight: f64) -> ObjectBarrier {
+    /// The barrier between the links of `robot` and the object samples `object_points` (world
+    /// frame, m) with support `d0` (m, > 0) and scale `weight`.
+    pub fn new(
+        robot: &Robot,
+        object_points: &[Point3<f64>],
+        d0: f64,
+        weight: f64,
+    ) -> ObjectBarrier {
         assert!(
             d0 > 0.0,
             "the barrier support d0 must be positive, got {d0}"
@@ -62,6 +69,11 @@ impl ObjectBarrier {
             d0,
             weight,
             points: Vec::new(),
+            hulls: robot
+                .links
+                .iter()
+                .map(|l| l.hull.as_ref().map(HullFaces::new))
+                .collect(),
             origin: lo,
             cell,
             dims,
@@ -84,11 +96,6 @@ impl ObjectBarrier {
         barrier.points = keyed.into_iter().map(|(_, p)| p).collect();
         barrier.starts = starts;
         barrier
-    }
-
-    /// The object samples (in grid order, not the order given to [`new`](Self::new)).
-    pub fn points(&self) -> &[Point3<f64>] {
-        &self.points
     }
 
     fn coords(&self, p: &Point3<f64>) -> [usize; 3] {
@@ -124,21 +131,15 @@ impl ObjectBarrier {
     }
 
     /// `L_o` at the link poses `poses` with their Jacobians `jacobians` (both from
-    /// [`crate::kinematics::link_jacobians`]).
-    pub fn evaluate(
-        &self,
-        robot: &Robot,
-        poses: &[Isometry3<f64>],
-        jacobians: &[LinkJacobian],
-    ) -> BarrierValue {
-        assert_eq!(poses.len(), robot.links.len(), "one pose per link");
-        assert_eq!(jacobians.len(), robot.links.len(), "one Jacobian per link");
+    /// [`crate::kinematics::link_jacobians`] for the robot given to [`new`](Self::new)).
+    pub fn evaluate(&self, poses: &[Isometry3<f64>], jacobians: &[LinkJacobian]) -> BarrierValue {
+        assert_eq!(poses.len(), self.hulls.len(), "one pose per link");
+        assert_eq!(jacobians.len(), self.hulls.len(), "one Jacobian per link");
         let dimension = jacobians.first().map_or(0, |j| j.linear.ncols());
-        let mut acc = Accumulator::new(robot.links.len(), self.weight);
+        let mut acc = Accumulator::new(self.hulls.len(), self.weight);
         let d0 = self.d0;
-        for (l, link) in robot.links.iter().enumerate() {
-            let Some(hull) = &link.hull else { continue };
-            let faces = HullFaces::new(hull);
+        for (l, faces) in self.hulls.iter().enumerate() {
+            let Some(faces) = faces else { continue };
             let pose = &poses[l];
             let centre = pose * faces.centre;
             let reach = faces.radius + d0;

@@ -98,43 +98,58 @@ fn plane_value(n: &Vector3<f64>, n0: f64, yp: &[Point3<f64>], yq: &[Point3<f64>]
     f
 }
 
-/// The maximum-margin plane between the hulls of `p` and `q`: the perpendicular bisector of
-/// their closest points, oriented towards `p`. `Err` when the hulls touch or intersect.
+/// Why no separating plane could be placed between two links (named by their link names).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum PlaneError {
+    #[error("links `{0}` and `{1}` touch (not adjacent, so they must stay apart)")]
+    Touching(String, String),
+    #[error("links `{0}` and `{1}` intersect (not adjacent, so they must stay apart)")]
+    Intersecting(String, String),
+    #[error("links `{0}` and `{1}` are too close to separate by a plane")]
+    TooClose(String, String),
+    #[error("links `{0}` and `{1}`: no closest points found ({2})")]
+    Query(String, String, String),
+}
+
+/// The maximum-margin plane between the hulls of `p` and `q` (both must have one): the
+/// perpendicular bisector of their closest points, oriented towards `p`.
 fn max_margin_plane(
     robot: &Robot,
     poses: &[Isometry3<f64>],
     p: usize,
     q: usize,
-) -> Result<(Unit<Vector3<f64>>, f64), String> {
-    let (hp, hq) = match (&robot.links[p].hull, &robot.links[q].hull) {
-        (Some(a), Some(b)) => (a, b),
-        _ => return Err("a link has no hull".into()),
+) -> Result<(Unit<Vector3<f64>>, f64), PlaneError> {
+    let names = || (robot.links[p].name.clone(), robot.links[q].name.clone());
+    let (Some(hp), Some(hq)) = (&robot.links[p].hull, &robot.links[q].hull) else {
+        let (a, b) = names();
+        return Err(PlaneError::Query(a, b, "a link has no hull".into()));
     };
-    let name = |l: usize| &robot.links[l].name;
     let result = closest_points(&poses[p], &hp.polyhedron, &poses[q], &hq.polyhedron, 1e6)
-        .map_err(|e| format!("closest points of `{}` and `{}`: {e:?}", name(p), name(q)))?;
+        .map_err(|e| {
+            let (a, b) = names();
+            PlaneError::Query(a, b, format!("{e:?}"))
+        })?;
     match result {
         ClosestPoints::WithinMargin(a, b) => {
             let normal = Unit::try_new(a - b, 1e-12).ok_or_else(|| {
-                format!(
-                    "links `{}` and `{}` touch (not adjacent, so they must stay apart)",
-                    name(p),
-                    name(q)
-                )
+                let (a, b) = names();
+                PlaneError::Touching(a, b)
             })?;
             let mid = nalgebra::center(&a, &b);
             Ok((normal, -normal.dot(&mid.coords)))
         }
-        ClosestPoints::Intersecting => Err(format!(
-            "links `{}` and `{}` intersect (not adjacent, so they must stay apart)",
-            name(p),
-            name(q)
-        )),
-        ClosestPoints::Disjoint => Err(format!(
-            "links `{}` and `{}`: no closest points found",
-            name(p),
-            name(q)
-        )),
+        ClosestPoints::Intersecting => {
+            let (a, b) = names();
+            Err(PlaneError::Intersecting(a, b))
+        }
+        ClosestPoints::Disjoint => {
+            let (a, b) = names();
+            Err(PlaneError::Query(
+                a,
+                b,
+                "disjoint beyond the search margin".into(),
+            ))
+        }
     }
 }
 
@@ -146,7 +161,7 @@ impl SelfCollision {
         poses: &[Isometry3<f64>],
         d0: f64,
         weight: f64,
-    ) -> Result<SelfCollision, String> {
+    ) -> Result<SelfCollision, PlaneError> {
         assert!(
             d0 > 0.0,
             "the barrier support d0 must be positive, got {d0}"
@@ -159,9 +174,9 @@ impl SelfCollision {
                 world_vertices(robot, poses, q),
             );
             if !plane_value(&normal, offset, &yp, &yq, d0).is_finite() {
-                return Err(format!(
-                    "links `{}` and `{}` are too close to separate by a plane",
-                    robot.links[p].name, robot.links[q].name
+                return Err(PlaneError::TooClose(
+                    robot.links[p].name.clone(),
+                    robot.links[q].name.clone(),
                 ));
             }
             pairs.push(LinkPair {
@@ -249,58 +264,11 @@ fn newton(
         if f == 0.0 {
             break;
         }
-        let t1 = n
-            .cross(&Vector3::x())
-            .try_normalize(1e-6)
-            .unwrap_or_else(|| {
-                n.cross(&Vector3::y())
-                    .try_normalize(1e-6)
-                    .expect("a unit vector is parallel to at most one axis")
-            });
-        let t2 = n.cross(&t1);
+        let (t1, t2) = tangent_basis(&n);
         let m = n.dot(&c) + n0;
-        // Parameters z = (a1, a2, m): s = sign (<n(a), y - c> + m).
-        let mut grad = Vector3::zeros();
-        let mut gauss = Matrix3::zeros();
-        let mut curv = 0.0;
-        for (ys, sign) in [(yp, 1.0), (yq, -1.0)] {
-            for y in ys {
-                let r = y.coords - c;
-                let s = sign * (n.dot(&r) + m);
-                let (_, db, ddb) = barrier(s, d0);
-                if db == 0.0 && ddb == 0.0 {
-                    continue;
-                }
-                let nr = n.cross(&r);
-                let g = Vector3::new(t1.dot(&nr), t2.dot(&nr), 1.0) * sign;
-                grad += g * db;
-                gauss += g * g.transpose() * ddb;
-                // d2s/da2 = -sign <n, r> I (second-order term of the rotation).
-                curv += db * (-sign * n.dot(&r));
-            }
-        }
-        let mut hess = gauss;
-        hess[(0, 0)] += curv;
-        hess[(1, 1)] += curv;
-        let damping = 1e-9 * gauss.trace().max(1e-300);
-        let step = (hess + Matrix3::identity() * damping)
-            .cholesky()
-            .or_else(|| (gauss + Matrix3::identity() * damping).cholesky())
-            .map(|ch| -ch.solve(&grad));
-        let Some(mut step) = step else { break };
-        if !step.iter().all(|x| x.is_finite()) {
+        let Some((step, slope)) = newton_step(&n, m, &c, (&t1, &t2), (yp, yq), d0) else {
             break;
-        }
-        // Keep the rotation small and the offset within the barrier's reach.
-        let angle = step.xy().norm();
-        let scale = (0.3 / angle.max(1e-300))
-            .min(d0 / step.z.abs().max(1e-300))
-            .min(1.0);
-        step *= scale;
-        let slope = grad.dot(&step);
-        if slope >= 0.0 {
-            break;
-        }
+        };
         let mut t = 1.0;
         let mut accepted = false;
         for _ in 0..40 {
@@ -321,4 +289,68 @@ fn newton(
         }
     }
     (n, n0, f)
+}
+
+/// Two unit vectors that complete `n` to a right-handed orthonormal basis.
+fn tangent_basis(n: &Unit<Vector3<f64>>) -> (Vector3<f64>, Vector3<f64>) {
+    let t1 = n
+        .cross(&Vector3::x())
+        .try_normalize(1e-6)
+        .unwrap_or_else(|| {
+            n.cross(&Vector3::y())
+                .try_normalize(1e-6)
+                .expect("a unit vector is parallel to at most one axis")
+        });
+    (t1, n.cross(&t1))
+}
+
+/// The damped Newton step in the parameters `z = (a1, a2, m)` of the plane
+/// `s = sign (<n(a), y - c> + m)` (`n(a) = exp([a1 t1 + a2 t2]x) n`), scaled so the rotation
+/// stays small and the offset within the barrier's reach, with the slope of the barrier along
+/// it; `None` when there is no descent step.
+fn newton_step(
+    n: &Unit<Vector3<f64>>,
+    m: f64,
+    c: &Vector3<f64>,
+    (t1, t2): (&Vector3<f64>, &Vector3<f64>),
+    (yp, yq): (&[Point3<f64>], &[Point3<f64>]),
+    d0: f64,
+) -> Option<(Vector3<f64>, f64)> {
+    let mut grad = Vector3::zeros();
+    let mut gauss = Matrix3::zeros();
+    let mut curv = 0.0;
+    for (ys, sign) in [(yp, 1.0), (yq, -1.0)] {
+        for y in ys {
+            let r = y.coords - c;
+            let s = sign * (n.dot(&r) + m);
+            let (_, db, ddb) = barrier(s, d0);
+            if db == 0.0 && ddb == 0.0 {
+                continue;
+            }
+            let nr = n.cross(&r);
+            let g = Vector3::new(t1.dot(&nr), t2.dot(&nr), 1.0) * sign;
+            grad += g * db;
+            gauss += g * g.transpose() * ddb;
+            // d2s/da2 = -sign <n, r> I (second-order term of the rotation).
+            curv += db * (-sign * n.dot(&r));
+        }
+    }
+    let mut hess = gauss;
+    hess[(0, 0)] += curv;
+    hess[(1, 1)] += curv;
+    let damping = 1e-9 * gauss.trace().max(1e-300);
+    let mut step = (hess + Matrix3::identity() * damping)
+        .cholesky()
+        .or_else(|| (gauss + Matrix3::identity() * damping).cholesky())
+        .map(|ch| -ch.solve(&grad))?;
+    if !step.iter().all(|x| x.is_finite()) {
+        return None;
+    }
+    let angle = step.xy().norm();
+    let scale = (0.3 / angle.max(1e-300))
+        .min(d0 / step.z.abs().max(1e-300))
+        .min(1.0);
+    step *= scale;
+    let slope = grad.dot(&step);
+    (slope < 0.0).then_some((step, slope))
 }

@@ -79,6 +79,13 @@ impl KernelMoments {
     }
 }
 
+/// `int_plane K(|x - y|) dy = pi alpha` (m^2): the kernel integral over a plane through `x`, the
+/// contact strength of a flat surface touching a sample. It normalises contact strengths and the
+/// grasp quality so that their size does not change with alpha.
+pub fn plane_integral(alpha: f64) -> f64 {
+    std::f64::consts::PI * alpha
+}
+
 /// An axis-aligned box of space an evaluator clusters samples into (the boxes of the fast Gauss
 /// transform, the cells of a grid), for the viewer.
 #[derive(Clone, Copy, Debug, PartialEq)]

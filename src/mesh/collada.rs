@@ -11,11 +11,42 @@ use mesh_loader::Mesh;
 use nalgebra::{Matrix3, Matrix4, Rotation3, Unit, Vector3};
 use roxmltree::{Document, Node};
 
-use super::load::{append, parse, Format};
+use super::mesh_loader::{append, parse, Format};
 use super::{MeshError, TriMesh};
 
 /// Nesting depth of `<instance_node>` references beyond which a document counts as cyclic.
 const MAX_DEPTH: usize = 64;
+
+/// What is wrong with a COLLADA document's scene graph.
+#[derive(Debug, thiserror::Error)]
+enum ColladaError {
+    #[error("the root element is not <COLLADA>")]
+    NotCollada,
+    #[error("nodes nested deeper than {MAX_DEPTH} (cyclic <instance_node>?)")]
+    TooDeep,
+    #[error("<{element}> without url")]
+    NoUrl { element: String },
+    #[error("<{element}> refers to a missing {url:?}")]
+    Missing { element: &'static str, url: String },
+    #[error("<rotate> has a zero axis")]
+    ZeroAxis,
+    #[error("node transform <{transform}> is not supported")]
+    Unsupported { transform: String },
+    #[error("{element} value {value:?}: {reason}")]
+    Number {
+        element: &'static str,
+        value: String,
+        reason: String,
+    },
+    #[error("<{element}> has {found} numbers instead of {expected}")]
+    Count {
+        element: String,
+        found: usize,
+        expected: usize,
+    },
+    #[error("unknown <up_axis> {0:?} (expected X_UP, Y_UP or Z_UP)")]
+    UpAxis(String),
+}
 
 /// The triangles of the COLLADA document `text` in metres, Z up: every instanced geometry mapped
 /// by `U · R · M_1 · … · M_n` (the node transforms from the root down, `R` the `<unit meter>`
@@ -28,16 +59,20 @@ pub(super) fn load(text: &str, path: &Path, origin: &str) -> Result<TriMesh, Mes
         reason,
     };
     let document = Document::parse(text).map_err(|e| error(e.to_string()))?;
+    let error = |e: ColladaError| error(e.to_string());
     let root = document.root_element();
     if !root.has_tag_name("COLLADA") {
-        return Err(error("the root element is not <COLLADA>".to_owned()));
+        return Err(error(ColladaError::NotCollada));
     }
     let asset = child(root, "asset");
     let unit = match asset.and_then(|a| child(a, "unit")?.attribute("meter")) {
-        Some(meter) => meter
-            .trim()
-            .parse::<f64>()
-            .map_err(|e| error(format!("<unit meter={meter:?}>: {e}")))?,
+        Some(meter) => meter.trim().parse::<f64>().map_err(|e| {
+            error(ColladaError::Number {
+                element: "unit meter",
+                value: meter.to_owned(),
+                reason: e.to_string(),
+            })
+        })?,
         None => 1.0,
     };
     let up = up_axis(asset).map_err(error)?;
@@ -53,7 +88,7 @@ pub(super) fn load(text: &str, path: &Path, origin: &str) -> Result<TriMesh, Mes
     for range in scene_ranges {
         geometry_text.replace_range(range, "");
     }
-    let scene = parse(Format::Collada, geometry_text.as_bytes(), path).map_err(error)?;
+    let scene = parse(Format::Collada, geometry_text.as_bytes(), path, origin)?;
     let geometries: HashMap<&str, &Mesh> = scene.meshes.iter().map(|m| (&*m.name, m)).collect();
 
     let mut instances = Vec::new();
@@ -70,9 +105,10 @@ pub(super) fn load(text: &str, path: &Path, origin: &str) -> Result<TriMesh, Mes
     };
     for (id, transform) in instances {
         let geometry = geometries.get(id).ok_or_else(|| {
-            error(format!(
-                "<instance_geometry> refers to a missing geometry {id:?}"
-            ))
+            error(ColladaError::Missing {
+                element: "instance_geometry",
+                url: id.to_owned(),
+            })
         })?;
         let (first_vertex, first_triangle) = (mesh.vertices.len(), mesh.triangles.len());
         append(&mut mesh, geometry, origin)?;
@@ -119,25 +155,25 @@ fn walk<'a>(
     depth: usize,
     document: &'a Document<'_>,
     instances: &mut Vec<(&'a str, Matrix4<f64>)>,
-) -> Result<(), String> {
+) -> Result<(), ColladaError> {
     if depth > MAX_DEPTH {
-        return Err(format!(
-            "nodes nested deeper than {MAX_DEPTH} (cyclic <instance_node>?)"
-        ));
+        return Err(ColladaError::TooDeep);
     }
     let transform = parent * local_transform(node)?;
     for element in node.children().filter(Node::is_element) {
         let url = || {
-            element
-                .attribute("url")
-                .ok_or_else(|| format!("<{}> without url", element.tag_name().name()))
+            element.attribute("url").ok_or_else(|| ColladaError::NoUrl {
+                element: element.tag_name().name().to_owned(),
+            })
         };
         match element.tag_name().name() {
             "node" => walk(element, transform, depth + 1, document, instances)?,
             "instance_node" => {
                 let url = url()?;
-                let target = by_url(document, url)
-                    .ok_or_else(|| format!("<instance_node> refers to a missing node {url:?}"))?;
+                let target = by_url(document, url).ok_or_else(|| ColladaError::Missing {
+                    element: "instance_node",
+                    url: url.to_owned(),
+                })?;
                 walk(target, transform, depth + 1, document, instances)?;
             }
             "instance_geometry" => {
@@ -152,7 +188,7 @@ fn walk<'a>(
 
 /// The product `T_1 · … · T_k` of a node's transform elements in document order (COLLADA
 /// post-multiplies them); angles of `<rotate>` are in degrees.
-fn local_transform(node: Node<'_, '_>) -> Result<Matrix4<f64>, String> {
+fn local_transform(node: Node<'_, '_>) -> Result<Matrix4<f64>, ColladaError> {
     let mut transform = Matrix4::identity();
     for element in node.children().filter(Node::is_element) {
         let factor = match element.tag_name().name() {
@@ -162,12 +198,14 @@ fn local_transform(node: Node<'_, '_>) -> Result<Matrix4<f64>, String> {
             "rotate" => {
                 let [x, y, z, degrees] = numbers(element)?;
                 let axis =
-                    Unit::try_new(Vector3::new(x, y, z), 0.0).ok_or("<rotate> has a zero axis")?;
+                    Unit::try_new(Vector3::new(x, y, z), 0.0).ok_or(ColladaError::ZeroAxis)?;
                 Rotation3::from_axis_angle(&axis, degrees.to_radians()).to_homogeneous()
             }
             "scale" => Matrix4::new_nonuniform_scaling(&numbers::<3>(element)?.into()),
             name @ ("lookat" | "skew") => {
-                return Err(format!("node transform <{name}> is not supported"))
+                return Err(ColladaError::Unsupported {
+                    transform: name.to_owned(),
+                })
             }
             _ => continue,
         };
@@ -177,17 +215,28 @@ fn local_transform(node: Node<'_, '_>) -> Result<Matrix4<f64>, String> {
 }
 
 /// The `N` numbers of an element's text.
-fn numbers<const N: usize>(element: Node<'_, '_>) -> Result<[f64; N], String> {
+fn numbers<const N: usize>(element: Node<'_, '_>) -> Result<[f64; N], ColladaError> {
     let name = element.tag_name().name();
     let values = element
         .text()
         .unwrap_or_default()
         .split_whitespace()
-        .map(|v| v.parse().map_err(|e| format!("<{name}> value {v:?}: {e}")))
-        .collect::<Result<Vec<f64>, String>>()?;
+        .map(|v| {
+            v.parse()
+                .map_err(|e: std::num::ParseFloatError| ColladaError::Number {
+                    element: "node transform",
+                    value: format!("<{name}> {v}"),
+                    reason: e.to_string(),
+                })
+        })
+        .collect::<Result<Vec<f64>, ColladaError>>()?;
     values
         .try_into()
-        .map_err(|v: Vec<f64>| format!("<{name}> has {} numbers instead of {N}", v.len()))
+        .map_err(|v: Vec<f64>| ColladaError::Count {
+            element: name.to_owned(),
+            found: v.len(),
+            expected: N,
+        })
 }
 
 /// The `<up_axis>` of a COLLADA document.
@@ -200,7 +249,7 @@ enum UpAxis {
 
 /// Reads `<asset><up_axis>`. A document without it is taken as Z up, as mesh-loader takes it
 /// (COLLADA's nominal default would be `Y_UP`).
-fn up_axis(asset: Option<Node<'_, '_>>) -> Result<UpAxis, String> {
+fn up_axis(asset: Option<Node<'_, '_>>) -> Result<UpAxis, ColladaError> {
     let text = asset
         .and_then(|a| child(a, "up_axis"))
         .and_then(|n| n.text())
@@ -209,9 +258,7 @@ fn up_axis(asset: Option<Node<'_, '_>>) -> Result<UpAxis, String> {
         None | Some("Z_UP") => Ok(UpAxis::Z),
         Some("Y_UP") => Ok(UpAxis::Y),
         Some("X_UP") => Ok(UpAxis::X),
-        Some(other) => Err(format!(
-            "unknown <up_axis> {other:?} (expected X_UP, Y_UP or Z_UP)"
-        )),
+        Some(other) => Err(ColladaError::UpAxis(other.to_owned())),
     }
 }
 

@@ -6,6 +6,7 @@
 mod collada;
 mod error;
 mod load;
+mod mesh_loader;
 mod normalize;
 mod poisson;
 

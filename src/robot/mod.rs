@@ -12,10 +12,11 @@ use std::path::PathBuf;
 
 use nalgebra::{Isometry3, Unit, Vector3};
 
-pub use hull::ConvexHull;
+pub use hull::{ConvexHull, HullError};
 pub use shape::{Geometry, Shape};
 
 use crate::mesh::{MeshError, SurfaceSamples};
+use crate::rng::derive_seed;
 
 /// A robot hand loaded from a URDF.
 #[derive(Clone, Debug)]
@@ -187,24 +188,15 @@ impl Robot {
                 link.hull
                     .as_ref()
                     .map(|hull| {
-                        crate::mesh::poisson_disk(&hull.mesh, r, link_seed(seed, i)).map_err(
-                            |source| RobotError::Mesh {
+                        crate::mesh::poisson_disk(&hull.mesh, r, derive_seed(seed, i as u64))
+                            .map_err(|source| RobotError::Mesh {
                                 path: self.urdf.clone(),
                                 link: link.name.clone(),
                                 source: source.with_origin("its convex hull"),
-                            },
-                        )
+                            })
                     })
                     .transpose()
             })
             .collect()
     }
-}
-
-/// A per-link seed: splitmix64 of (seed, link index), so neighbouring links get unrelated streams.
-fn link_seed(seed: u64, link: usize) -> u64 {
-    let mut z = seed ^ (link as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
 }

@@ -5,7 +5,9 @@ use std::path::{Path, PathBuf};
 
 use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
 
-use super::{ConvexHull, Dof, Drive, Geometry, Joint, JointKind, Link, Robot, RobotError, Shape};
+use super::{
+    ConvexHull, Dof, Drive, Geometry, HullError, Joint, JointKind, Link, Robot, RobotError, Shape,
+};
 
 pub(super) fn load(path: &Path) -> Result<Robot, RobotError> {
     let path = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
@@ -51,38 +53,9 @@ pub(super) fn load(path: &Path) -> Result<Robot, RobotError> {
 
     let mut links = Vec::with_capacity(link_order.len());
     for (i, &l) in link_order.iter().enumerate() {
-        let link = &urdf.links[l];
-        let located = |what: &str| format!("link `{}` {what}", link.name);
-        let visual = link
-            .visual
-            .iter()
-            .map(|v| convert_geometry(&v.origin, &v.geometry, &folder, &located("visual"), &err))
-            .collect::<Result<Vec<_>, _>>()?;
-        let collision = if link.collision.is_empty() {
-            visual.clone()
-        } else {
-            link.collision
-                .iter()
-                .map(|c| {
-                    convert_geometry(&c.origin, &c.geometry, &folder, &located("collision"), &err)
-                })
-                .collect::<Result<Vec<_>, _>>()?
-        };
-        let hull = build_hull(&collision).map_err(|e| match e {
-            HullFailure::Mesh(source) => RobotError::Mesh {
-                path: path.clone(),
-                link: link.name.clone(),
-                source,
-            },
-            HullFailure::Degenerate(m) => err(format!("link `{}`: {m}", link.name)),
-        })?;
-        links.push(Link {
-            name: link.name.clone(),
-            parent_joint: joint_of_child.get(&i).copied(),
-            collision,
-            visual,
-            hull,
-        });
+        let mut link = convert_link(&urdf.links[l], &folder, &path, &err)?;
+        link.parent_joint = joint_of_child.get(&i).copied();
+        links.push(link);
     }
 
     Ok(Robot {
@@ -92,6 +65,44 @@ pub(super) fn load(path: &Path) -> Result<Robot, RobotError> {
         joints,
         dofs,
         warnings,
+    })
+}
+
+/// A URDF link with its geometry and hull (its parent joint is set by the caller).
+fn convert_link(
+    link: &urdf_rs::Link,
+    folder: &Path,
+    path: &Path,
+    err: &impl Fn(String) -> RobotError,
+) -> Result<Link, RobotError> {
+    let located = |what: &str| format!("link `{}` {what}", link.name);
+    let visual = link
+        .visual
+        .iter()
+        .map(|v| convert_geometry(&v.origin, &v.geometry, folder, &located("visual"), err))
+        .collect::<Result<Vec<_>, _>>()?;
+    let collision = if link.collision.is_empty() {
+        visual.clone()
+    } else {
+        link.collision
+            .iter()
+            .map(|c| convert_geometry(&c.origin, &c.geometry, folder, &located("collision"), err))
+            .collect::<Result<Vec<_>, _>>()?
+    };
+    let hull = build_hull(&collision).map_err(|e| match e {
+        HullFailure::Mesh(source) => RobotError::Mesh {
+            path: path.to_path_buf(),
+            link: link.name.clone(),
+            source,
+        },
+        HullFailure::Degenerate(m) => err(format!("link `{}`: {m}", link.name)),
+    })?;
+    Ok(Link {
+        name: link.name.clone(),
+        parent_joint: None,
+        collision,
+        visual,
+        hull,
     })
 }
 
@@ -295,38 +306,8 @@ fn resolve_drives(
         if joints[i].mimics.is_none() || joints[i].kind == JointKind::Fixed {
             continue;
         }
-        // Follow the chain i -> leader -> ... to a joint that is not a mimic.
-        let (mut multiplier, mut offset) = (1.0, 0.0);
-        let mut current = i;
-        let mut seen = vec![i];
-        while let Some(m) = mimic_of.get(joints[current].name.as_str()) {
-            let leader = *index.get(&m.joint).ok_or_else(|| {
-                err(format!(
-                    "joint `{}` mimics joint `{}`, which does not exist",
-                    joints[current].name, m.joint
-                ))
-            })?;
-            let (a, b) = (m.multiplier.unwrap_or(1.0), m.offset.unwrap_or(0.0));
-            if !a.is_finite() || !b.is_finite() {
-                return Err(err(format!(
-                    "joint `{}`: <mimic multiplier=\"{a}\" offset=\"{b}\"> must be finite",
-                    joints[current].name
-                )));
-            }
-            // value(current) = a * value(leader) + b
-            offset += multiplier * b;
-            multiplier *= a;
-            if seen.contains(&leader) {
-                return Err(err(format!(
-                    "joint `{}`: its <mimic> chain loops back on itself",
-                    joints[i].name
-                )));
-            }
-            seen.push(leader);
-            current = leader;
-        }
-        let leader = &joints[current];
-        joints[i].drive = match leader.drive {
+        let (leader, multiplier, offset) = mimic_chain(i, joints, &mimic_of, &index, err)?;
+        joints[i].drive = match joints[leader].drive {
             Drive::Locked { value } => Drive::Locked {
                 value: multiplier * value + offset,
             },
@@ -336,31 +317,84 @@ fn resolve_drives(
                 offset,
             },
         };
-        // Keep the mimic joint inside its own limits: narrow the DOF's bounds.
-        if let Drive::Dof {
-            dof,
-            multiplier,
-            offset,
-        } = joints[i].drive
-        {
-            let (lo, hi) = (joints[i].lower, joints[i].upper);
-            if multiplier != 0.0 && (lo < hi) {
-                let (a, b) = ((lo - offset) / multiplier, (hi - offset) / multiplier);
-                let d = &mut dofs[dof];
-                d.lower = d.lower.max(a.min(b));
-                d.upper = d.upper.min(a.max(b));
-                if d.lower > d.upper + 1e-12 {
-                    return Err(err(format!(
-                        "joint `{}` mimics `{}` with limits that no value of `{}` satisfies \
-                         together with its own: check the <limit> and <mimic> elements",
-                        joints[i].name, d.name, d.name
-                    )));
-                }
-                d.upper = d.upper.max(d.lower);
-            }
-        }
+        narrow_bounds(&joints[i], &mut dofs, err)?;
     }
     Ok(dofs)
+}
+
+/// Follows the mimic chain from joint `i` to the first joint that mimics nothing: returns that
+/// leader and `(multiplier, offset)` with `value(i) = multiplier * value(leader) + offset`.
+fn mimic_chain(
+    i: usize,
+    joints: &[Joint],
+    mimic_of: &HashMap<&str, &urdf_rs::Mimic>,
+    index: &HashMap<String, usize>,
+    err: &impl Fn(String) -> RobotError,
+) -> Result<(usize, f64, f64), RobotError> {
+    let (mut multiplier, mut offset) = (1.0, 0.0);
+    let mut current = i;
+    let mut seen = vec![i];
+    while let Some(m) = mimic_of.get(joints[current].name.as_str()) {
+        let leader = *index.get(&m.joint).ok_or_else(|| {
+            err(format!(
+                "joint `{}` mimics joint `{}`, which does not exist",
+                joints[current].name, m.joint
+            ))
+        })?;
+        let (a, b) = (m.multiplier.unwrap_or(1.0), m.offset.unwrap_or(0.0));
+        if !a.is_finite() || !b.is_finite() {
+            return Err(err(format!(
+                "joint `{}`: <mimic multiplier=\"{a}\" offset=\"{b}\"> must be finite",
+                joints[current].name
+            )));
+        }
+        // value(current) = a * value(leader) + b
+        offset += multiplier * b;
+        multiplier *= a;
+        if seen.contains(&leader) {
+            return Err(err(format!(
+                "joint `{}`: its <mimic> chain loops back on itself",
+                joints[i].name
+            )));
+        }
+        seen.push(leader);
+        current = leader;
+    }
+    Ok((current, multiplier, offset))
+}
+
+/// Keeps a mimic joint inside its own limits by narrowing the bounds of the DOF it follows.
+fn narrow_bounds(
+    joint: &Joint,
+    dofs: &mut [Dof],
+    err: &impl Fn(String) -> RobotError,
+) -> Result<(), RobotError> {
+    let Drive::Dof {
+        dof,
+        multiplier,
+        offset,
+    } = joint.drive
+    else {
+        return Ok(());
+    };
+    let (lo, hi) = (joint.lower, joint.upper);
+    let has_range = lo < hi; // false for NaN limits too
+    if multiplier == 0.0 || !has_range {
+        return Ok(());
+    }
+    let (a, b) = ((lo - offset) / multiplier, (hi - offset) / multiplier);
+    let d = &mut dofs[dof];
+    d.lower = d.lower.max(a.min(b));
+    d.upper = d.upper.min(a.max(b));
+    if d.lower > d.upper + 1e-12 {
+        return Err(err(format!(
+            "joint `{}` mimics `{}` with limits that no value of `{}` satisfies together with \
+             its own: check the <limit> and <mimic> elements",
+            joint.name, d.name, d.name
+        )));
+    }
+    d.upper = d.upper.max(d.lower);
+    Ok(())
 }
 
 fn pose(p: &urdf_rs::Pose) -> Option<Isometry3<f64>> {
@@ -434,11 +468,9 @@ fn convert_geometry(
 /// paths relative to the URDF's folder. A package NAME is searched in the URDF's folder and its
 /// parents: a folder called NAME there (or the folder itself), else a folder whose
 /// `package.xml` declares NAME (ROS packages need not be named like their folder).
-pub(super) fn resolve_mesh_path(filename: &str, folder: &Path) -> Result<PathBuf, String> {
+pub(super) fn resolve_mesh_path(filename: &str, folder: &Path) -> Result<PathBuf, MeshPathError> {
     if let Some(rest) = filename.strip_prefix("package://") {
-        let (package, inner) = rest.split_once('/').ok_or_else(|| {
-            "a package:// reference must be package://NAME/path/to/mesh".to_string()
-        })?;
+        let (package, inner) = rest.split_once('/').ok_or(MeshPathError::BadPackageUri)?;
         let by_name = folder.ancestors().flat_map(|dir| {
             [dir.join(package), dir.to_path_buf()]
                 .into_iter()
@@ -458,27 +490,37 @@ pub(super) fn resolve_mesh_path(filename: &str, folder: &Path) -> Result<PathBuf
             }
             searched.push(full.display().to_string());
         }
-        return Err(format!(
-            "package `{package}` with this file was not found in the URDF's folder or its \
-             parents (tried: {}); put the package folder `{package}` beside or above the URDF, \
-             or use a path relative to the URDF",
-            if searched.is_empty() {
+        return Err(MeshPathError::PackageNotFound {
+            package: package.to_owned(),
+            tried: if searched.is_empty() {
                 "no folder of that name or with that package.xml".to_string()
             } else {
                 searched.join(", ")
-            }
-        ));
+            },
+        });
     }
     let plain = filename.strip_prefix("file://").unwrap_or(filename);
     let full = folder.join(plain);
     if full.is_file() {
         Ok(full)
     } else {
-        Err(format!(
-            "no such file {} (relative paths start at the URDF's folder)",
-            full.display()
-        ))
+        Err(MeshPathError::NoSuchFile(full))
     }
+}
+
+/// Why a URDF mesh reference does not lead to a file.
+#[derive(Debug, thiserror::Error)]
+pub(super) enum MeshPathError {
+    #[error("a package:// reference must be package://NAME/path/to/mesh")]
+    BadPackageUri,
+    #[error(
+        "package `{package}` with this file was not found in the URDF's folder or its parents \
+         (tried: {tried}); put the package folder `{package}` beside or above the URDF, or use a \
+         path relative to the URDF"
+    )]
+    PackageNotFound { package: String, tried: String },
+    #[error("no such file {} (relative paths start at the URDF's folder)", .0.display())]
+    NoSuchFile(PathBuf),
 }
 
 /// Whether `dir/package.xml` declares `<name>package</name>`.
@@ -489,7 +531,7 @@ fn declares_package(dir: &Path, package: &str) -> bool {
 
 enum HullFailure {
     Mesh(crate::mesh::MeshError),
-    Degenerate(String),
+    Degenerate(HullError),
 }
 
 fn build_hull(geometry: &[Geometry]) -> Result<Option<ConvexHull>, HullFailure> {

@@ -7,7 +7,7 @@
 //! | `object/samples` | static positions, colours per iteration | samples coloured by contact strength |
 //! | `hand/<link>` | per iteration | the link's world pose (Transform3D) |
 //! | `hand/<link>/hull`, `hand/<link>/visual` | static | the link's hull and visual meshes |
-//! | `fgt/boxes` | per alpha stage | clustering boxes of side `2 sqrt(alpha)` |
+//! | `fgt/boxes` | when they change | the boxes or cells the kernel evaluator used |
 //! | `planes` | per iteration | separating planes between link pairs, translucent quads |
 //! | `contacts/forces` | per iteration | contact forces of the binding wrench direction |
 //! | `metrics/{q_inf,merit,step,rho,barrier_object,barrier_self}` | per iteration | scalars |
@@ -34,15 +34,14 @@ pub const METRICS: [&str; 6] = [
     "barrier_self",
 ];
 
-/// Contact strengths `c / (pi alpha)` at or above this get a force arrow.
-const FORCE_THRESHOLD: f64 = 0.05;
 /// Length of the arrow of a full-strength unit normal force, m.
 const FORCE_ARROW_LENGTH: f64 = 0.02;
 
 pub struct Logger {
     rec: rerun::RecordingStream,
     scene: SceneData,
-    last_alpha: Option<f64>,
+    /// The generation of the kernel cells logged last.
+    kernel_generation: Option<u64>,
 }
 
 fn f32s(p: &Point3<f64>) -> [f32; 3] {
@@ -107,7 +106,7 @@ impl Logger {
         Ok(Logger {
             rec,
             scene,
-            last_alpha: None,
+            kernel_generation: None,
         })
     }
 
@@ -126,40 +125,37 @@ impl Logger {
                 ),
             )?;
         }
-        // Contact strength normalised by pi alpha (a plane touching a sample): one fixed scale
-        // [0, 1] for the whole run, whatever alpha the continuation is at.
-        let norm = std::f64::consts::PI * it.alpha;
+        // Contact strength on one fixed scale [0, 1] for the whole run, whatever alpha the
+        // continuation is at (the iterate carries it normalised).
         rec.log(
             "object/samples",
             &rerun::Points3D::update_fields()
-                .with_colors(it.contact_strength.iter().map(|c| viridis(c / norm))),
+                .with_colors(it.contact_strength.iter().map(|&s| viridis(s))),
         )?;
-        if self.last_alpha != Some(it.alpha) {
-            let boxes = self.scene.fgt_boxes(it.alpha);
+        if self.kernel_generation != Some(it.kernel_generation) {
+            let cells = &it.kernel_cells;
             rec.log(
                 "fgt/boxes",
                 &rerun::Boxes3D::from_centers_and_half_sizes(
-                    boxes.iter().map(|(c, _)| f32s(c)),
-                    boxes.iter().map(|(_, h)| [*h as f32; 3]),
+                    cells.iter().map(|c| f32s(&c.centre)),
+                    cells.iter().map(|c| {
+                        let h = c.half_extent;
+                        [h.x as f32, h.y as f32, h.z as f32]
+                    }),
                 )
                 .with_colors([rerun::Color::from_unmultiplied_rgba(150, 150, 150, 40)]),
             )?;
-            self.last_alpha = Some(it.alpha);
+            self.kernel_generation = Some(it.kernel_generation);
         }
         self.planes(it)?;
-        let forces = self.scene.contact_forces(
-            it.binding_direction,
-            &it.contact_strength,
-            it.alpha,
-            FORCE_THRESHOLD,
-        );
+        let forces = &it.contact_forces;
         rec.log(
             "contacts/forces",
-            &rerun::Arrows3D::from_vectors(forces.iter().map(|(_, f)| {
-                let v = f * FORCE_ARROW_LENGTH;
+            &rerun::Arrows3D::from_vectors(forces.iter().map(|c| {
+                let v = c.force * FORCE_ARROW_LENGTH;
                 [v.x as f32, v.y as f32, v.z as f32]
             }))
-            .with_origins(forces.iter().map(|(x, _)| f32s(x)))
+            .with_origins(forces.iter().map(|c| f32s(&c.point)))
             .with_colors([rerun::Color::from_rgb(255, 200, 0)]),
         )?;
         let values = [

@@ -4,6 +4,7 @@
 use std::path::PathBuf;
 
 use grasp_viz::mesh::TriMesh;
+use grasp_viz::rng::SplitMix64;
 use nalgebra::Point3;
 
 /// The repository root.
@@ -26,22 +27,17 @@ pub fn fixture(relative: &str) -> Option<PathBuf> {
     }
 }
 
-/// A small deterministic generator (splitmix64) for random test configurations.
-pub struct TestRng(pub u64);
+/// A small deterministic generator for random test configurations: the crate's SplitMix64.
+pub struct TestRng(SplitMix64);
 
 impl TestRng {
-    pub fn next_f64(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
+    pub fn new(seed: u64) -> Self {
+        TestRng(SplitMix64::new(seed))
     }
 
     /// Uniform in [lo, hi].
     pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next_f64()
+        lo + (hi - lo) * self.0.uniform()
     }
 }
 

@@ -1,0 +1,197 @@
+//! One pipeline from a scene file to a result: load, sample, check, plan, measure, report. The
+//! command line, the tests and the batch and benchmark commands all go through it.
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicBool;
+
+use crate::kernel::BruteForce;
+use crate::metrics::GraspMetrics;
+use crate::planner::{Iterate, PlanInput, Planner};
+use crate::problem::{GraspProblem, ProblemError, QInf};
+use crate::report::{write_atomically, PlanReport};
+use crate::robot::RobotError;
+use crate::scene::{Scene, SceneError};
+use crate::setup::{Setup, SetupError};
+
+/// Command-line values that win over the scene's, for tuning.
+#[derive(clap::Args, Debug, Default, Clone, PartialEq)]
+pub struct Overrides {
+    /// SQP iteration limit (overrides `solver.max_iterations`).
+    #[arg(long = "max-iters")]
+    pub max_iterations: Option<usize>,
+    /// Initial kernel width alpha in m^2 (overrides `kernel.alpha`; the continuation never
+    /// goes above it).
+    #[arg(long, allow_negative_numbers = true)]
+    pub alpha: Option<f64>,
+    /// Poisson-disk radius in m (overrides `sampling.radius`).
+    #[arg(long, allow_negative_numbers = true)]
+    pub radius: Option<f64>,
+    /// Random seed (overrides `seed`).
+    #[arg(long)]
+    pub seed: Option<u64>,
+}
+
+/// A command-line value that cannot be used.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{flag} {value}: give a finite value > 0 in {unit}")]
+pub struct OverrideError {
+    pub flag: &'static str,
+    pub value: f64,
+    pub unit: &'static str,
+}
+
+/// `value` if it is finite and positive, else the error naming the flag and its unit.
+pub fn positive_flag(
+    flag: &'static str,
+    value: f64,
+    unit: &'static str,
+) -> Result<f64, OverrideError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(OverrideError { flag, value, unit })
+    }
+}
+
+impl Overrides {
+    /// Applies the overrides to a loaded scene; a bad value is an error naming the flag.
+    pub fn apply(&self, scene: &mut Scene) -> Result<(), OverrideError> {
+        let positive = positive_flag;
+        if let Some(n) = self.max_iterations {
+            scene.solver.max_iterations = n;
+        }
+        if let Some(a) = self.alpha {
+            scene.kernel.alpha = positive("--alpha", a, "m^2")?;
+        }
+        if let Some(r) = self.radius {
+            scene.sampling.radius = positive("--radius", r, "m")?;
+        }
+        if let Some(s) = self.seed {
+            scene.seed = s;
+        }
+        Ok(())
+    }
+}
+
+/// Why a run could not be made; [`Error::exit_code`] tells the command line how to end.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    #[error(transparent)]
+    Scene(#[from] SceneError),
+    #[error(transparent)]
+    Setup(#[from] SetupError),
+    #[error(transparent)]
+    Override(#[from] OverrideError),
+    #[error(transparent)]
+    Robot(#[from] RobotError),
+    #[error("scene {scene}: {source}; open the hand or change `robot.joints`")]
+    Problem {
+        scene: String,
+        #[source]
+        source: ProblemError,
+    },
+    #[error("cannot write {}: {source}; check that the folder exists and is writable", path.display())]
+    Output {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+}
+
+/// Exit codes of the command line.
+pub mod exit {
+    /// The plan converged or reached its iteration limit; the result is written.
+    pub const SUCCESS: u8 = 0;
+    /// An output file could not be written.
+    pub const OUTPUT: u8 = 1;
+    /// Bad input: a command-line value, the scene, a URDF or a mesh, or an initial pose in
+    /// collision. Nothing was planned.
+    pub const BAD_INPUT: u8 = 2;
+    /// The plan failed (the result is written with `"status": "failed"`).
+    pub const PLAN_FAILED: u8 = 3;
+    /// Interrupted by Ctrl-C (the result is written with `"status": "interrupted"`).
+    pub const INTERRUPTED: u8 = 130;
+}
+
+impl Error {
+    /// The exit code for this error ([`exit`]).
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            Error::Output { .. } => exit::OUTPUT,
+            _ => exit::BAD_INPUT,
+        }
+    }
+}
+
+/// Loads and prepares the scene file `path` with the overrides applied.
+pub fn load(path: &Path, overrides: &Overrides) -> Result<Setup, Error> {
+    let mut scene = Scene::load(path)?;
+    overrides.apply(&mut scene)?;
+    Ok(Setup::load(scene)?)
+}
+
+/// Plans `setup` and measures the result; `observer` sees every accepted iterate and `stop`
+/// ends the run at the end of an iteration.
+pub fn plan(
+    setup: &Setup,
+    stop: &AtomicBool,
+    observer: &mut dyn FnMut(&Iterate),
+) -> Result<PlanReport, Error> {
+    let params = &setup.params;
+    let evaluator = BruteForce::new(&setup.object_samples.points, params.continuation.alpha);
+    let objective = QInf::new(
+        Box::new(evaluator),
+        &setup.hand_samples,
+        &setup.support,
+        setup.object_samples.area_per_sample(),
+    );
+    let problem = GraspProblem::new(
+        &setup.robot,
+        &setup.object_shape,
+        &setup.barrier_points,
+        objective,
+        params.barrier,
+        &setup.initial,
+    )
+    .map_err(|source| Error::Problem {
+        scene: setup.scene.path.display().to_string(),
+        source,
+    })?;
+    let input = PlanInput {
+        initial: &setup.initial,
+        directions: &setup.directions,
+        object_points: &setup.object_samples.points,
+        object_normals: &setup.object_samples.normals,
+    };
+    let outcome = Planner::new(input, params.clone(), problem).run(stop, observer);
+    let tolerance = setup.scene.solver.contact_tolerance;
+    let metrics = GraspMetrics::measure(setup, &outcome.configuration, tolerance);
+    Ok(PlanReport::new(setup, &outcome, &metrics))
+}
+
+/// Checks before planning that a file can be written at `path` (its folder exists and takes a
+/// new file), so a long run does not fail at its end.
+pub fn check_writable(path: &Path) -> Result<(), Error> {
+    write_atomically(&probe_path(path), "").map_err(|source| Error::Output {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let _ = std::fs::remove_file(probe_path(path));
+    Ok(())
+}
+
+fn probe_path(path: &Path) -> PathBuf {
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    path.with_file_name(format!(".{name}.probe-{}", std::process::id()))
+}
+
+/// Writes the result file whole.
+pub fn write_report(report: &PlanReport, path: &Path) -> Result<(), Error> {
+    write_atomically(path, &report.to_json()).map_err(|source| Error::Output {
+        path: path.to_path_buf(),
+        source,
+    })
+}
