@@ -139,7 +139,7 @@ fn max_margin_plane(
 }
 
 impl SelfCollision {
-    /// One plane per [`non_adjacent_pairs`] pair, initialised to the maximum-margin plane at
+    /// One plane per pair that can meet ([`crate::robot::pairs::meeting_pairs`]), initialised to the maximum-margin plane at
     /// the link poses `poses`. `Err` names the first two links that touch or intersect.
     pub fn new(
         robot: &Robot,
@@ -152,7 +152,9 @@ impl SelfCollision {
             "the barrier support d0 must be positive, got {d0}"
         );
         let mut pairs = Vec::new();
-        for (p, q) in non_adjacent_pairs(robot) {
+        // A pair that stays 2 d0 apart never feels the barrier: only pairs that can meet.
+        let reach = (2.0 * d0).max(crate::robot::pairs::MEETING_MARGIN);
+        for (p, q) in crate::robot::pairs::meeting_pairs(robot, reach) {
             let (normal, offset) = max_margin_plane(robot, poses, p, q)?;
             let (yp, yq) = (
                 world_vertices(robot, poses, p),

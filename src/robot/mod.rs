@@ -5,6 +5,7 @@
 //! in [`crate::kinematics`].
 
 mod hull;
+pub mod pairs;
 mod shape;
 mod urdf;
 
