@@ -28,16 +28,16 @@ use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
 use nalgebra::Isometry3;
+use parry3d_f64::shape::ConvexPolyhedron;
 use rayon::prelude::*;
 
 use super::{Drive, JointKind, Robot};
-use crate::kinematics::{link_poses, Configuration};
 
 /// The default margin (m): pairs proven to stay more than this apart are dropped.
 pub const MEETING_MARGIN: f64 = 0.005;
 
 /// Largest number of boxes evaluated per pair before the pair is kept unproven.
-pub const BOX_BUDGET: usize = 20_000;
+pub const BOX_BUDGET: usize = 5_000;
 
 /// What the branch and bound found for one pair.
 #[derive(Clone, Debug, PartialEq)]
@@ -72,24 +72,8 @@ pub fn verdict(robot: &Robot, p: usize, q: usize, margin: f64) -> Verdict {
     let Some(bound) = MotionBound::new(robot, p, q) else {
         return Verdict::Undecided;
     };
-    let (hp, hq) = match (&robot.links[p].hull, &robot.links[q].hull) {
-        (Some(a), Some(b)) => (&a.polyhedron, &b.polyhedron),
-        _ => return Verdict::Apart { boxes: 0 }, // a link without hull touches nothing
-    };
-    let mut base = robot.default_dofs();
-    let distance_at = |centre: &[f64], q_full: &mut Vec<f64>| {
-        for (&k, &v) in bound.dofs.iter().zip(centre) {
-            q_full[k] = v;
-        }
-        let poses = link_poses(
-            robot,
-            &Configuration {
-                base: Isometry3::identity(),
-                q: q_full.clone(),
-            },
-        );
-        // An unsupported query cannot prove anything: treat it as contact.
-        parry3d_f64::query::distance(&poses[p], hp, &poses[q], hq).unwrap_or(0.0)
+    let Some(pair) = PairGeometry::new(robot, p, q) else {
+        return Verdict::Apart { boxes: 0 }; // a link without hull touches nothing
     };
     let mut queue = BinaryHeap::new();
     queue.push(Candidate {
@@ -105,9 +89,14 @@ pub fn verdict(robot: &Robot, p: usize, q: usize, margin: f64) -> Verdict {
         }
         evaluated += 1;
         let centre: Vec<f64> = c.lo.iter().zip(&c.hi).map(|(a, b)| 0.5 * (a + b)).collect();
-        let d = distance_at(&centre, &mut base);
+        // The independent joint values at the centre (the others at their defaults).
+        let mut values = robot.default_dofs();
+        for (&k, &v) in bound.dofs.iter().zip(&centre) {
+            values[k] = v;
+        }
+        let d = pair.distance(&values);
         if d <= margin {
-            return Verdict::Meets { q: base };
+            return Verdict::Meets { q: values };
         }
         let spread: Vec<f64> = (0..centre.len())
             .map(|k| 0.5 * (c.hi[k] - c.lo[k]) * bound.weight[k])
@@ -119,8 +108,7 @@ pub fn verdict(robot: &Robot, p: usize, q: usize, margin: f64) -> Verdict {
         let split = (0..spread.len())
             .max_by(|&a, &b| spread[a].total_cmp(&spread[b]).then(b.cmp(&a)))
             .expect("a box that is not clear has a variable to split");
-        let mid = centre[split];
-        for (lo, hi) in [(c.lo[split], mid), (mid, c.hi[split])] {
+        for (lo, hi) in [(c.lo[split], centre[split]), (centre[split], c.hi[split])] {
             let mut child = Candidate {
                 lower,
                 order: made,
@@ -134,6 +122,39 @@ pub fn verdict(robot: &Robot, p: usize, q: usize, margin: f64) -> Verdict {
         }
     }
     Verdict::Apart { boxes: evaluated }
+}
+
+/// Two links' hulls and the joint chains that place them in the frame of their lowest common
+/// ancestor.
+struct PairGeometry<'a> {
+    robot: &'a Robot,
+    chains: [Vec<usize>; 2],
+    hulls: [&'a ConvexPolyhedron; 2],
+}
+
+impl<'a> PairGeometry<'a> {
+    /// `None` when a link has no hull.
+    fn new(robot: &'a Robot, p: usize, q: usize) -> Option<PairGeometry<'a>> {
+        let hull = |l: usize| robot.links[l].hull.as_ref().map(|h| &h.polyhedron);
+        let (chain_p, chain_q) = relative_chains(robot, p, q);
+        Some(PairGeometry {
+            robot,
+            chains: [chain_p, chain_q],
+            hulls: [hull(p)?, hull(q)?],
+        })
+    }
+
+    /// The distance (m) between the hulls at the independent joint values `values`; 0 when they
+    /// intersect, or when parry cannot answer (which then proves nothing).
+    fn distance(&self, values: &[f64]) -> f64 {
+        let [a, b] = self.chains.each_ref().map(|chain| {
+            chain.iter().fold(Isometry3::identity(), |pose, &j| {
+                let joint = &self.robot.joints[j];
+                pose * joint.transform(joint.value(values))
+            })
+        });
+        parry3d_f64::query::distance(&a, self.hulls[0], &b, self.hulls[1]).unwrap_or(0.0)
+    }
 }
 
 /// The variables that move `p` relative to `q`, their bounds, and the weight `w_k` (m per unit
