@@ -111,15 +111,39 @@ fn finger(f: &str, parent: &str, xyz: [f64; 3], rpy: [f64; 3], j4_axis: f64) -> 
     let link = |s: &str| format!("{l}{s}");
     let x = [1.0, 0.0, 0.0];
     vec![
-        revolute(&format!("{u}J4"), parent, &link("knuckle"), xyz, [0.0, j4_axis, 0.0])
-            .rpy(rpy)
-            .limits(-20.0, 20.0, 2.0, 2.0),
-        revolute(&format!("{u}J3"), &link("knuckle"), &link("proximal"), [0.0; 3], x)
-            .limits(-15.0, 90.0, 2.0, 2.0),
-        revolute(&format!("{u}J2"), &link("proximal"), &link("middle"), [0.0, 0.0, 0.045], x)
-            .limits(0.0, 90.0, 2.0, 2.0),
-        revolute(&format!("{u}J1"), &link("middle"), &link("distal"), [0.0, 0.0, 0.025], x)
-            .limits(0.0, 90.0, 2.0, 2.0),
+        revolute(
+            &format!("{u}J4"),
+            parent,
+            &link("knuckle"),
+            xyz,
+            [0.0, j4_axis, 0.0],
+        )
+        .rpy(rpy)
+        .limits(-20.0, 20.0, 2.0, 2.0),
+        revolute(
+            &format!("{u}J3"),
+            &link("knuckle"),
+            &link("proximal"),
+            [0.0; 3],
+            x,
+        )
+        .limits(-15.0, 90.0, 2.0, 2.0),
+        revolute(
+            &format!("{u}J2"),
+            &link("proximal"),
+            &link("middle"),
+            [0.0, 0.0, 0.045],
+            x,
+        )
+        .limits(0.0, 90.0, 2.0, 2.0),
+        revolute(
+            &format!("{u}J1"),
+            &link("middle"),
+            &link("distal"),
+            [0.0, 0.0, 0.025],
+            x,
+        )
+        .limits(0.0, 90.0, 2.0, 2.0),
         fixed(&format!("{u}tip"), &link("distal"), &link("tip"), 0.026),
     ]
 }
@@ -134,21 +158,40 @@ fn joint_table() -> Vec<JointRow> {
     rows.extend(finger("mf", "palm", [0.011, 0.0, 0.099], [0.0; 3], -1.0));
     rows.extend(finger("rf", "palm", [-0.011, 0.0, 0.095], [0.0; 3], 1.0));
     rows.push(
-        revolute("LFJ5", "palm", "lfmetacarpal", [-0.033, 0.0, 0.02071], [1.0, 0.0, 0.0])
-            .rpy([0.0, -0.9599, 0.0])
-            .limits(0.0, 45.0, 2.0, 2.0),
+        revolute(
+            "LFJ5",
+            "palm",
+            "lfmetacarpal",
+            [-0.033, 0.0, 0.02071],
+            [1.0, 0.0, 0.0],
+        )
+        .rpy([0.0, -0.9599, 0.0])
+        .limits(0.0, 45.0, 2.0, 2.0),
     );
     let lf_knuckle = [0.05397275, 0.0, 0.03779463];
-    rows.extend(finger("lf", "lfmetacarpal", lf_knuckle, [0.0, 0.9599, 0.0], 1.0));
+    rows.extend(finger(
+        "lf",
+        "lfmetacarpal",
+        lf_knuckle,
+        [0.0, 0.9599, 0.0],
+        1.0,
+    ));
     let (y, x) = ([0.0, 1.0, 0.0], [1.0, 0.0, 0.0]);
     rows.extend([
-        revolute("THJ5", "palm", "thbase", [0.034, -0.00858, 0.029], [0.0, 0.0, -1.0])
-            .rpy([-45.0 * DEG, 0.0, -90.0 * DEG])
-            .limits(-60.0, 60.0, 5.0, 4.0),
+        revolute(
+            "THJ5",
+            "palm",
+            "thbase",
+            [0.034, -0.00858, 0.029],
+            [0.0, 0.0, -1.0],
+        )
+        .rpy([-45.0 * DEG, 0.0, -90.0 * DEG])
+        .limits(-60.0, 60.0, 5.0, 4.0),
         revolute("THJ4", "thbase", "thproximal", [0.0; 3], y).limits(0.0, 70.0, 3.0, 4.0),
         revolute("THJ3", "thproximal", "thhub", [0.0, 0.0, 0.038], y).limits(-12.0, 12.0, 2.0, 4.0),
         revolute("THJ2", "thhub", "thmiddle", [0.0; 3], x).limits(-40.0, 40.0, 2.0, 2.0),
-        revolute("THJ1", "thmiddle", "thdistal", [0.0, 0.0, 0.032], x).limits(-15.0, 90.0, 1.0, 4.0),
+        revolute("THJ1", "thmiddle", "thdistal", [0.0, 0.0, 0.032], x)
+            .limits(-15.0, 90.0, 1.0, 4.0),
         fixed("THtip", "thdistal", "thtip", 0.0275),
     ]);
     rows
@@ -178,7 +221,11 @@ struct Simplified {
 fn simplify(points: &[Point3<f64>]) -> Simplified {
     let farthest = |from: &dyn Fn(&Point3<f64>) -> f64| {
         (0..points.len())
-            .max_by(|&a, &b| from(&points[a]).total_cmp(&from(&points[b])).then(b.cmp(&a)))
+            .max_by(|&a, &b| {
+                from(&points[a])
+                    .total_cmp(&from(&points[b]))
+                    .then(b.cmp(&a))
+            })
             .expect("a hull has vertices")
     };
     // A tetrahedron of extreme vertices: x-most, farthest from it, from their line, from their plane.
@@ -236,8 +283,20 @@ fn inertial(mass: f64, hull: &ConvexPolyhedron, volume: f64) -> String {
     let c = props.local_com;
     let i = props.reconstruct_inertia_matrix();
     // Round-off (1e-20 products of inertia, -0 centres) written as 0.
-    let length = |v: f64| if v.abs() < 5e-7 { "0".to_string() } else { format!("{v:.6}") };
-    let moment = |v: f64| if v.abs() < 1e-15 { "0".to_string() } else { format!("{v:.4e}") };
+    let length = |v: f64| {
+        if v.abs() < 5e-7 {
+            "0".to_string()
+        } else {
+            format!("{v:.6}")
+        }
+    };
+    let moment = |v: f64| {
+        if v.abs() < 1e-15 {
+            "0".to_string()
+        } else {
+            format!("{v:.4e}")
+        }
+    };
     format!(
         "    <inertial>\n      <origin xyz=\"{} {} {}\" rpy=\"0 0 0\"/>\n      \
          <mass value=\"{mass}\"/>\n      <inertia ixx=\"{}\" ixy=\"{}\" ixz=\"{}\" \
@@ -260,7 +319,12 @@ fn write_hulls(fixture: &Robot, out: &Path) -> Result<Vec<Written>, String> {
         let link = fixture
             .link_index(part.fixture_link)
             .and_then(|l| fixture.links[l].hull.as_ref())
-            .ok_or_else(|| format!("the fixture has no link `{}` with geometry", part.fixture_link))?;
+            .ok_or_else(|| {
+                format!(
+                    "the fixture has no link `{}` with geometry",
+                    part.fixture_link
+                )
+            })?;
         let hull = simplify(&link.mesh.vertices);
         let poly = ConvexPolyhedron::from_convex_mesh(hull.vertices.clone(), &hull.triangles)
             .ok_or("a simplified hull is not a polyhedron")?;
@@ -313,10 +377,16 @@ fn urdf_text(coupled: bool, written: &[Written]) -> String {
     } else {
         "Independent variant: 22 finger joints, all independent."
     };
-    let name = if coupled { "shadow_hand_right_coupled" } else { "shadow_hand_right" };
+    let name = if coupled {
+        "shadow_hand_right_coupled"
+    } else {
+        "shadow_hand_right"
+    };
     let mut out = HEADER.replace("VARIANT", variant);
     let _ = writeln!(out, "<robot name=\"{name}\">");
-    out.push_str("  <material name=\"shadow_grey\"><color rgba=\"0.6 0.6 0.62 1.0\"/></material>\n");
+    out.push_str(
+        "  <material name=\"shadow_grey\"><color rgba=\"0.6 0.6 0.62 1.0\"/></material>\n",
+    );
     link_text(&mut out, "palm", written);
     for j in joint_table() {
         joint_text(&mut out, &j, coupled);
@@ -338,8 +408,14 @@ fn link_text(out: &mut String, link: &str, written: &[Written]) {
         let _ = write!(out, "  <link name=\"{link}\">\n{inertial}  </link>\n");
         return;
     };
-    let w = written.iter().find(|w| w.part.file == part.file).expect("every part is written");
-    let mesh = format!("<geometry><mesh filename=\"hulls/{}.obj\"/></geometry>", part.file);
+    let w = written
+        .iter()
+        .find(|w| w.part.file == part.file)
+        .expect("every part is written");
+    let mesh = format!(
+        "<geometry><mesh filename=\"hulls/{}.obj\"/></geometry>",
+        part.file
+    );
     let _ = write!(
         out,
         "  <link name=\"{link}\">\n{}    <visual>\n      {mesh}\n      \
@@ -350,7 +426,11 @@ fn link_text(out: &mut String, link: &str, written: &[Written]) {
 }
 
 fn joint_text(out: &mut String, j: &JointRow, coupled: bool) {
-    let kind = if j.limits.is_some() { "revolute" } else { "fixed" };
+    let kind = if j.limits.is_some() {
+        "revolute"
+    } else {
+        "fixed"
+    };
     let [x, y, z] = j.xyz;
     let [r, p, w] = j.rpy;
     let _ = write!(
@@ -369,7 +449,10 @@ fn joint_text(out: &mut String, j: &JointRow, coupled: bool) {
         let is_coupled_distal = j.name.ends_with("J1") && !j.name.starts_with("TH");
         if coupled && is_coupled_distal {
             let leader = j.name.replace("J1", "J2");
-            let _ = writeln!(out, "    <mimic joint=\"{leader}\" multiplier=\"1\" offset=\"0\"/>");
+            let _ = writeln!(
+                out,
+                "    <mimic joint=\"{leader}\" multiplier=\"1\" offset=\"0\"/>"
+            );
         }
     }
     out.push_str("  </joint>\n");
@@ -377,13 +460,19 @@ fn joint_text(out: &mut String, j: &JointRow, coupled: bool) {
 
 fn main() -> Result<(), String> {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let fixture = std::env::args().nth(1).map(PathBuf::from).unwrap_or_else(|| {
-        root.join("../shared/fixtures/robots/shadow_hand_dexurdf/shadow_hand_right.urdf")
-    });
+    let fixture = std::env::args()
+        .nth(1)
+        .map(PathBuf::from)
+        .unwrap_or_else(|| {
+            root.join("../shared/fixtures/robots/shadow_hand_dexurdf/shadow_hand_right.urdf")
+        });
     let robot = Robot::load(&fixture).map_err(|e| e.to_string())?;
     let out = root.join("robots/shadow");
     let written = write_hulls(&robot, &out)?;
-    for (coupled, file) in [(false, "shadow_hand_right.urdf"), (true, "shadow_hand_right_coupled.urdf")] {
+    for (coupled, file) in [
+        (false, "shadow_hand_right.urdf"),
+        (true, "shadow_hand_right_coupled.urdf"),
+    ] {
         let path = out.join(file);
         write_atomically(&path, &urdf_text(coupled, &written))
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;

@@ -64,13 +64,15 @@ impl GraspMetrics {
 fn self_collision(setup: &Setup, poses: &[Isometry3<f64>]) -> bool {
     let robot = &setup.robot;
     // Pairs proven never to meet cannot intersect.
-    meeting_pairs(robot, MEETING_MARGIN).into_iter().any(|(p, q)| {
-        match (&robot.links[p].hull, &robot.links[q].hull) {
-            (Some(a), Some(b)) => {
-                query::intersection_test(&poses[p], &a.polyhedron, &poses[q], &b.polyhedron)
-                    .unwrap_or(true)
-            }
-            _ => false,
-        }
-    })
+    meeting_pairs(robot, MEETING_MARGIN)
+        .into_iter()
+        .any(
+            |(p, q)| match (&robot.links[p].hull, &robot.links[q].hull) {
+                (Some(a), Some(b)) => {
+                    query::intersection_test(&poses[p], &a.polyhedron, &poses[q], &b.polyhedron)
+                        .unwrap_or(true)
+                }
+                _ => false,
+            },
+        )
 }

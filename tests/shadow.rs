@@ -64,7 +64,10 @@ fn forward_kinematics_agrees_with_the_fixture() {
     for ours in [independent(), coupled()] {
         let mut worst: f64 = 0.0;
         for which in ["zero", "mid"] {
-            let theirs = link_poses(&reference, &config(&reference, which, Isometry3::identity()));
+            let theirs = link_poses(
+                &reference,
+                &config(&reference, which, Isometry3::identity()),
+            );
             let palm = pose_of(&reference, &theirs, "palm");
             let mine = link_poses(&ours, &config(&ours, which, palm));
             for link in &ours.links {
@@ -88,7 +91,10 @@ fn forward_kinematics_agrees_with_the_fixture() {
                 assert!(d.norm() <= 1e-5, "{which} {tip}: {d:?}");
             }
         }
-        eprintln!("{}: largest link-origin difference {worst:.2e} m", ours.name);
+        eprintln!(
+            "{}: largest link-origin difference {worst:.2e} m",
+            ours.name
+        );
     }
 }
 
@@ -111,7 +117,10 @@ fn fixture_tips_match_the_reference_table() {
         ("mid", "thtip", [0.06108, 0.05095, 0.35797]),
     ];
     for (which, tip, expected) in table {
-        let poses = link_poses(&reference, &config(&reference, which, Isometry3::identity()));
+        let poses = link_poses(
+            &reference,
+            &config(&reference, which, Isometry3::identity()),
+        );
         let got = pose_of(&reference, &poses, tip).translation.vector;
         let d = (got - nalgebra::Vector3::from(expected)).amax();
         assert!(d <= 1e-5, "{which} {tip}: got {got:?}");
@@ -160,7 +169,12 @@ fn the_files_load_with_their_links_and_dofs() {
             let bare = link.name == "thbase" || link.name.ends_with("tip");
             assert_eq!(link.hull.is_none(), bare, "{}", link.name);
             if let Some(h) = &link.hull {
-                assert!(h.vertex_count() <= 48, "{}: {}", link.name, h.vertex_count());
+                assert!(
+                    h.vertex_count() <= 48,
+                    "{}: {}",
+                    link.name,
+                    h.vertex_count()
+                );
                 assert!(!link.visual.is_empty(), "{} has no visual", link.name);
             }
         }
@@ -170,8 +184,14 @@ fn the_files_load_with_their_links_and_dofs() {
     for f in ["FF", "MF", "RF", "LF"] {
         let j1 = &c.joints[c.joint_index(&format!("{f}J1")).unwrap()];
         let j2 = &c.joints[c.joint_index(&format!("{f}J2")).unwrap()];
-        let (Drive::Dof { dof: a, multiplier, offset }, Drive::Dof { dof: b, .. }) =
-            (j1.drive, j2.drive)
+        let (
+            Drive::Dof {
+                dof: a,
+                multiplier,
+                offset,
+            },
+            Drive::Dof { dof: b, .. },
+        ) = (j1.drive, j2.drive)
         else {
             panic!("{f}J1 and {f}J2 must move");
         };
@@ -198,17 +218,38 @@ fn joints_match_the_fixture_by_name() {
                 .iter()
                 .find(|t| t.name == j.name)
                 .unwrap_or_else(|| panic!("{file}: the fixture has no joint `{}`", j.name));
-            assert_eq!((&j.parent.link, &j.child.link), (&t.parent.link, &t.child.link));
+            assert_eq!(
+                (&j.parent.link, &j.child.link),
+                (&t.parent.link, &t.child.link)
+            );
             let close = |a: [f64; 3], b: [f64; 3], tol: f64| {
                 a.iter().zip(&b).all(|(x, y)| (x - y).abs() <= tol)
             };
-            assert!(close(j.origin.xyz.0, t.origin.xyz.0, 1e-12), "{} xyz", j.name);
-            assert!(close(j.origin.rpy.0, t.origin.rpy.0, 1e-9), "{} rpy", j.name);
+            assert!(
+                close(j.origin.xyz.0, t.origin.xyz.0, 1e-12),
+                "{} xyz",
+                j.name
+            );
+            assert!(
+                close(j.origin.rpy.0, t.origin.rpy.0, 1e-9),
+                "{} rpy",
+                j.name
+            );
             assert_eq!(j.joint_type, t.joint_type, "{}", j.name);
             if j.joint_type == urdf_rs::JointType::Revolute {
                 assert!(close(j.axis.xyz.0, t.axis.xyz.0, 0.0), "{} axis", j.name);
-                let l = [j.limit.lower, j.limit.upper, j.limit.effort, j.limit.velocity];
-                let m = [t.limit.lower, t.limit.upper, t.limit.effort, t.limit.velocity];
+                let l = [
+                    j.limit.lower,
+                    j.limit.upper,
+                    j.limit.effort,
+                    j.limit.velocity,
+                ];
+                let m = [
+                    t.limit.lower,
+                    t.limit.upper,
+                    t.limit.effort,
+                    t.limit.velocity,
+                ];
                 for (a, b) in l.iter().zip(&m) {
                     assert!((a - b).abs() <= 1e-9, "{} limits {l:?} vs {m:?}", j.name);
                 }
@@ -321,7 +362,9 @@ fn derived_pairs_keep_every_pair_that_comes_close_on_the_barrett() {
             .dofs
             .iter()
             .enumerate()
-            .map(|(k, d)| d.lower + (d.upper - d.lower) * ((i / 9usize.pow(k as u32)) % 9) as f64 / 8.0)
+            .map(|(k, d)| {
+                d.lower + (d.upper - d.lower) * ((i / 9usize.pow(k as u32)) % 9) as f64 / 8.0
+            })
             .collect();
         configs.push(Configuration {
             base: Isometry3::identity(),
@@ -372,11 +415,25 @@ fn the_open_pose_is_free_of_self_collision() {
         for (p, q) in non_adjacent_pairs(&robot) {
             let d = hull_distance(&robot, &poses, p, q);
             if d < closest.0 {
-                closest = (d, format!("{} / {}", robot.links[p].name, robot.links[q].name));
+                closest = (
+                    d,
+                    format!("{} / {}", robot.links[p].name, robot.links[q].name),
+                );
             }
         }
-        assert!(closest.0 > 1e-3, "{}: {} at {} m", robot.name, closest.1, closest.0);
-        eprintln!("{}: closest pair {} at {:.2} mm", robot.name, closest.1, closest.0 * 1e3);
+        assert!(
+            closest.0 > 1e-3,
+            "{}: {} at {} m",
+            robot.name,
+            closest.1,
+            closest.0
+        );
+        eprintln!(
+            "{}: closest pair {} at {:.2} mm",
+            robot.name,
+            closest.1,
+            closest.0 * 1e3
+        );
         SelfCollision::new(&robot, &poses, 0.002, 1.0).unwrap();
     }
 }
