@@ -4,8 +4,8 @@
 use nalgebra::Isometry3;
 use parry3d_f64::query::{self, PointQuery};
 
+use crate::barrier::non_adjacent_pairs;
 use crate::kinematics::{link_poses, Configuration};
-use crate::robot::pairs::{meeting_pairs, MEETING_MARGIN};
 use crate::setup::Setup;
 
 /// The collision and contact figures of a configuration.
@@ -63,16 +63,13 @@ impl GraspMetrics {
 
 fn self_collision(setup: &Setup, poses: &[Isometry3<f64>]) -> bool {
     let robot = &setup.robot;
-    // Pairs proven never to meet cannot intersect.
-    meeting_pairs(robot, MEETING_MARGIN)
-        .into_iter()
-        .any(
-            |(p, q)| match (&robot.links[p].hull, &robot.links[q].hull) {
-                (Some(a), Some(b)) => {
-                    query::intersection_test(&poses[p], &a.polyhedron, &poses[q], &b.polyhedron)
-                        .unwrap_or(true)
-                }
-                _ => false,
-            },
-        )
+    non_adjacent_pairs(robot).into_iter().any(|(p, q)| {
+        match (&robot.links[p].hull, &robot.links[q].hull) {
+            (Some(a), Some(b)) => {
+                query::intersection_test(&poses[p], &a.polyhedron, &poses[q], &b.polyhedron)
+                    .unwrap_or(true)
+            }
+            _ => false,
+        }
+    })
 }

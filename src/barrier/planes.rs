@@ -139,8 +139,9 @@ fn max_margin_plane(
 }
 
 impl SelfCollision {
-    /// One plane per pair that can meet ([`crate::robot::pairs::meeting_pairs`]), initialised to the maximum-margin plane at
-    /// the link poses `poses`. `Err` names the first two links that touch or intersect.
+    /// One plane per pair that can meet ([`crate::robot::pairs::meeting_pairs`]), initialised
+    /// to the maximum-margin plane at the link poses `poses`. `Err` names the first two links
+    /// that touch or intersect.
     pub fn new(
         robot: &Robot,
         poses: &[Isometry3<f64>],
