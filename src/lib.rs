@@ -7,6 +7,7 @@
 pub mod barrier;
 pub mod cli;
 pub mod collision;
+pub mod export;
 pub mod kernel;
 pub mod kinematics;
 pub mod mesh;

@@ -85,6 +85,10 @@ pub struct Joint {
     /// The URDF limits (rad or m); infinite for continuous joints.
     pub lower: f64,
     pub upper: f64,
+    /// The URDF's `<limit effort>`: the largest torque (N·m, revolute) or force (N, prismatic)
+    /// the joint can exert; infinite when the URDF gives 0 or no `<limit>` (its default), and for
+    /// fixed joints.
+    pub effort: f64,
     pub drive: Drive,
     /// For a mimic joint, the name of the joint it mimics as written in the URDF.
     pub mimics: Option<String>,

@@ -212,6 +212,17 @@ fn convert_joint(
             "<limit lower=\"{lower}\" upper=\"{upper}\">: lower must not exceed upper"
         ))));
     }
+    // URDF's `effort` defaults to 0 when absent, which can only mean "not given".
+    let effort = match (kind, j.limit.effort) {
+        (JointKind::Fixed, _) => f64::INFINITY,
+        (_, e) if e == 0.0 => f64::INFINITY,
+        (_, e) if e > 0.0 => e,
+        (_, e) => {
+            return Err(err(at(&format!(
+                "<limit effort=\"{e}\">: the effort limit must be > 0 (N·m or N), or 0 for none"
+            ))))
+        }
+    };
     let mut drive = Drive::Dof {
         dof: usize::MAX, // assigned in `resolve_drives`
         multiplier: 1.0,
@@ -240,6 +251,7 @@ fn convert_joint(
         axis,
         lower,
         upper,
+        effort,
         drive,
         mimics: j.mimic.as_ref().map(|m| m.joint.clone()),
     })

@@ -1,5 +1,5 @@
-//! Independent evaluation of a grasp: distances, penetration, self-collision and contacts,
-//! measured against the exact object mesh and link hulls (not the planner's barriers).
+//! The collision and contact figures of a grasp: distances, penetration, self-collision and the
+//! links in contact, measured against the exact object mesh and link hulls.
 
 use nalgebra::Isometry3;
 use parry3d_f64::query::{self, PointQuery};

@@ -1,0 +1,3 @@
+//! Grasps written for other tools: [`mjcf`] for the MuJoCo simulator.
+
+pub mod mjcf;

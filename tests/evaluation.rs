@@ -1,0 +1,636 @@
+//! The independent evaluation of a grasp: contacts on the exact mesh, Ferrari-Canny Q1, the
+//! static hold test, the result-file route and the MuJoCo export.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+
+use grasp_viz::collision::ObjectShape;
+use grasp_viz::export::mjcf::{export_mjcf, MjcfOptions};
+use grasp_viz::kinematics::{link_poses, Configuration};
+use grasp_viz::mesh::{self, NormalizedMesh, TriMesh};
+use grasp_viz::metrics::contacts::Contact;
+use grasp_viz::metrics::hold::{HoldProblem, TorqueBound};
+use grasp_viz::metrics::q1::q1;
+use grasp_viz::metrics::result_file::{evaluate_result_file, GraspFile};
+use grasp_viz::metrics::{evaluate_grasp, Evaluation, EvaluationParams};
+use grasp_viz::robot::Robot;
+use nalgebra::{Isometry3, Point3, Unit, Vector3};
+
+fn contact(point: [f64; 3], normal: [f64; 3]) -> Contact {
+    Contact {
+        link: 0,
+        point: Point3::from(point),
+        normal: Unit::new_normalize(Vector3::from(normal)),
+    }
+}
+
+/// A closed cylinder along x, radius `r`, from `-half` to `half`, `n` sides, outward.
+fn cylinder_x(r: f64, half: f64, n: u32) -> TriMesh {
+    let mut vertices = Vec::new();
+    for i in 0..n {
+        let phi = std::f64::consts::TAU * f64::from(i) / f64::from(n);
+        for x in [-half, half] {
+            vertices.push(Point3::new(x, r * phi.cos(), r * phi.sin()));
+        }
+    }
+    vertices.push(Point3::new(-half, 0.0, 0.0));
+    vertices.push(Point3::new(half, 0.0, 0.0));
+    let (left, right) = (2 * n, 2 * n + 1);
+    let mut triangles = Vec::new();
+    for i in 0..n {
+        let j = (i + 1) % n;
+        let (a, b, c, d) = (2 * i, 2 * i + 1, 2 * j, 2 * j + 1);
+        triangles.push([a, c, b]);
+        triangles.push([b, c, d]);
+        triangles.push([left, c, a]);
+        triangles.push([right, b, d]);
+    }
+    let mesh = TriMesh {
+        vertices,
+        triangles,
+    };
+    assert!(mesh.signed_volume() > 0.0, "outward");
+    mesh
+}
+
+fn barrett() -> Robot {
+    Robot::load(&common::repo().join("robots/barrett/barrett.urdf")).unwrap()
+}
+
+// ---------------------------------------------------------------------------------------------
+// Q1
+
+/// Twelve frictionless contacts on the cube [-a, a]³ with torque length L = a/2: on the faces
+/// ±x at (±a, 0, ±L), ±y at (±L, ±a, 0), ±z at (0, ±L, ±a).
+///
+/// By hand: the contact at (a, 0, L) pushes f = -e_x, so τ/L = (a, 0, L) × (-e_x) / L = -e_y:
+/// w = (-e_x, -e_y). Its partner on the opposite face, (-a, 0, L), gives exactly -w (the same
+/// line of action, pushed from the other side). The x-faces give ±(e_x, e_y) and ±(e_x, -e_y)
+/// (lines z = ±L); likewise the y-faces ±(e_y, ±e_z), the z-faces ±(e_z, ±e_x) (force part
+/// first). These six vectors v_k are mutually orthogonal (e.g. (e_x, e_y)·(e_x, -e_y) = 1 - 1 = 0,
+/// and vectors of different groups share no component), each of length √2. So the twelve
+/// wrenches ±v_k form a cross-polytope with vertex radius √2, whose facets Σ ±v_k-coordinates = 1
+/// lie at √2 / √6 = 1/√3 from the centre: Q1 = 1/√3.
+fn cube_contacts(a: f64) -> Vec<Contact> {
+    let l = a / 2.0;
+    let mut contacts = Vec::new();
+    for s in [1.0, -1.0] {
+        for t in [1.0, -1.0] {
+            contacts.push(contact([s * a, 0.0, t * l], [s, 0.0, 0.0]));
+            contacts.push(contact([t * l, s * a, 0.0], [0.0, s, 0.0]));
+            contacts.push(contact([0.0, t * l, s * a], [0.0, 0.0, s]));
+        }
+    }
+    contacts
+}
+
+#[test]
+fn q1_of_the_symmetric_cube_grasp_is_one_over_sqrt3() {
+    let a = 0.1;
+    let q = q1(&cube_contacts(a), &Point3::origin(), 0.0, 8, a / 2.0).unwrap();
+    assert!((q - 1.0 / 3f64.sqrt()).abs() < 1e-9, "Q1 = {q}");
+    // Friction only adds wrenches (-n is the mean of the cone edges), so Q1 cannot shrink.
+    let with_friction = q1(&cube_contacts(a), &Point3::origin(), 0.3, 8, a / 2.0).unwrap();
+    assert!(with_friction > q + 1e-6, "{with_friction} vs {q}");
+}
+
+#[test]
+fn q1_is_zero_when_some_wrench_cannot_be_resisted() {
+    let a = 0.1;
+    // All contacts on the +x face: every force has f_x = -1, nothing pulls towards -x.
+    let one_side: Vec<Contact> = [[0.0, 0.0], [0.05, 0.0], [0.0, 0.05], [-0.05, -0.05]]
+        .iter()
+        .map(|[y, z]| contact([a, *y, *z], [1.0, 0.0, 0.0]))
+        .collect();
+    assert_eq!(q1(&one_side, &Point3::origin(), 0.5, 8, a).unwrap(), 0.0);
+    // Frictionless contacts at the six face centres push through the centre: no torque at all,
+    // the wrenches span only force space (a flat set).
+    let centres: Vec<Contact> = (0..6)
+        .map(|i| {
+            let mut n = [0.0; 3];
+            n[i / 2] = if i % 2 == 0 { 1.0 } else { -1.0 };
+            contact(n.map(|c| c * a), n)
+        })
+        .collect();
+    assert_eq!(q1(&centres, &Point3::origin(), 0.0, 8, a).unwrap(), 0.0);
+    // No contacts.
+    assert_eq!(q1(&[], &Point3::origin(), 0.5, 8, a).unwrap(), 0.0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The hold test on contact sets
+
+fn margins(contacts: &[Contact], bounds: &[TorqueBound], weight: f64, mu: f64) -> [f64; 6] {
+    HoldProblem {
+        contacts,
+        bounds,
+        centre: Point3::origin(),
+        weight,
+        friction: mu,
+        cap: 1000.0,
+    }
+    .margins()
+    .unwrap()
+}
+
+/// Two fingertips at (±a, 0, 0) pressing along x, each with its normal force bounded by F.
+fn pinch(a: f64, force: f64) -> (Vec<Contact>, Vec<TorqueBound>) {
+    let contacts = vec![
+        contact([a, 0.0, 0.0], [1.0, 0.0, 0.0]),
+        contact([-a, 0.0, 0.0], [-1.0, 0.0, 0.0]),
+    ];
+    // Finger k's "torque" is its normal force ⟨-n_k, f_k⟩.
+    let bounds = (0..2)
+        .map(|k| TorqueBound {
+            name: format!("finger{k}"),
+            gains: (0..2)
+                .map(|i| {
+                    if i == k {
+                        -contacts[i].normal.into_inner()
+                    } else {
+                        Vector3::zeros()
+                    }
+                })
+                .collect(),
+            limit: force,
+        })
+        .collect();
+    (contacts, bounds)
+}
+
+#[test]
+fn pinch_margins_match_the_hand_values() {
+    // Weight W = 2 N, finger force F = 5 N, μ = 0.4. Along the pinch axis one finger carries
+    // the weight with its normal force: s = F / W = 2.5. Across it, both fingers press with F
+    // (equal, for balance) and friction carries at most 2 μ F: s = 2 μ F / W = 2.
+    let (contacts, bounds) = pinch(0.03, 5.0);
+    let m = margins(&contacts, &bounds, 2.0, 0.4);
+    let expected = [2.5, 2.5, 2.0, 2.0, 2.0, 2.0];
+    for (got, want) in m.iter().zip(expected) {
+        assert!((got - want).abs() < 1e-5 * want, "{m:?} vs {expected:?}");
+    }
+}
+
+#[test]
+fn a_frictionless_pinch_does_not_hold_and_a_wrap_does() {
+    // Without friction a pinch along x carries nothing across its axis (without force limits
+    // it carries any weight along it: the cap).
+    let (contacts, _) = pinch(0.03, 5.0);
+    let m = margins(&contacts, &[], 2.0, 0.0);
+    assert!(m[0] > 999.0 && m[1] > 999.0, "{m:?}");
+    assert!(m[2..].iter().all(|&s| s < 1e-6), "{m:?}");
+
+    // Eight contacts round a cylinder (axis x, radius 3 cm) at x = ±4 cm: holds any weight in
+    // every direction with friction (along the axis by friction alone)...
+    let wrap: Vec<Contact> = (0..16)
+        .map(|i| {
+            let phi = std::f64::consts::TAU * f64::from(i % 8) / 8.0;
+            let x = if i < 8 { -0.04 } else { 0.04 };
+            contact(
+                [x, 0.03 * phi.cos(), 0.03 * phi.sin()],
+                [0.0, phi.cos(), phi.sin()],
+            )
+        })
+        .collect();
+    let m = margins(&wrap, &[], 2.0, 0.5);
+    assert!(m.iter().all(|&s| s > 999.0), "{m:?}");
+    // ...and nothing along the axis without it.
+    let m = margins(&wrap, &[], 2.0, 0.0);
+    assert!(
+        m[0] < 1e-6 && m[1] < 1e-6 && m[2..].iter().all(|&s| s > 999.0),
+        "{m:?}"
+    );
+}
+
+// ---------------------------------------------------------------------------------------------
+// A real hand: the Barrett closed round a cylinder
+
+const RADIUS: f64 = 0.035;
+
+/// The cylinder (axis x, radius 3.5 cm, 16 cm long) normalised like a scene object (size 0.16).
+fn cylinder_object() -> NormalizedMesh {
+    mesh::normalize(&cylinder_x(RADIUS, 0.08, 96), 0.16).unwrap()
+}
+
+/// The Barrett with its palm 0.5 mm below the cylinder (palm normal +z towards the axis; the
+/// fingers close in the y-z plane), spread 0, each finger closed until it is within 0.5 mm of
+/// the mesh (bisection on its flexion).
+fn barrett_wrap(robot: &Robot, object: &NormalizedMesh) -> Configuration {
+    let shape = ObjectShape::new(&object.mesh).unwrap();
+    let palm_top = 0.060;
+    let base = Isometry3::translation(0.0, 0.0, -(RADIUS + 0.0005 + palm_top));
+    let mut cfg = Configuration {
+        base,
+        q: robot.default_dofs(),
+    };
+    for finger in ["flex_1", "flex_2", "flex_3"] {
+        let dof = robot.dofs.iter().position(|d| d.name == finger).unwrap();
+        let n = finger.chars().last().unwrap();
+        let links: Vec<usize> = [format!("proximal_{n}"), format!("distal_{n}")]
+            .iter()
+            .map(|l| robot.link_index(l).unwrap())
+            .collect();
+        let clear = |q: f64| {
+            let mut c = cfg.clone();
+            c.q[dof] = q;
+            let poses = link_poses(robot, &c);
+            links.iter().all(|&l| {
+                let hull = robot.links[l].hull.as_ref().unwrap();
+                let c = shape.clearance(hull, &poses[l]);
+                !c.intersects && c.distance > 0.0005
+            })
+        };
+        let (mut lo, mut hi) = (0.0, robot.dofs[dof].upper);
+        assert!(
+            clear(lo) && !clear(hi),
+            "{finger} must close onto the cylinder"
+        );
+        for _ in 0..50 {
+            let mid = 0.5 * (lo + hi);
+            if clear(mid) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        cfg.q[dof] = lo;
+    }
+    cfg
+}
+
+fn barrett_params() -> EvaluationParams {
+    EvaluationParams {
+        friction: 0.5,
+        torque_length: 0.08,
+        ..EvaluationParams::default()
+    }
+}
+
+#[test]
+fn the_barrett_wrapped_round_a_cylinder_holds_it() {
+    let robot = barrett();
+    let object = cylinder_object();
+    let cfg = barrett_wrap(&robot, &object);
+    let e = evaluate_grasp(&robot, &object, &cfg, &barrett_params()).unwrap();
+    eprintln!("{}", summary(&e));
+    for link in ["palm", "proximal_1", "proximal_2", "proximal_3"] {
+        assert!(
+            e.links_in_contact.iter().any(|l| l == link),
+            "{link}: {e:?}"
+        );
+    }
+    assert!(e.force_closure && e.q1 > 0.0, "{}", summary(&e));
+    assert!(e.holds, "{}", summary(&e));
+    // m = ρ V = 500 π r² l (the 96-gon's area is 0.07 % below the circle's).
+    let volume = std::f64::consts::PI * RADIUS * RADIUS * 0.16;
+    assert!(
+        (e.mass_kg / (500.0 * volume) - 1.0).abs() < 2e-3,
+        "{}",
+        e.mass_kg
+    );
+    // Every contact is on the surface (radius 3.5 cm, or an end cap) with an outward normal.
+    for c in &e.contacts {
+        let p = Vector3::from(c.point_m);
+        let radial = p.y.hypot(p.z);
+        assert!(
+            (radial - RADIUS).abs() < 1e-3 || (p.x.abs() - 0.08).abs() < 1e-9,
+            "{c:?}"
+        );
+    }
+
+    // Without friction the cylinder slides out along its axis.
+    let frictionless = EvaluationParams {
+        friction: 0.0,
+        ..barrett_params()
+    };
+    let e = evaluate_grasp(&robot, &object, &cfg, &frictionless).unwrap();
+    eprintln!("frictionless: {}", summary(&e));
+    assert!(!e.holds && e.hold[0].weight_multiple < 1e-6 && e.q1 == 0.0);
+}
+
+#[test]
+fn an_open_hand_beside_the_object_holds_nothing() {
+    let robot = barrett();
+    let object = cylinder_object();
+    let cfg = Configuration {
+        base: Isometry3::translation(0.0, 0.0, -0.2),
+        q: robot.default_dofs(),
+    };
+    let e = evaluate_grasp(&robot, &object, &cfg, &barrett_params()).unwrap();
+    assert!(e.contacts.is_empty() && e.links_in_contact.is_empty());
+    assert_eq!(e.q1, 0.0);
+    assert!(!e.force_closure && !e.holds);
+    assert!(e.hold.iter().all(|h| h.weight_multiple == 0.0 && !h.holds));
+}
+
+fn summary(e: &Evaluation) -> String {
+    let margins: Vec<String> = e
+        .hold
+        .iter()
+        .map(|h| format!("{} {:.3}", h.gravity, h.weight_multiple))
+        .collect();
+    format!(
+        "Q1 {:.4e}, {} contacts on {:?}, mass {:.3} kg, margins [{}]",
+        e.q1,
+        e.contacts.len(),
+        e.links_in_contact,
+        e.mass_kg,
+        margins.join(", ")
+    )
+}
+
+// ---------------------------------------------------------------------------------------------
+// Result files
+
+/// The cylinder written as an OBJ file in `dir`, and the object as the planner loads it from
+/// there (vertex order is the OBJ reader's).
+fn cylinder_file(dir: &Path) -> (PathBuf, NormalizedMesh) {
+    let path = dir.join("cylinder.obj");
+    let file_mesh = cylinder_x(RADIUS, 0.08, 96);
+    let mut obj = String::new();
+    for v in &file_mesh.vertices {
+        obj += &format!("v {} {} {}\n", v.x, v.y, v.z);
+    }
+    for t in &file_mesh.triangles {
+        obj += &format!("f {} {} {}\n", t[0] + 1, t[1] + 1, t[2] + 1);
+    }
+    std::fs::write(&path, obj).unwrap();
+    let object = mesh::normalize(&TriMesh::load(&path).unwrap(), 0.16).unwrap();
+    (path, object)
+}
+
+/// A result file for the Barrett at `cfg` on the object of [`cylinder_file`] in `dir`.
+fn write_result(
+    dir: &Path,
+    object: &NormalizedMesh,
+    cfg: &Configuration,
+    robot: &Robot,
+) -> PathBuf {
+    let t = cfg.base.translation.vector;
+    let r = cfg.base.rotation.coords;
+    let result = serde_json::json!({
+        "status": "converged",
+        "robot": { "urdf": robot.urdf.display().to_string() },
+        "object": {
+            "mesh": "cylinder.obj",
+            "scale": object.scale,
+            "translation_m": [object.translation.x, object.translation.y, object.translation.z],
+        },
+        "base": { "translation_m": [t.x, t.y, t.z], "rotation_xyzw": [r.x, r.y, r.z, r.w] },
+        "joints": grasp_viz::report::joint_values(robot, &cfg.q),
+        "parameters": { "friction": 0.5, "torque_length_m": 0.08 },
+        "contact": { "tolerance_m": 0.001 },
+    });
+    let path = dir.join("grasp.result.json");
+    std::fs::write(&path, serde_json::to_string_pretty(&result).unwrap()).unwrap();
+    path
+}
+
+#[test]
+fn the_result_file_route_gives_the_same_figures() {
+    let robot = barrett();
+    let dir = tempfile::tempdir().unwrap();
+    let (_, object) = cylinder_file(dir.path());
+    let cfg = barrett_wrap(&robot, &object);
+    let path = write_result(dir.path(), &object, &cfg, &robot);
+
+    let grasp = GraspFile::load(&path).unwrap();
+    assert_eq!(
+        grasp.object.mesh, object.mesh,
+        "the planning-frame mesh, bit for bit"
+    );
+    assert_eq!(grasp.configuration, cfg);
+    assert_eq!(grasp.default_params(), barrett_params());
+
+    let direct = evaluate_grasp(&robot, &object, &cfg, &barrett_params()).unwrap();
+    assert_eq!(evaluate_result_file(&path, None, None).unwrap(), direct);
+    let heavier = evaluate_result_file(&path, Some(0.3), Some(1000.0)).unwrap();
+    assert_eq!((heavier.friction, heavier.density_kg_m3), (0.3, 1000.0));
+    assert!((heavier.mass_kg - 2.0 * direct.mass_kg).abs() < 1e-12);
+}
+
+#[test]
+fn bad_result_files_name_the_file_and_the_field() {
+    let robot = barrett();
+    let dir = tempfile::tempdir().unwrap();
+    let (_, object) = cylinder_file(dir.path());
+    let cfg = barrett_wrap(&robot, &object);
+    let path = write_result(dir.path(), &object, &cfg, &robot);
+    let original: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+
+    let cases: Vec<(&str, Box<dyn Fn(&mut serde_json::Value)>, Vec<&str>)> = vec![
+        (
+            "missing field",
+            Box::new(|v| {
+                v["object"].as_object_mut().unwrap().remove("scale");
+            }),
+            vec!["`object.scale`", "is missing"],
+        ),
+        (
+            "unknown joint",
+            Box::new(|v| v["joints"]["thumb"] = 0.1.into()),
+            vec!["`joints.thumb`", "no joint `thumb`", "flex_1"],
+        ),
+        (
+            "missing independent joint",
+            Box::new(|v| {
+                v["joints"].as_object_mut().unwrap().remove("flex_2");
+            }),
+            vec!["`joints.flex_2`", "is missing"],
+        ),
+        (
+            "mimic joint that disagrees",
+            Box::new(|v| v["joints"]["tip_1"] = 0.0.into()),
+            vec!["`joints.tip_1`", "mimics `flex_1`"],
+        ),
+        (
+            "missing mesh",
+            Box::new(|v| v["object"]["mesh"] = "nowhere/cup.obj".into()),
+            vec!["`object.mesh`", "cup.obj"],
+        ),
+        (
+            "bad quaternion",
+            Box::new(|v| v["base"]["rotation_xyzw"] = serde_json::json!([0, 0, 1, 1])),
+            vec!["`base.rotation_xyzw`", "unit quaternion"],
+        ),
+        (
+            "wrong type",
+            Box::new(|v| v["base"]["translation_m"] = serde_json::json!([0, 0])),
+            vec!["`base.translation_m`", "array of 3"],
+        ),
+    ];
+    for (what, edit, parts) in cases {
+        let mut value = original.clone();
+        edit(&mut value);
+        std::fs::write(&path, value.to_string()).unwrap();
+        let message = match GraspFile::load(&path) {
+            Err(e) => e.to_string(),
+            Ok(_) => panic!("{what}: accepted"),
+        };
+        assert!(
+            message.contains(&path.display().to_string()),
+            "{what}: {message}"
+        );
+        for part in parts {
+            assert!(message.contains(part), "{what}: `{part}` not in: {message}");
+        }
+    }
+    // Mimic joints may be omitted.
+    let mut value = original.clone();
+    value["joints"].as_object_mut().unwrap().remove("tip_1");
+    std::fs::write(&path, value.to_string()).unwrap();
+    assert_eq!(GraspFile::load(&path).unwrap().configuration, cfg);
+}
+
+// ---------------------------------------------------------------------------------------------
+// MuJoCo export
+
+#[test]
+fn the_mjcf_export_has_the_hand_tree_and_a_free_object() {
+    let robot = barrett();
+    let object = cylinder_object();
+    let cfg = barrett_wrap(&robot, &object);
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("wrap.xml");
+    let written = export_mjcf(&robot, &object, &cfg, &MjcfOptions::new(0.3, 0.5), &out).unwrap();
+    // The three flexions close (raising them pushes the fingers into the cylinder); the spread
+    // does not.
+    assert_eq!(written.closing, vec![0.0, 1.0, 1.0, 1.0]);
+    assert!(written.object_parts >= 1);
+
+    let text = std::fs::read_to_string(&out).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    let named = |tag: &str, name: &str| {
+        doc.descendants()
+            .find(|n| n.has_tag_name(tag) && n.attribute("name") == Some(name))
+    };
+    let mesh_file = |mesh: &str| {
+        let asset = named("mesh", mesh).unwrap_or_else(|| panic!("mesh asset {mesh}"));
+        dir.path().join(asset.attribute("file").unwrap())
+    };
+    let bodies = doc.descendants().filter(|n| n.has_tag_name("body")).count();
+    assert_eq!(
+        bodies,
+        robot.links.len() + 1,
+        "one body per link and the object"
+    );
+    for link in &robot.links {
+        let body = named("body", &link.name).unwrap_or_else(|| panic!("body {}", link.name));
+        let geom = body
+            .children()
+            .find(|n| n.has_tag_name("geom"))
+            .unwrap_or_else(|| panic!("{} has no geom", link.name));
+        let file = mesh_file(geom.attribute("mesh").unwrap());
+        let loaded = TriMesh::load(&file).unwrap();
+        let hull = &link.hull.as_ref().unwrap().mesh;
+        assert_eq!(
+            loaded.vertices.len(),
+            hull.vertices.len(),
+            "{}",
+            file.display()
+        );
+        // Moving joints are in the body of their child link, with their axis.
+        if let Some(j) = link.parent_joint {
+            let joint = &robot.joints[j];
+            let element = body.children().find(|n| n.has_tag_name("joint"));
+            assert_eq!(
+                element.is_some(),
+                joint.kind != grasp_viz::robot::JointKind::Fixed,
+                "{}",
+                joint.name
+            );
+        }
+    }
+    let palm = named("body", "palm").unwrap();
+    assert!(palm.parent().unwrap().has_tag_name("worldbody"));
+    assert!(
+        palm.children().all(|n| !n.has_tag_name("joint")),
+        "the root is welded"
+    );
+
+    let body = named("body", "object").unwrap();
+    assert!(body.children().any(|n| n.has_tag_name("freejoint")));
+    let inertial = body
+        .children()
+        .find(|n| n.has_tag_name("inertial"))
+        .unwrap();
+    assert_eq!(inertial.attribute("mass"), Some("0.3"));
+    let parts = body
+        .children()
+        .filter(|n| n.has_tag_name("geom") && n.attribute("contype").is_none())
+        .count();
+    assert_eq!(parts, written.object_parts);
+    for m in &written.meshes {
+        assert!(m.is_file(), "{}", m.display());
+    }
+
+    let mimics = robot.joints.iter().filter(|j| j.mimics.is_some()).count();
+    let equalities = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("joint") && n.attribute("joint1").is_some());
+    assert_eq!(equalities.count(), mimics);
+    let actuators = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("position"))
+        .count();
+    assert_eq!(actuators, robot.dofs.len());
+    let key = named("key", "grasp").unwrap();
+    let qpos = key.attribute("qpos").unwrap().split_whitespace().count();
+    let moving = robot
+        .joints
+        .iter()
+        .filter(|j| j.kind != grasp_viz::robot::JointKind::Fixed)
+        .count();
+    assert_eq!(qpos, moving + 7);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The URDF's effort limits
+
+#[test]
+fn effort_limits_are_read_from_the_urdf() {
+    let robot = barrett();
+    assert!(robot.joints.iter().all(|j| j.effort
+        == if j.mimics.is_some() || robot.dofs.iter().any(|d| d.name == j.name) {
+            30.0
+        } else {
+            f64::INFINITY
+        }));
+    let dir = tempfile::tempdir().unwrap();
+    let urdf = |limit: &str| {
+        let path = dir.path().join("hand.urdf");
+        std::fs::write(
+            &path,
+            format!(
+                r#"<robot name="r"><link name="a"><collision><geometry><box size="0.01 0.01 0.01"/></geometry></collision></link>
+<link name="b"><collision><geometry><box size="0.01 0.01 0.01"/></geometry></collision></link>
+<joint name="j" type="revolute"><parent link="a"/><child link="b"/>{limit}</joint></robot>"#
+            ),
+        )
+        .unwrap();
+        Robot::load(&path)
+    };
+    let effort = |limit: &str| urdf(limit).unwrap().joints[0].effort;
+    assert_eq!(
+        effort(r#"<limit lower="-1" upper="1" effort="2.5" velocity="1"/>"#),
+        2.5
+    );
+    // URDF's effort defaults to 0, which means "not given".
+    assert_eq!(
+        effort(r#"<limit lower="-1" upper="1" velocity="1"/>"#),
+        f64::INFINITY
+    );
+    assert_eq!(
+        effort(r#"<limit lower="-1" upper="1" effort="0" velocity="1"/>"#),
+        f64::INFINITY
+    );
+    let message = urdf(r#"<limit lower="-1" upper="1" effort="-3" velocity="1"/>"#)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        message.contains("joint `j`") && message.contains("effort"),
+        "{message}"
+    );
+}
