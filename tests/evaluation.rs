@@ -213,16 +213,39 @@ fn cylinder_object() -> NormalizedMesh {
     mesh::normalize(&cylinder_x(RADIUS, 0.08, 96), 0.16).unwrap()
 }
 
-/// The Barrett with its palm 0.5 mm below the cylinder (palm normal +z towards the axis; the
-/// fingers close in the y-z plane), spread 0, each finger closed until it is within 0.5 mm of
-/// the mesh (bisection on its flexion).
+/// The Barrett below the cylinder (palm normal +z towards the axis; the fingers close in the y-z
+/// plane), spread 0: the open hand raised until a link (the knuckles, which rise above the palm)
+/// is within 0.5 mm of the mesh, then each finger closed until it is within 0.5 mm (bisection on
+/// its flexion). The proximal links touch first; the coupled distal links stay off.
 fn barrett_wrap(robot: &Robot, object: &NormalizedMesh) -> Configuration {
     let shape = ObjectShape::new(&object.mesh).unwrap();
     let palm_top = 0.060;
-    let base = Isometry3::translation(0.0, 0.0, -(RADIUS + 0.0005 + palm_top));
+    // Lower the open hand until the palm and the knuckles (which rise above the palm) clear
+    // the cylinder by 0.5 mm.
+    let open = robot.default_dofs();
+    let hand_clear = |drop: f64| {
+        let cfg = Configuration {
+            base: Isometry3::translation(0.0, 0.0, -(RADIUS + palm_top + drop)),
+            q: open.clone(),
+        };
+        let poses = link_poses(robot, &cfg);
+        robot.links.iter().zip(&poses).all(|(link, pose)| {
+            let c = shape.clearance(link.hull.as_ref().unwrap(), pose);
+            !c.intersects && c.distance > 0.0005
+        })
+    };
+    let (mut lo, mut hi) = (0.0, 0.05);
+    for _ in 0..50 {
+        let mid = 0.5 * (lo + hi);
+        if hand_clear(mid) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
     let mut cfg = Configuration {
-        base,
-        q: robot.default_dofs(),
+        base: Isometry3::translation(0.0, 0.0, -(RADIUS + palm_top + hi)),
+        q: open,
     };
     for finger in ["flex_1", "flex_2", "flex_3"] {
         let dof = robot.dofs.iter().position(|d| d.name == finger).unwrap();
@@ -274,7 +297,13 @@ fn the_barrett_wrapped_round_a_cylinder_holds_it() {
     let cfg = barrett_wrap(&robot, &object);
     let e = evaluate_grasp(&robot, &object, &cfg, &barrett_params()).unwrap();
     eprintln!("{}", summary(&e));
-    for link in ["palm", "proximal_1", "proximal_2", "proximal_3"] {
+    for link in [
+        "knuckle_1",
+        "knuckle_2",
+        "proximal_1",
+        "proximal_2",
+        "proximal_3",
+    ] {
         assert!(
             e.links_in_contact.iter().any(|l| l == link),
             "{link}: {e:?}"
@@ -420,7 +449,8 @@ fn bad_result_files_name_the_file_and_the_field() {
     let original: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
 
-    let cases: Vec<(&str, Box<dyn Fn(&mut serde_json::Value)>, Vec<&str>)> = vec![
+    type Edit = Box<dyn Fn(&mut serde_json::Value)>;
+    let cases: Vec<(&str, Edit, Vec<&str>)> = vec![
         (
             "missing field",
             Box::new(|v| {

@@ -45,6 +45,21 @@ def closing_directions(model):
     return closing
 
 
+def initial_penetration(model, data, obj):
+    """Deepest hand-object overlap (m, >= 0) at the keyframe: the export's convex parts should
+    leave the planned grasp free; a deep overlap means the decomposition is not faithful there."""
+    key = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, "grasp")
+    mujoco.mj_resetDataKeyframe(model, data, key)
+    mujoco.mj_forward(model, data)
+    deepest = 0.0
+    for i in range(data.ncon):
+        c = data.contact[i]
+        bodies = {model.geom_bodyid[c.geom1], model.geom_bodyid[c.geom2]}
+        if obj in bodies:
+            deepest = max(deepest, -float(c.dist))
+    return deepest
+
+
 def settle(model, data, squeeze, seconds):
     """Keyframe `grasp`, targets squeezed, `seconds` of simulation without gravity."""
     key = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, "grasp")
@@ -101,6 +116,7 @@ def main():
         print(f"{args.scene}: no body `object`", file=sys.stderr)
         return 1
 
+    overlap = initial_penetration(model, data, obj)
     settle(model, data, args.squeeze, args.settle)
     settled_shift = float(np.linalg.norm(data.xpos[obj]))
     contacts = int(data.ncon)
@@ -119,6 +135,7 @@ def main():
         "scene": args.scene,
         "friction": args.friction,
         "squeeze": args.squeeze,
+        "initial_penetration_m": overlap,
         "settled_shift_m": settled_shift,
         "contacts_after_settling": contacts,
         "directions": results,
@@ -127,8 +144,9 @@ def main():
     if args.json:
         print(json.dumps(report, indent=2))
     else:
-        print(f"{args.scene}: friction {args.friction}, squeeze {args.squeeze}; after settling "
-              f"the object moved {settled_shift * 1e3:.2f} mm, {contacts} contacts")
+        print(f"{args.scene}: friction {args.friction}, squeeze {args.squeeze}; at the plan the "
+              f"hand overlaps the object by {overlap * 1e3:.2f} mm; after settling the object "
+              f"moved {settled_shift * 1e3:.2f} mm, {contacts} contacts")
         for r in results:
             verdict = "held" if r["held"] else "FELL"
             print(f"  gravity {r['gravity']}: {verdict} (moved {r['max_displacement_m'] * 1e3:.2f} mm)")

@@ -9,7 +9,9 @@
 //!   joint is a hinge or slide with its axis and limits, every mimic joint is tied to its DOF by
 //!   an `<equality><joint>` constraint (`q = offset + multiplier q_dof`), and every independent
 //!   DOF has a position actuator (force range = its URDF effort). Hand bodies have gravity
-//!   compensation: only the object feels gravity.
+//!   compensation: only the object feels gravity. Links collide with each other as in the
+//!   planner: adjacent links (parent and child, or joined through links without geometry) are
+//!   excluded.
 //! - the object as a free body with the given mass (inertia of the uniform solid), colliding by
 //!   the convex parts of parry's V-HACD decomposition (hulls of the original triangles of each
 //!   part), with the whole mesh as a visual-only geom;
@@ -27,6 +29,7 @@ use nalgebra::{Isometry3, Point3};
 use parry3d_f64::mass_properties::MassProperties;
 use parry3d_f64::transformation::vhacd::{VHACDParameters, VHACD};
 
+use crate::barrier::non_adjacent_pairs;
 use crate::kinematics::{link_jacobians, link_poses, Configuration, BASE_DOFS};
 use crate::mesh::{NormalizedMesh, TriMesh};
 use crate::metrics::contacts::{contact_set, Contact, ContactRule};
@@ -58,6 +61,8 @@ pub struct MjcfOptions {
     /// Joint damping, N·m·s/rad, and armature, kg·m² (servo stability).
     pub damping: f64,
     pub armature: f64,
+    /// V-HACD's parameters for the object's convex parts.
+    pub decomposition: VHACDParameters,
 }
 
 impl MjcfOptions {
@@ -71,6 +76,10 @@ impl MjcfOptions {
             kp: 50.0,
             damping: 2.0,
             armature: 0.05,
+            decomposition: VHACDParameters {
+                max_convex_hulls: 32,
+                ..VHACDParameters::default()
+            },
         }
     }
 }
@@ -98,7 +107,7 @@ pub enum ExportError {
     #[error("MJCF export: {0}")]
     Invalid(String),
     #[error(transparent)]
-    ResultFile(#[from] ResultFileError),
+    ResultFile(#[from] Box<ResultFileError>),
 }
 
 /// Writes the MJCF scene of the grasp of `robot` at `cfg` on `object` (planning frame) to
@@ -161,7 +170,7 @@ pub fn export_mjcf(
             );
         }
     }
-    let parts = convex_parts(&object.mesh);
+    let parts = convex_parts(&object.mesh, &options.decomposition);
     for (i, part) in parts.iter().enumerate() {
         let file = write_mesh(&format!("object_part{i}"), part)?;
         let _ = writeln!(
@@ -200,7 +209,7 @@ pub fn export_mjcf_from_result(
     friction: Option<f64>,
     density: Option<f64>,
 ) -> Result<MjcfExport, ExportError> {
-    let grasp = GraspFile::load(result)?;
+    let grasp = GraspFile::load(result).map_err(Box::new)?;
     let params = grasp.default_params();
     let mass = ObjectMass::of(&grasp.object)
         .ok_or_else(|| ExportError::Invalid("the object mesh encloses no volume".into()))?;
@@ -248,12 +257,8 @@ pub fn closing_directions(robot: &Robot, cfg: &Configuration, contacts: &[Contac
 
 /// The object's convex parts (V-HACD, hulls of the original triangles of each part); the
 /// convex hull of the whole mesh when the decomposition gives none.
-fn convex_parts(mesh: &TriMesh) -> Vec<TriMesh> {
-    let params = VHACDParameters {
-        max_convex_hulls: 32,
-        ..VHACDParameters::default()
-    };
-    let decomposition = VHACD::decompose(&params, &mesh.vertices, &mesh.triangles, true);
+fn convex_parts(mesh: &TriMesh, params: &VHACDParameters) -> Vec<TriMesh> {
+    let decomposition = VHACD::decompose(params, &mesh.vertices, &mesh.triangles, true);
     let mut parts: Vec<TriMesh> = decomposition
         .compute_exact_convex_hulls(&mesh.vertices, &mesh.triangles)
         .into_iter()
@@ -302,6 +307,7 @@ impl Scene<'_> {
         self.body(&mut s, 0, 2, &mut qpos);
         self.object(&mut s, mass, parts);
         s.push_str("  </worldbody>\n");
+        self.exclusions(&mut s);
         self.couplings(&mut s);
         qpos.extend([0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
         let _ = writeln!(
@@ -417,6 +423,31 @@ impl Scene<'_> {
             "      <geom name=\"object_visual\" type=\"mesh\" mesh=\"object_visual\" \
              contype=\"0\" conaffinity=\"0\" group=\"1\"/>\n    </body>"
         );
+    }
+
+    /// The planner's self-collision model: only non-adjacent links collide
+    /// ([`non_adjacent_pairs`]). MuJoCo filters parent-child pairs itself, but not when the
+    /// parent is welded to the world, as the root is here.
+    fn exclusions(&self, s: &mut String) {
+        let robot = self.robot;
+        let colliding = non_adjacent_pairs(robot);
+        let mut pairs = String::new();
+        for p in 0..robot.links.len() {
+            for q in p + 1..robot.links.len() {
+                let both = robot.links[p].hull.is_some() && robot.links[q].hull.is_some();
+                if both && !colliding.contains(&(p, q)) {
+                    let _ = writeln!(
+                        pairs,
+                        "    <exclude body1=\"{}\" body2=\"{}\"/>",
+                        xml(&robot.links[p].name),
+                        xml(&robot.links[q].name)
+                    );
+                }
+            }
+        }
+        if !pairs.is_empty() {
+            let _ = write!(s, "  <contact>\n{pairs}  </contact>\n");
+        }
     }
 
     /// The mimic couplings as equality constraints and the actuators.

@@ -143,7 +143,9 @@ pub fn contact_set(
             .iter()
             .flat_map(|(index, samples)| merge_into_cells(*index, samples, rule, cell_size))
             .collect();
-        if contacts.len() <= rule.max_contacts || !(cell_size <= largest) {
+        if contacts.len() <= rule.max_contacts
+            || cell_size.partial_cmp(&largest) != Some(std::cmp::Ordering::Less)
+        {
             return Ok(ContactSet {
                 contacts,
                 cell_size,

@@ -42,9 +42,15 @@ pub enum ResultFileError {
         message: String,
     },
     #[error("result file {path}: field `robot.urdf`: {source}")]
-    Robot { path: PathBuf, source: RobotError },
+    Robot {
+        path: PathBuf,
+        source: Box<RobotError>,
+    },
     #[error("result file {path}: field `object.mesh`: {source}")]
-    Mesh { path: PathBuf, source: MeshError },
+    Mesh {
+        path: PathBuf,
+        source: Box<MeshError>,
+    },
     #[error("result file {path}: {source}")]
     Evaluation {
         path: PathBuf,
@@ -88,7 +94,7 @@ impl GraspFile {
         let urdf = folder.join(fields.string("robot.urdf")?);
         let robot = Robot::load(&urdf).map_err(|source| ResultFileError::Robot {
             path: path.to_path_buf(),
-            source,
+            source: Box::new(source),
         })?;
         let object_mesh = folder.join(fields.string("object.mesh")?);
         let scale = fields.number("object.scale")?;
@@ -99,7 +105,7 @@ impl GraspFile {
         let object = planning_object(&object_mesh, scale, translation).map_err(|source| {
             ResultFileError::Mesh {
                 path: path.to_path_buf(),
-                source,
+                source: Box::new(source),
             }
         })?;
         let base = base_pose(&fields)?;

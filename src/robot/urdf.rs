@@ -215,7 +215,7 @@ fn convert_joint(
     // URDF's `effort` defaults to 0 when absent, which can only mean "not given".
     let effort = match (kind, j.limit.effort) {
         (JointKind::Fixed, _) => f64::INFINITY,
-        (_, e) if e == 0.0 => f64::INFINITY,
+        (_, 0.0) => f64::INFINITY,
         (_, e) if e > 0.0 => e,
         (_, e) => {
             return Err(err(at(&format!(
