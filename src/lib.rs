@@ -8,6 +8,7 @@ pub mod barrier;
 pub mod cli;
 pub mod collision;
 pub mod continuation;
+pub mod export;
 pub mod kernel;
 pub mod kinematics;
 pub mod mesh;
