@@ -95,6 +95,34 @@ fn without_timing(json: &str) -> String {
     v.to_string()
 }
 
+/// The default scene at r = 1 cm for 40 iterations gives the result pinned in
+/// `tests/golden/` (timings aside, paths relative to the repository), bit for bit: a refactoring
+/// must not change what the planner computes. A change that is meant to change the result
+/// re-pins it with `GRASP_VIZ_BLESS=1 cargo test --release --test planner pinned`.
+#[test]
+fn the_default_scene_result_is_pinned() {
+    let setup = setup("barrett_mug.toml", 0.01, 40);
+    let json = plan(&setup, &AtomicBool::new(false), &mut |_| {})
+        .unwrap()
+        .to_json();
+    let mut v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    v.as_object_mut().unwrap().remove("timing");
+    let repo = common::repo().display().to_string();
+    let got = serde_json::to_string_pretty(&v)
+        .unwrap()
+        .replace(&repo, "<repo>")
+        + "\n";
+    let pinned = common::repo().join("tests/golden/barrett_mug.r10.i40.json");
+    if std::env::var_os("GRASP_VIZ_BLESS").is_some() {
+        std::fs::write(&pinned, &got).unwrap();
+    }
+    let want = std::fs::read_to_string(&pinned).unwrap();
+    assert_eq!(
+        got, want,
+        "the planner's result changed (see the doc comment to re-pin)"
+    );
+}
+
 #[test]
 fn same_scene_and_seed_give_the_same_result() {
     let run = || {
