@@ -9,9 +9,12 @@ use clap::{Parser, Subcommand};
 use std::io::IsTerminal;
 use std::sync::atomic::{AtomicBool, Ordering};
 
+use crate::export::mjcf::export_mjcf_from_result;
+use crate::metrics::result_file::evaluate_result_file;
+use crate::metrics::Evaluation;
 use crate::pipeline::{self, exit, Error, Overrides};
 use crate::planner::Iterate;
-use crate::report::PlanReport;
+use crate::report::{write_atomically, PlanReport};
 use crate::robot::{Drive, Robot};
 use crate::scene::DEFAULT_RADIUS;
 use crate::setup::Setup;
@@ -68,7 +71,7 @@ pub struct WatchArgs {
     /// Record to an .rrd file.
     #[arg(long, value_name = "FILE.rrd")]
     pub save: Option<PathBuf>,
-    /// Where to write the result (default: `<scene name>.result.json` here).
+    /// Where to write the result (default: `results/<scene name>.result.json`).
     #[arg(long)]
     pub out: Option<PathBuf>,
     #[command(flatten)]
@@ -81,12 +84,31 @@ pub enum Command {
     Plan {
         /// The scene file.
         scene: PathBuf,
-        /// Where to write the result (default: `<scene name>.result.json` here).
+        /// Where to write the result (default: `results/<scene name>.result.json`).
         #[arg(long)]
         out: Option<PathBuf>,
         #[command(flatten)]
         overrides: Overrides,
     },
+    /// Judge a grasp by what keeps the object in the hand: contacts on the exact mesh, the
+    /// Ferrari-Canny Q1 and the static hold test under gravity along six directions, for any
+    /// result file (the planner's, or one written by hand with a base pose and joint values).
+    Evaluate {
+        /// A result file (`*.result.json`).
+        result: PathBuf,
+        /// Friction coefficient of the contacts (default: the file's `evaluation.friction`, else 0.5).
+        #[arg(long, allow_negative_numbers = true)]
+        friction: Option<f64>,
+        /// Object density in kg/m^3 (default: the file's `evaluation.density_kg_m3`, else 500).
+        #[arg(long, allow_negative_numbers = true)]
+        density: Option<f64>,
+        /// Write the evaluation as JSON here instead of printing a summary.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// Export a grasp for a physics simulator.
+    #[command(subcommand)]
+    Export(Export),
     /// Load a scene (or a bare URDF) and print the robot and the object as the planner sees them.
     Inspect {
         /// A scene file (`scenes/*.toml`) or a URDF file (`*.urdf`).
@@ -103,6 +125,25 @@ pub enum Command {
 /// Set by Ctrl-C: the planner stops at the end of the current iteration.
 static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 
+/// The export formats.
+#[derive(Subcommand, Debug)]
+pub enum Export {
+    /// A MuJoCo scene: the hand welded at the planned base pose with position actuators at the
+    /// planned joints, the object as a free body with its mesh and mass.
+    Mjcf {
+        /// A result file (`*.result.json`).
+        result: PathBuf,
+        /// The MJCF file to write; the meshes go beside it.
+        out: PathBuf,
+        /// Friction coefficient (default: the file's `evaluation.friction`, else 0.5).
+        #[arg(long, allow_negative_numbers = true)]
+        friction: Option<f64>,
+        /// Object density in kg/m^3 (default: the file's `evaluation.density_kg_m3`, else 500).
+        #[arg(long, allow_negative_numbers = true)]
+        density: Option<f64>,
+    },
+}
+
 /// Runs a command and returns the exit code ([`exit`]); the error is a message for the user.
 pub fn run(cli: Cli) -> Result<u8, Error> {
     let Some(command) = cli.command else {
@@ -117,6 +158,39 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
             let (setup, out) = load_for_planning(&scene, out, &overrides)?;
             let report = pipeline::plan(&setup, &INTERRUPTED, &mut progress_line())?;
             finish_plan(&setup, &report, &out)
+        }
+        Command::Evaluate {
+            result,
+            friction,
+            density,
+            out,
+        } => {
+            let evaluation = evaluate_result_file(&result, friction, density)?;
+            match out {
+                Some(path) => {
+                    let json = serde_json::to_string_pretty(&evaluation)
+                        .expect("the evaluation has only serialisable fields");
+                    write_atomically(&path, &json)
+                        .map_err(|source| Error::Output { path, source })?;
+                }
+                None => print!("{}", describe_evaluation(&evaluation)),
+            }
+            Ok(exit::SUCCESS)
+        }
+        Command::Export(Export::Mjcf {
+            result,
+            out,
+            friction,
+            density,
+        }) => {
+            let export = export_mjcf_from_result(&result, &out, friction, density)?;
+            println!(
+                "wrote {} ({} mesh files, the object in {} convex parts)",
+                export.xml.display(),
+                export.meshes.len(),
+                export.object_parts
+            );
+            Ok(exit::SUCCESS)
         }
         Command::Inspect { path, radius, seed } => {
             let overrides = Overrides {
@@ -150,7 +224,10 @@ fn load_for_planning(
     overrides: &Overrides,
 ) -> Result<(Setup, PathBuf), Error> {
     let setup = pipeline::load(scene, overrides)?;
-    let out = out.unwrap_or_else(|| PathBuf::from(format!("{}.result.json", setup.scene.name)));
+    let out = match out {
+        Some(path) => path,
+        None => pipeline::default_output(&setup.scene.name, ".result.json")?,
+    };
     pipeline::check_writable(&out)?;
     // A handler that cannot be installed (a second run in one process) leaves the default.
     let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::Relaxed));
@@ -192,7 +269,7 @@ fn watch(args: WatchArgs) -> Result<u8, Error> {
         save: args.save,
     };
     if sinks.is_empty() {
-        sinks = viz::Sinks::default_for(&setup.scene.name);
+        sinks = viz::Sinks::default_for(pipeline::default_output(&setup.scene.name, ".rrd")?);
     }
     let (rec, warnings) = viz::recording(&setup.scene.name, &sinks);
     for w in &warnings {
@@ -381,6 +458,37 @@ fn describe_robot(
     for w in &robot.warnings {
         let _ = writeln!(out, "warning: {w}");
     }
+    out
+}
+
+/// The evaluation as a few lines of text.
+fn describe_evaluation(e: &Evaluation) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "links in contact: {} ({} contacts)",
+        if e.links_in_contact.is_empty() {
+            "none".to_string()
+        } else {
+            e.links_in_contact.join(", ")
+        },
+        e.contacts.len()
+    );
+    let _ = writeln!(
+        out,
+        "Q1 {:.4e} (force closure: {}), friction {}, mass {:.3} kg",
+        e.q1, e.force_closure, e.friction, e.mass_kg
+    );
+    for h in &e.hold {
+        let _ = writeln!(
+            out,
+            "  gravity {}: holds {:.2}x its weight{}",
+            h.gravity,
+            h.weight_multiple,
+            if h.holds { "" } else { "  (FAILS)" }
+        );
+    }
+    let _ = writeln!(out, "holds in all six directions: {}", e.holds);
     out
 }
 

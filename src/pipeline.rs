@@ -4,8 +4,10 @@
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
+use crate::export::mjcf::ExportError;
 use crate::kernel::BruteForce;
-use crate::metrics::GraspMetrics;
+use crate::metrics::result_file::ResultFileError;
+use crate::metrics::{evaluate_grasp, EvaluationParams, GraspMetrics};
 use crate::planner::{Iterate, PlanInput, Planner};
 use crate::problem::{GraspProblem, ProblemError, QInf};
 use crate::report::{write_atomically, PlanReport};
@@ -84,6 +86,10 @@ pub enum Error {
     Override(#[from] OverrideError),
     #[error(transparent)]
     Robot(#[from] RobotError),
+    #[error(transparent)]
+    ResultFile(#[from] ResultFileError),
+    #[error(transparent)]
+    Export(#[from] ExportError),
     #[error("scene {scene}: {source}; open the hand or change `robot.joints`")]
     Problem {
         scene: String,
@@ -117,7 +123,7 @@ impl Error {
     /// The exit code for this error ([`exit`]).
     pub fn exit_code(&self) -> u8 {
         match self {
-            Error::Output { .. } => exit::OUTPUT,
+            Error::Output { .. } | Error::Export(ExportError::Io { .. }) => exit::OUTPUT,
             _ => exit::BAD_INPUT,
         }
     }
@@ -166,7 +172,27 @@ pub fn plan(
     let outcome = Planner::new(input, params.clone(), problem).run(stop, observer);
     let tolerance = setup.scene.solver.contact_tolerance;
     let metrics = GraspMetrics::measure(setup, &outcome.configuration, tolerance);
-    Ok(PlanReport::new(setup, &outcome, &metrics))
+    let evaluation = evaluate_grasp(
+        &setup.robot,
+        &setup.object,
+        &outcome.configuration,
+        &EvaluationParams::from_scene(&setup.scene),
+    );
+    Ok(PlanReport::new(setup, &outcome, &metrics, evaluation))
+}
+
+/// The folder, relative to the working directory, that results and recordings go to when no
+/// path is given (`.gitignore`d in the repository, so runs leave the checkout clean).
+pub const OUTPUT_FOLDER: &str = "results";
+
+/// The default output file `results/<scene name><suffix>`; creates the folder.
+pub fn default_output(scene_name: &str, suffix: &str) -> Result<PathBuf, Error> {
+    let folder = PathBuf::from(OUTPUT_FOLDER);
+    std::fs::create_dir_all(&folder).map_err(|source| Error::Output {
+        path: folder.clone(),
+        source,
+    })?;
+    Ok(folder.join(format!("{scene_name}{suffix}")))
 }
 
 /// Checks before planning that a file can be written at `path` (its folder exists and takes a

@@ -7,7 +7,8 @@ use std::path::Path;
 
 use serde::Serialize;
 
-use crate::metrics::GraspMetrics;
+use crate::kernel::plane_integral;
+use crate::metrics::{Evaluation, EvaluationError, GraspMetrics};
 use crate::planner::Outcome;
 use crate::robot::Robot;
 use crate::scene::Scene;
@@ -31,6 +32,12 @@ pub struct PlanReport {
     pub parameters: Parameters,
     pub robot: RobotFile,
     pub object: ObjectFile,
+    /// Does the grasp hold? The evaluation independent of the optimiser ([`crate::metrics`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub evaluation: Option<Evaluation>,
+    /// Why the grasp could not be evaluated, when it could not.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub evaluation_error: Option<String>,
 }
 
 /// Q_inf = min_d G_d (Eq. 1, 6), in the paper's units.
@@ -44,6 +51,10 @@ pub struct QInf {
     /// At the final pose, with the last alpha of the continuation.
     pub final_at_alpha_final: f64,
     pub alpha_final_m2: f64,
+    /// `initial / (pi alpha)` and `final_at_alpha_final / (pi alpha_final)`: Q_inf in units that
+    /// compare across alpha (the kernel integral of a plane grows as `pi alpha`).
+    pub initial_over_pi_alpha: f64,
+    pub final_over_pi_alpha: f64,
 }
 
 #[derive(Serialize)]
@@ -153,7 +164,12 @@ pub struct ObjectFile {
 }
 
 impl PlanReport {
-    pub fn new(setup: &Setup, outcome: &Outcome, metrics: &GraspMetrics) -> PlanReport {
+    pub fn new(
+        setup: &Setup,
+        outcome: &Outcome,
+        metrics: &GraspMetrics,
+        evaluation: Result<Evaluation, EvaluationError>,
+    ) -> PlanReport {
         let scene = &setup.scene;
         let cfg = &outcome.configuration;
         let t = cfg.base.translation.vector;
@@ -170,6 +186,9 @@ impl PlanReport {
                 final_: outcome.q_inf_final,
                 final_at_alpha_final: outcome.q_inf_final_alpha,
                 alpha_final_m2: outcome.alpha_final,
+                initial_over_pi_alpha: outcome.q_inf_initial / plane_integral(scene.kernel.alpha),
+                final_over_pi_alpha: outcome.q_inf_final_alpha
+                    / plane_integral(outcome.alpha_final),
             },
             collision: Collision {
                 min_distance_m: metrics.min_sample_distance,
@@ -204,6 +223,8 @@ impl PlanReport {
                     setup.object.translation.z,
                 ],
             },
+            evaluation_error: evaluation.as_ref().err().map(ToString::to_string),
+            evaluation: evaluation.ok(),
         }
     }
 

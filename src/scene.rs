@@ -46,6 +46,7 @@ pub struct Scene {
     pub barrier: Barrier,
     pub wrench: Wrench,
     pub solver: Solver,
+    pub evaluation: EvaluationSpec,
     /// Seed of every random choice (Poisson-disk sampling): same scene and seed, same result.
     pub seed: u64,
 }
@@ -119,6 +120,22 @@ pub struct Wrench {
     /// `(f, tau / torque_length)`. Defaults to half the object size.
     pub torque_length: f64,
 }
+
+/// How a planned grasp is judged ([`crate::metrics`]): the physical contact and object the
+/// hold test assumes, independent of the planner's own model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EvaluationSpec {
+    /// Coulomb friction coefficient of the real contacts (rubber-coated fingers on a hard
+    /// object: about 0.5; the planner's `wrench.friction` may be more conservative).
+    pub friction: f64,
+    /// Density of the object, kg/m^3: its mass is density x mesh volume.
+    pub density: f64,
+}
+
+/// Default friction of the evaluation.
+pub const DEFAULT_EVALUATION_FRICTION: f64 = 0.5;
+/// Default object density of the evaluation, kg/m^3 (a light plastic or wood object).
+pub const DEFAULT_DENSITY: f64 = 500.0;
 
 /// Settings of the line-search SQP (Appendix, Algorithm 2).
 #[derive(Clone, Debug, PartialEq)]
@@ -200,7 +217,16 @@ struct SceneFile {
     #[serde(default)]
     solver: SolverFile,
     #[serde(default)]
+    evaluation: EvaluationFile,
+    #[serde(default)]
     seed: u64,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct EvaluationFile {
+    friction: Option<f64>,
+    density: Option<f64>,
 }
 
 #[derive(Deserialize)]
@@ -304,6 +330,7 @@ impl Scene {
             barrier: check.barrier(file.barrier)?,
             wrench: check.wrench(file.wrench, &object)?,
             solver: check.solver(file.solver)?,
+            evaluation: check.evaluation(file.evaluation)?,
             object,
             seed: file.seed,
         })
@@ -633,6 +660,26 @@ impl Check<'_> {
             ));
         }
         Ok(solver)
+    }
+}
+
+impl Check<'_> {
+    fn evaluation(&self, e: EvaluationFile) -> Result<EvaluationSpec, SceneError> {
+        let friction = e.friction.unwrap_or(DEFAULT_EVALUATION_FRICTION);
+        if !(friction.is_finite() && friction >= 0.0) {
+            return Err(self.fail(
+                "evaluation.friction",
+                format!("= {friction} must be a finite number >= 0 (0.5: rubber on plastic)"),
+            ));
+        }
+        Ok(EvaluationSpec {
+            friction,
+            density: self.positive(
+                "evaluation.density",
+                e.density.unwrap_or(DEFAULT_DENSITY),
+                "kg/m^3",
+            )?,
+        })
     }
 }
 

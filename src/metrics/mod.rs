@@ -60,11 +60,13 @@ impl Default for EvaluationParams {
 }
 
 impl EvaluationParams {
-    /// The scene's friction (`wrench.friction`), torque length (`wrench.torque_length`) and
-    /// contact tolerance (`solver.contact_tolerance`), the defaults otherwise.
+    /// The scene's evaluation friction and density (`evaluation.friction`,
+    /// `evaluation.density`), torque length (`wrench.torque_length`) and contact tolerance
+    /// (`solver.contact_tolerance`), the defaults otherwise.
     pub fn from_scene(scene: &Scene) -> EvaluationParams {
         EvaluationParams {
-            friction: scene.wrench.friction,
+            friction: scene.evaluation.friction,
+            density: scene.evaluation.density,
             torque_length: scene.wrench.torque_length,
             contact_tolerance: scene.solver.contact_tolerance,
             ..EvaluationParams::default()

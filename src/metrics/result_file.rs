@@ -10,7 +10,7 @@
 //! | `object.scale`, `object.translation_m` | planning frame = scale × mesh-file coordinates + translation (m) |
 //! | `base.translation_m`, `base.rotation_xyzw` | the root link's pose in the planning frame (unit quaternion, to 1e-3) |
 //! | `joints` | joint values by URDF joint name (rad or m): every independent joint; mimic and locked joints may be omitted or must agree with their rule (to 1e-9) |
-//! | `parameters.friction`, `parameters.torque_length_m`, `contact.tolerance_m` | optional: the defaults of [`GraspFile::default_params`] |
+//! | `evaluation.friction`, `evaluation.density_kg_m3`, `parameters.torque_length_m`, `contact.tolerance_m` | optional: the defaults of [`GraspFile::default_params`] |
 //!
 //! Relative paths start at the result file's folder. Errors name the file and the field.
 
@@ -69,8 +69,9 @@ pub struct GraspFile {
     /// The mesh file, as resolved.
     pub object_mesh: PathBuf,
     pub configuration: Configuration,
-    /// `parameters.friction`, when the file has it.
+    /// `evaluation.friction` and `evaluation.density_kg_m3`, when the file has them.
     pub friction: Option<f64>,
+    pub density: Option<f64>,
     /// `parameters.torque_length_m`, when the file has it (m).
     pub torque_length: Option<f64>,
     /// `contact.tolerance_m`, when the file has it (m).
@@ -116,7 +117,8 @@ impl GraspFile {
             object,
             object_mesh,
             configuration: Configuration { base, q },
-            friction: fields.optional_number("parameters.friction")?,
+            friction: fields.optional_number("evaluation.friction")?,
+            density: fields.optional_number("evaluation.density_kg_m3")?,
             torque_length: fields.optional_number("parameters.torque_length_m")?,
             contact_tolerance: fields.optional_number("contact.tolerance_m")?,
         })
@@ -130,6 +132,7 @@ impl GraspFile {
         let (lo, hi) = self.object.mesh.aabb();
         EvaluationParams {
             friction: self.friction.unwrap_or(defaults.friction),
+            density: self.density.unwrap_or(defaults.density),
             torque_length: self.torque_length.unwrap_or((hi - lo).max() / 2.0),
             contact_tolerance: self.contact_tolerance.unwrap_or(defaults.contact_tolerance),
             ..defaults

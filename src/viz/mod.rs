@@ -38,8 +38,8 @@ const FLUSH_TIMEOUT: Duration = Duration::from_secs(5);
 
 impl Sinks {
     /// The default when no sink is asked for: spawn a viewer when `rerun` is on PATH and there
-    /// is a display to show it on, else save `<scene name>.rrd`.
-    pub fn default_for(scene_name: &str) -> Sinks {
+    /// is a display to show it on, else save the recording to `recording`.
+    pub fn default_for(recording: PathBuf) -> Sinks {
         if viewer_available() {
             Sinks {
                 spawn: true,
@@ -47,7 +47,7 @@ impl Sinks {
             }
         } else {
             Sinks {
-                save: Some(PathBuf::from(format!("{scene_name}.rrd"))),
+                save: Some(recording),
                 ..Sinks::default()
             }
         }

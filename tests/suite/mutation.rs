@@ -2,7 +2,7 @@
 //! the bundled scene, URDF and mesh files. Every mutant must be read or rejected with an error
 //! that names its file; none may panic. Bounded in time per format, so it stays quick.
 
-mod common;
+use crate::common;
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};

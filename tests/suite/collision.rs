@@ -1,7 +1,7 @@
 //! The independent collision check (object mesh against link hulls), and the error for a scene
 //! whose initial pose is already in collision.
 
-mod common;
+use crate::common;
 
 use grasp_viz::collision::ObjectShape;
 use grasp_viz::mesh::TriMesh;

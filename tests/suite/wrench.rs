@@ -302,7 +302,7 @@ fn force98_is_the_reference_set() {
 }
 
 /// Prints the spread of `sphere(128)` against random points and the cost of a support table.
-/// Run with `cargo test --test wrench -- --ignored --nocapture`.
+/// Run with `cargo test --release wrench:: -- --ignored --nocapture`.
 #[test]
 #[ignore = "measurement report, no assertions"]
 fn report() {

@@ -1,7 +1,7 @@
 //! The planner end to end: collision-free iterates, a touching grasp on the default scene,
 //! determinism, interruption, and the result file.
 
-mod common;
+use crate::common;
 
 use std::sync::atomic::AtomicBool;
 
@@ -98,7 +98,7 @@ fn without_timing(json: &str) -> String {
 /// The default scene at r = 1 cm for 40 iterations gives the result pinned in
 /// `tests/golden/` (timings aside, paths relative to the repository), bit for bit: a refactoring
 /// must not change what the planner computes. A change that is meant to change the result
-/// re-pins it with `GRASP_VIZ_BLESS=1 cargo test --release --test planner pinned`.
+/// re-pins it with `GRASP_VIZ_BLESS=1 cargo test --release pinned`.
 #[test]
 fn the_default_scene_result_is_pinned() {
     let setup = setup("barrett_mug.toml", 0.01, 40);
@@ -199,6 +199,49 @@ fn plan_writes_a_complete_result_file() {
     assert_eq!(v["parameters"]["radius_m"], 0.012);
     // Nothing but the result is left in the folder (the temporary file was renamed).
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+}
+
+/// `grasp-viz evaluate` on a result file gives the figures the planner wrote into it.
+#[test]
+fn evaluate_on_a_result_gives_the_planners_figures() {
+    let dir = tempfile::tempdir().unwrap();
+    let (result, evaluation) = (dir.path().join("r.json"), dir.path().join("e.json"));
+    let bin = env!("CARGO_BIN_EXE_grasp-viz");
+    let plan = std::process::Command::new(bin)
+        .args([
+            "plan",
+            "scenes/barrett_torus.toml",
+            "--max-iters",
+            "3",
+            "--radius",
+            "0.012",
+        ])
+        .arg("--out")
+        .arg(&result)
+        .current_dir(common::repo())
+        .output()
+        .unwrap();
+    assert!(
+        plan.status.success(),
+        "{}",
+        String::from_utf8_lossy(&plan.stderr)
+    );
+    let out = std::process::Command::new(bin)
+        .arg("evaluate")
+        .arg(&result)
+        .arg("--out")
+        .arg(&evaluation)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let read = |p: &std::path::Path| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
+    };
+    assert_eq!(read(&result)["evaluation"], read(&evaluation));
 }
 
 #[test]

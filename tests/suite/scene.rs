@@ -1,8 +1,6 @@
 //! Scene files: defaults, path resolution, and one test per kind of bad input, each checking
 //! that the message names the file, the field and what is allowed.
 
-mod common;
-
 use std::path::{Path, PathBuf};
 
 use grasp_viz::scene::{DirectionSet, Scene};

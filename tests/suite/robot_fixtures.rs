@@ -1,9 +1,9 @@
 //! The real third-party hands load, and their kinematics, hulls and pose derivatives are right.
 //! Reference values: `../shared/reference/hand-kinematics.md`, sections 1.4 and 3.
 
-mod common;
+use crate::common;
 
-use common::{fixture, TestRng};
+use crate::common::{fixture, TestRng};
 use grasp_viz::kinematics::{link_jacobians, link_poses, Configuration, BASE_DOFS};
 use grasp_viz::robot::{Drive, Robot};
 use nalgebra::{Isometry3, Matrix3, Point3, Translation3, UnitQuaternion, Vector3};

@@ -2,12 +2,10 @@
 //! fixture, the shipped files, the hulls, and the self-collision pairs derived from the model
 //! (`grasp_viz::robot::pairs`), which are also checked on the Barrett.
 
-mod common;
-
 use std::collections::HashSet;
 use std::path::PathBuf;
 
-use common::{fixture, repo, TestRng};
+use crate::common::{fixture, repo, TestRng};
 use grasp_viz::barrier::{non_adjacent_pairs, SelfCollision};
 use grasp_viz::kinematics::{link_poses, Configuration};
 use grasp_viz::robot::pairs::{meeting_pairs, verdict, Verdict, MEETING_MARGIN};
@@ -286,14 +284,14 @@ fn inspect_passes_on_the_fixture_and_both_files() {
 /// Uniform in the bounds, with a third of the values pushed to a bound, which is where links
 /// come closest.
 fn random_configs(robot: &Robot, count: usize, seed: u64) -> Vec<Configuration> {
-    let mut rng = TestRng(seed);
+    let mut rng = TestRng::new(seed);
     (0..count)
         .map(|_| Configuration {
             base: Isometry3::identity(),
             q: robot
                 .dofs
                 .iter()
-                .map(|d| match (rng.next_f64() * 6.0) as usize {
+                .map(|d| match rng.range(0.0, 6.0) as usize {
                     0 => d.lower,
                     1 => d.upper,
                     _ => rng.range(d.lower, d.upper),

@@ -1,6 +1,6 @@
 //! Every bundled scene, hand and object loads, and `inspect` runs on the default scene.
 
-mod common;
+use crate::common;
 
 use grasp_viz::scene::Scene;
 use grasp_viz::setup::Setup;

@@ -2,7 +2,7 @@
 //! interface; the viewer does not change the result; an unreachable viewer does not hang or
 //! fail the run; `--save` writes a whole `.rrd`.
 
-mod common;
+use crate::common;
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::sync::atomic::AtomicBool;

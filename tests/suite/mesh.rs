@@ -18,8 +18,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use tempfile::TempDir;
 
-mod common;
-use common::{box_corners, box_mesh, BOX_QUADS};
+use crate::common::{box_corners, box_mesh, BOX_QUADS};
 
 // ---------------------------------------------------------------------------------------------
 // Test meshes and writers
@@ -644,8 +643,8 @@ fn expected_area_per_sample_factor_matches_a_large_square() {
     assert!((factor / EXPECTED_AREA_PER_SAMPLE_FACTOR - 1.0).abs() < 0.03);
 }
 
-/// Prints the sampling time of a 0.2 m² sphere at r = 5 mm: `cargo test --test mesh -- --ignored
-/// --nocapture sampling_time`.
+/// Prints the sampling time of a 0.2 m² sphere at r = 5 mm:
+/// `cargo test --release mesh::sampling_time -- --ignored --nocapture`.
 #[test]
 #[ignore = "timing report, not a check"]
 fn sampling_time() {

@@ -2,7 +2,7 @@
 //! barrier and the self-collision plane barrier against central differences and brute force,
 //! and the plane update.
 
-mod common;
+use crate::common;
 
 use std::collections::HashSet;
 

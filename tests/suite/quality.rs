@@ -1,7 +1,7 @@
 //! The kernel-integral objective G_d (Eq. 6) and its Jacobian against central differences,
 //! and the kernel moments against their definition.
 
-mod common;
+use crate::common;
 
 use grasp_viz::kernel::{BruteForce, KernelEvaluator, SourceLink};
 use grasp_viz::kinematics::{link_jacobians, link_poses, Configuration};

@@ -1,7 +1,7 @@
 //! The independent evaluation of a grasp: contacts on the exact mesh, Ferrari-Canny Q1, the
 //! static hold test, the result-file route and the MuJoCo export.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 
@@ -408,7 +408,8 @@ fn write_result(
         },
         "base": { "translation_m": [t.x, t.y, t.z], "rotation_xyzw": [r.x, r.y, r.z, r.w] },
         "joints": grasp_viz::report::joint_values(robot, &cfg.q),
-        "parameters": { "friction": 0.5, "torque_length_m": 0.08 },
+        "parameters": { "torque_length_m": 0.08 },
+        "evaluation": { "friction": 0.5, "density_kg_m3": 500.0 },
         "contact": { "tolerance_m": 0.001 },
     });
     let path = dir.join("grasp.result.json");

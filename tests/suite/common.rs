@@ -35,7 +35,7 @@ impl TestRng {
         TestRng(SplitMix64::new(seed))
     }
 
-    /// Uniform in [lo, hi].
+    /// Uniform in [lo, hi).
     pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
         lo + (hi - lo) * self.0.uniform()
     }

@@ -1,7 +1,7 @@
 //! URDF features (primitives, scale, package://, collision falling back to visual, mimic
 //! chains, joint kinds) and one test per kind of bad description.
 
-mod common;
+use crate::common;
 
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};

@@ -1,0 +1,21 @@
+//! The integration tests, as one test binary: one link step instead of one per file, so the
+//! README's test command builds quickly after the main build. Each module tests one part of
+//! the crate through its public interface.
+
+mod common;
+
+mod barrier;
+mod bundled;
+mod collision;
+mod evaluation;
+mod mesh;
+mod mutation;
+mod planner;
+mod quality;
+mod robot_fixtures;
+mod robot_urdf;
+mod scene;
+mod shadow;
+mod sqp;
+mod viz;
+mod wrench;
