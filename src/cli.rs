@@ -185,10 +185,13 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
         }) => {
             let export = export_mjcf_from_result(&result, &out, friction, density)?;
             println!(
-                "wrote {} ({} mesh files, the object in {} convex parts)",
+                "wrote {} ({} mesh files; the object collides as {} convex tiles, at most {:.3} mm \
+                 outside its mesh, {} triangles uncovered)",
                 export.xml.display(),
                 export.meshes.len(),
-                export.object_parts
+                export.object_parts,
+                export.object_max_outside * 1e3,
+                export.object_uncovered
             );
             Ok(exit::SUCCESS)
         }

@@ -13,22 +13,48 @@
 //!   planner: adjacent links (parent and child, or joined through links without geometry) are
 //!   excluded.
 //! - the object as a free body with the given mass (inertia of the uniform solid), colliding by
-//!   the convex parts of parry's V-HACD decomposition (hulls of the original triangles of each
-//!   part), with the whole mesh as a visual-only geom;
+//!   convex tiles that follow its exact surface from inside ([`super::tiles`]: hulls of small
+//!   surface patches extruded inward, none more than `tolerance` outside the surface, so a
+//!   grasp that touches the mesh starts without overlap), written inline as mesh vertices and
+//!   faces, with the whole mesh as a visual-only geom;
 //! - a keyframe `grasp` with the planned joint values (qpos) and actuator targets (ctrl), and the
 //!   custom numeric `grasp_closing`: per actuator +1 or -1 when raising its target closes the hand
 //!   on the object (the contacts it drives move into the object), 0 otherwise.
 //!
-//! Every file (the XML and one OBJ per mesh beside it, named `<stem>.<mesh>.obj`) is written
-//! whole with [`write_atomically`].
+//! Every file (the XML and one OBJ per link hull and for the object's visual mesh beside it,
+//! named `<stem>.<mesh>.obj`) is written whole with [`write_atomically`], the XML last, so a
+//! scene on disk always finds its meshes.
+//!
+//! ## Simulation parameters, and why
+//!
+//! The physics is plain: the object feels gravity and the contact forces, nothing else (no weld,
+//! no equality on it, no added force). The values are [`MjcfOptions::new`]'s defaults:
+//!
+//! - time step 1 ms, `implicitfast` integrator (stable with the stiff servos below);
+//! - contacts: Coulomb friction `friction` on every geom, `condim` 3 (sliding friction only: no
+//!   torsional or rolling friction, which the static hold test does not count either),
+//!   elliptic cones with `impratio` 10 (MuJoCo's advice for grasping: the friction constraints
+//!   are made harder than the normal ones, so a static load creeps less), `solref` 0.004 1 (a
+//!   4 ms contact time constant, twice MuJoCo's stability bound of two time steps, critically
+//!   damped) and `solimp` 0.95 0.99 0.001 (impedance from 0.95 to 0.99 over 1 mm of
+//!   penetration: stiff contacts that overlap by a fraction of a millimetre under the squeeze),
+//!   `multiccd` for several contact points between two convex shapes that touch flat;
+//! - actuators: position servos with `kp` 50 N·m/rad (a 0.1 rad squeeze past the contact
+//!   commands 5 N·m), their force clamped to the URDF `effort` of the joint (`forcerange`; the
+//!   bundled Barrett's 30 N·m is nominal, see robots/barrett/README.md), joint damping 2
+//!   N·m·s/rad and armature 0.05 kg·m² (servo damping ratio `2 / (2 sqrt(50 · 0.05))` = 0.63,
+//!   time constant `sqrt(0.05 / 50)` = 32 ms, at least 30 steps);
+//! - the hand's bodies have gravity compensation: the URDF's inertials are placeholders, so the
+//!   links get the inertia of their hulls at [`LINK_DENSITY`], and their weight, which a real
+//!   arm's controller would carry, would only load the finger servos of a base that is fixed.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use nalgebra::{Isometry3, Point3};
 use parry3d_f64::mass_properties::MassProperties;
-use parry3d_f64::transformation::vhacd::{VHACDParameters, VHACD};
 
+use super::tiles::{surface_tiles, TileParams, Tiling};
 use crate::barrier::non_adjacent_pairs;
 use crate::kinematics::{link_jacobians, link_poses, Configuration, BASE_DOFS};
 use crate::mesh::{NormalizedMesh, TriMesh};
@@ -61,13 +87,14 @@ pub struct MjcfOptions {
     /// Joint damping, N·m·s/rad, and armature, kg·m² (servo stability).
     pub damping: f64,
     pub armature: f64,
-    /// V-HACD's parameters for the object's convex parts.
-    pub decomposition: VHACDParameters,
+    /// How the object's surface is cut into convex tiles.
+    pub tiles: TileParams,
 }
 
 impl MjcfOptions {
     /// The options for an object of `mass` (kg) with friction `friction`: 1 mm contact
-    /// tolerance, kp 50 N·m/rad (5 N·m for a 0.1 rad squeeze), damping 2, armature 0.05.
+    /// tolerance, kp 50 N·m/rad (5 N·m for a 0.1 rad squeeze), damping 2, armature 0.05, the
+    /// default tiles (see the module documentation for why).
     pub fn new(mass: f64, friction: f64) -> MjcfOptions {
         MjcfOptions {
             mass,
@@ -76,10 +103,7 @@ impl MjcfOptions {
             kp: 50.0,
             damping: 2.0,
             armature: 0.05,
-            decomposition: VHACDParameters {
-                max_convex_hulls: 32,
-                ..VHACDParameters::default()
-            },
+            tiles: TileParams::default(),
         }
     }
 }
@@ -91,8 +115,12 @@ pub struct MjcfExport {
     pub xml: PathBuf,
     /// The mesh files beside it.
     pub meshes: Vec<PathBuf>,
-    /// Number of convex parts of the object.
+    /// Number of convex parts (tiles) of the object.
     pub object_parts: usize,
+    /// The largest measured distance of a tile point outside the object surface, m.
+    pub object_max_outside: f64,
+    /// Object triangles that got no tile (see [`super::tiles::Tiling::uncovered`]).
+    pub object_uncovered: usize,
     /// Per independent DOF, the closing direction (+1, -1 or 0) written as `grasp_closing`.
     pub closing: Vec<f64>,
 }
@@ -142,26 +170,70 @@ pub fn export_mjcf(
     .map_err(ExportError::Invalid)?
     .contacts;
     let closing = closing_directions(robot, cfg, &contacts);
+    let tiling = surface_tiles(&object.mesh, &options.tiles).map_err(ExportError::Invalid)?;
 
-    let stem = out
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "grasp".into());
-    let folder = out.parent().unwrap_or(Path::new(""));
-    let mut files = Vec::new();
-    let mut write_mesh = |tag: &str, mesh: &TriMesh| -> Result<String, ExportError> {
-        let file = format!("{stem}.{tag}.obj");
-        let path = folder.join(&file);
-        write_file(&path, &obj_text(mesh))?;
-        files.push(path);
-        Ok(file)
+    // The meshes first, the scene that names them last: a scene on disk is always complete.
+    let mut files = MeshFiles::beside(out);
+    let assets = assets(robot, object, &tiling, &mut files)?;
+    let scene = Scene {
+        robot,
+        cfg,
+        options,
     };
+    let text = scene.document(&assets, &mass, tiling.tiles.len(), &closing);
+    write_file(out, &text)?;
+    Ok(MjcfExport {
+        xml: out.to_path_buf(),
+        meshes: files.written,
+        object_parts: tiling.tiles.len(),
+        object_max_outside: tiling.max_outside,
+        object_uncovered: tiling.uncovered,
+        closing,
+    })
+}
 
+/// The mesh files of a scene, named `<stem>.<tag>.obj` beside it.
+struct MeshFiles {
+    stem: String,
+    folder: PathBuf,
+    written: Vec<PathBuf>,
+}
+
+impl MeshFiles {
+    fn beside(scene: &Path) -> MeshFiles {
+        MeshFiles {
+            stem: scene
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| "grasp".into()),
+            folder: scene.parent().unwrap_or(Path::new("")).to_path_buf(),
+            written: Vec::new(),
+        }
+    }
+
+    /// Writes `mesh` as `<stem>.<tag>.obj`; returns the file name (relative to the scene).
+    fn write(&mut self, tag: &str, mesh: &TriMesh) -> Result<String, ExportError> {
+        let file = format!("{}.{tag}.obj", self.stem);
+        let path = self.folder.join(&file);
+        write_file(&path, &obj_text(mesh))?;
+        self.written.push(path);
+        Ok(file)
+    }
+}
+
+/// The `<asset>` content: a mesh file per link hull, the object's tiles inline, and the
+/// object's visual mesh file.
+fn assets(
+    robot: &Robot,
+    object: &NormalizedMesh,
+    tiling: &Tiling,
+    files: &mut MeshFiles,
+) -> Result<String, ExportError> {
     let mut assets = String::new();
     for (i, link) in robot.links.iter().enumerate() {
         if let Some(hull) = &link.hull {
             // The index keeps file names distinct when names differ only in unsafe characters.
-            let file = write_mesh(&format!("link{i}_{}", file_safe(&link.name)), &hull.mesh)?;
+            let file = files.write(&format!("link{i}_{}", file_safe(&link.name)), &hull.mesh)?;
             let _ = writeln!(
                 assets,
                 r#"    <mesh name="{}" file="{}"/>"#,
@@ -170,35 +242,21 @@ pub fn export_mjcf(
             );
         }
     }
-    let parts = convex_parts(&object.mesh, &options.decomposition);
-    for (i, part) in parts.iter().enumerate() {
-        let file = write_mesh(&format!("object_part{i}"), part)?;
+    for (i, tile) in tiling.tiles.iter().enumerate() {
         let _ = writeln!(
             assets,
-            r#"    <mesh name="object_part{i}" file="{}"/>"#,
-            xml(&file)
+            r#"    <mesh name="object_part{i}" vertex="{}" face="{}"/>"#,
+            inline_vertices(tile),
+            inline_faces(tile)
         );
     }
-    let file = write_mesh("object", &object.mesh)?;
+    let file = files.write("object", &object.mesh)?;
     let _ = writeln!(
         assets,
         r#"    <mesh name="object_visual" file="{}"/>"#,
         xml(&file)
     );
-
-    let scene = Scene {
-        robot,
-        cfg,
-        options,
-    };
-    let text = scene.document(&assets, &mass, parts.len(), &closing);
-    write_file(out, &text)?;
-    Ok(MjcfExport {
-        xml: out.to_path_buf(),
-        meshes: files,
-        object_parts: parts.len(),
-        closing,
-    })
+    Ok(assets)
 }
 
 /// `grasp-viz export mjcf RESULT.json OUT.xml`: the grasp of a result file with the mass
@@ -253,30 +311,6 @@ pub fn closing_directions(robot: &Robot, cfg: &Configuration, contacts: &[Contac
             }
         })
         .collect()
-}
-
-/// The object's convex parts (V-HACD, hulls of the original triangles of each part); the
-/// convex hull of the whole mesh when the decomposition gives none.
-fn convex_parts(mesh: &TriMesh, params: &VHACDParameters) -> Vec<TriMesh> {
-    let decomposition = VHACD::decompose(params, &mesh.vertices, &mesh.triangles, true);
-    let mut parts: Vec<TriMesh> = decomposition
-        .compute_exact_convex_hulls(&mesh.vertices, &mesh.triangles)
-        .into_iter()
-        .filter(|(v, t)| v.len() >= 4 && !t.is_empty())
-        .map(|(vertices, triangles)| TriMesh {
-            vertices,
-            triangles,
-        })
-        .filter(|part| part.signed_volume() > 0.0)
-        .collect();
-    if parts.is_empty() {
-        let (vertices, triangles) = parry3d_f64::transformation::convex_hull(&mesh.vertices);
-        parts.push(TriMesh {
-            vertices,
-            triangles,
-        });
-    }
-    parts
 }
 
 struct Scene<'a> {
@@ -540,6 +574,27 @@ fn obj_text(mesh: &TriMesh) -> String {
     for t in &mesh.triangles {
         let _ = writeln!(s, "f {} {} {}", t[0] + 1, t[1] + 1, t[2] + 1);
     }
+    s
+}
+
+/// A tile's vertices as MJCF inline `vertex` data, to 10 nm (MuJoCo stores them as `f32`,
+/// 15 nm at 0.15 m).
+fn inline_vertices(mesh: &TriMesh) -> String {
+    let mut s = String::new();
+    for v in &mesh.vertices {
+        let _ = write!(s, "{:.8} {:.8} {:.8} ", v.x, v.y, v.z);
+    }
+    s.pop();
+    s
+}
+
+/// A tile's triangles as MJCF inline `face` data (0-based, counter-clockwise from outside).
+fn inline_faces(mesh: &TriMesh) -> String {
+    let mut s = String::new();
+    for t in &mesh.triangles {
+        let _ = write!(s, "{} {} {} ", t[0], t[1], t[2]);
+    }
+    s.pop();
     s
 }
 
