@@ -26,7 +26,7 @@ fn contact(point: [f64; 3], normal: [f64; 3]) -> Contact {
 }
 
 /// A closed cylinder along x, radius `r`, from `-half` to `half`, `n` sides, outward.
-fn cylinder_x(r: f64, half: f64, n: u32) -> TriMesh {
+pub(crate) fn cylinder_x(r: f64, half: f64, n: u32) -> TriMesh {
     let mut vertices = Vec::new();
     for i in 0..n {
         let phi = std::f64::consts::TAU * f64::from(i) / f64::from(n);
@@ -208,16 +208,20 @@ fn a_frictionless_pinch_does_not_hold_and_a_wrap_does() {
 
 const RADIUS: f64 = 0.035;
 
+/// The test cylinder (radius m, half length m, sides), also tools/validation/cylinder.obj.
+pub(crate) const CYLINDER: (f64, f64, u32) = (RADIUS, 0.08, 96);
+
 /// The cylinder (axis x, radius 3.5 cm, 16 cm long) normalised like a scene object (size 0.16).
-fn cylinder_object() -> NormalizedMesh {
-    mesh::normalize(&cylinder_x(RADIUS, 0.08, 96), 0.16).unwrap()
+pub(crate) fn cylinder_object() -> NormalizedMesh {
+    let (r, half, n) = CYLINDER;
+    mesh::normalize(&cylinder_x(r, half, n), 2.0 * half).unwrap()
 }
 
 /// The Barrett below the cylinder (palm normal +z towards the axis; the fingers close in the y-z
 /// plane), spread 0: the open hand raised until a link (the knuckles, which rise above the palm)
 /// is within 0.5 mm of the mesh, then each finger closed until it is within 0.5 mm (bisection on
 /// its flexion). The proximal links touch first; the coupled distal links stay off.
-fn barrett_wrap(robot: &Robot, object: &NormalizedMesh) -> Configuration {
+pub(crate) fn barrett_wrap(robot: &Robot, object: &NormalizedMesh) -> Configuration {
     let shape = ObjectShape::new(&object.mesh).unwrap();
     let palm_top = 0.060;
     // Lower the open hand until the palm and the knuckles (which rise above the palm) clear

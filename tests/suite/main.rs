@@ -9,6 +9,7 @@ mod bundled;
 mod collision;
 mod evaluation;
 mod mesh;
+mod mjcf;
 mod mutation;
 mod planner;
 mod quality;

@@ -1,0 +1,165 @@
+//! How far the MJCF export's collision geometry of an object reaches outside its exact mesh:
+//! the convex tiles of `grasp_viz::export::tiles` (what `grasp-viz export mjcf` writes) against
+//! the V-HACD convex decomposition it replaced.
+//!
+//! ```text
+//! cargo run --release --example tile_deviation                      # the bundled objects
+//! cargo run --release --example tile_deviation -- MESH SIZE [MESH SIZE ...]
+//! ```
+//!
+//! Each object is normalised to SIZE m (the scene's `object.size`; by default the bundled
+//! objects at sizes the Barrett wraps: mug 0.12, bottle 0.15, hourglass 0.13, torus 0.12 m).
+//! Every convex part is measured on its hull vertices and on samples of each hull face at most
+//! [`SPACING`] apart for the tiles (finer than the tiler's own 1 mm check, and without its cap
+//! on long faces), 2 mm for V-HACD's parts: a point's outward deviation is its distance to the mesh when it is outside,
+//! 0 inside. Inside is decided by the generalised winding number (right for the mug's handle,
+//! a second shell whose ends lie in the cup wall) for every point farther than 1 µm from the
+//! surface on the outer side by parry's pseudo-normal test. It prints per object and method
+//! the part count, the largest deviation (mm) and the share of sampled points outside by more
+//! than 0.2 mm (the tiles' tolerance).
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use grasp_viz::collision::ObjectShape;
+use grasp_viz::export::tiles::{surface_tiles, winding_number, TileParams};
+use grasp_viz::mesh::{self, NormalizedMesh, TriMesh};
+use nalgebra::Point3;
+use parry3d_f64::transformation::vhacd::{VHACDParameters, VHACD};
+use rayon::prelude::*;
+
+/// Sampling of a tile's faces, m (see [`hull_points`]; 2 mm on V-HACD's parts, whose
+/// deviation is millimetres). Between samples a flat face over a surface of curvature radius
+/// `R` can stand out by `spacing² / 8R` more: 3 µm for the torus tube's R = 1 cm.
+const SPACING: f64 = 0.0005;
+
+/// Points farther than this outside the surface (pseudo-normal test) get the winding number.
+const CHECK_BEYOND: f64 = 1e-6;
+
+/// The largest outward deviation (m) and the count of points beyond `limit`, of `points`.
+fn deviation(
+    object: &TriMesh,
+    shape: &ObjectShape,
+    points: &[Point3<f64>],
+    limit: f64,
+) -> (f64, usize) {
+    points
+        .par_iter()
+        .map(|p| {
+            let projection = shape.project(p);
+            let distance = (projection.point - p).norm();
+            let outside = !projection.is_inside
+                && (distance <= CHECK_BEYOND || winding_number(object, p) < 0.5);
+            let d = if outside { distance } else { 0.0 };
+            (d, usize::from(d > limit))
+        })
+        .reduce(|| (0.0, 0), |a, b| (a.0.max(b.0), a.1 + b.1))
+}
+
+/// A hull's vertices and, on each face, the centroids of the triangles of its longest-edge
+/// bisection down to edges of at most `spacing` (so every face point is within `spacing` of a
+/// sample, and a sliver face gets as few samples as its area needs).
+fn hull_points(hull: &TriMesh, spacing: f64) -> Vec<Point3<f64>> {
+    let mut points = hull.vertices.clone();
+    let mut stack: Vec<[Point3<f64>; 3]> = hull
+        .triangles
+        .iter()
+        .map(|t| t.map(|i| hull.vertices[i as usize]))
+        .collect();
+    while let Some([a, b, c]) = stack.pop() {
+        let edges = [(b - a).norm(), (c - b).norm(), (a - c).norm()];
+        let longest = (0..3)
+            .max_by(|&i, &j| edges[i].total_cmp(&edges[j]))
+            .unwrap_or(0);
+        if edges[longest] <= spacing {
+            points.push(Point3::from((a.coords + b.coords + c.coords) / 3.0));
+            continue;
+        }
+        // Rotate so that the longest edge is (p, q), then halve it.
+        let [p, q, r] = [[a, b, c], [b, c, a], [c, a, b]][longest];
+        let m = p + (q - p) / 2.0;
+        stack.push([p, m, r]);
+        stack.push([m, q, r]);
+    }
+    points
+}
+
+/// V-HACD's parts as main exported them before the tiles (32 hulls at most, hulls of the
+/// original triangles of each part).
+fn vhacd_parts(mesh: &TriMesh) -> Vec<TriMesh> {
+    let params = VHACDParameters {
+        max_convex_hulls: 32,
+        ..VHACDParameters::default()
+    };
+    VHACD::decompose(&params, &mesh.vertices, &mesh.triangles, true)
+        .compute_exact_convex_hulls(&mesh.vertices, &mesh.triangles)
+        .into_iter()
+        .map(|(vertices, triangles)| TriMesh {
+            vertices,
+            triangles,
+        })
+        .filter(|part| part.signed_volume() > 0.0)
+        .collect()
+}
+
+/// Prints one line: the method, its parts, the largest deviation and the share beyond 0.2 mm.
+fn report(method: &str, object: &NormalizedMesh, parts: &[TriMesh], spacing: f64, seconds: f64) {
+    let shape = ObjectShape::new(&object.mesh).expect("a mesh parry can query");
+    let points: Vec<Point3<f64>> = parts.iter().flat_map(|p| hull_points(p, spacing)).collect();
+    let limit = TileParams::default().tolerance;
+    let (largest, beyond) = deviation(&object.mesh, &shape, &points, limit);
+    println!(
+        "  {method:<6} {:5} parts in {seconds:6.1} s: largest outward deviation {:7.3} mm, \
+         {:.3} % of {} points beyond {} mm",
+        parts.len(),
+        largest * 1e3,
+        100.0 * beyond as f64 / points.len() as f64,
+        points.len(),
+        limit * 1e3
+    );
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("objects");
+    let objects: Vec<(PathBuf, f64)> = if args.is_empty() {
+        [
+            ("mug.obj", 0.12),
+            ("bottle.stl", 0.15),
+            ("hourglass.obj", 0.13),
+            ("torus.obj", 0.12),
+        ]
+        .iter()
+        .map(|(name, size)| (root.join(name), *size))
+        .collect()
+    } else {
+        args.chunks(2)
+            .map(|pair| match pair {
+                [mesh, size] => (PathBuf::from(mesh), size.parse().expect("SIZE in metres")),
+                _ => panic!("give MESH SIZE pairs"),
+            })
+            .collect()
+    };
+    for (path, size) in objects {
+        let loaded = TriMesh::load(&path).unwrap_or_else(|e| panic!("{e}"));
+        let object = mesh::normalize(&loaded, size).unwrap_or_else(|e| panic!("{e}"));
+        println!(
+            "{} at {size} m ({} triangles)",
+            path.display(),
+            object.mesh.triangles.len()
+        );
+        let began = Instant::now();
+        let tiling = surface_tiles(&object.mesh, &TileParams::default()).expect("tiles");
+        let seconds = began.elapsed().as_secs_f64();
+        report("tiles", &object, &tiling.tiles, SPACING, seconds);
+        println!(
+            "         (the tiler's own check: {:.3} mm, {} triangles uncovered)",
+            tiling.max_outside * 1e3,
+            tiling.uncovered
+        );
+        let began = Instant::now();
+        let parts = vhacd_parts(&object.mesh);
+        let seconds = began.elapsed().as_secs_f64();
+        report("V-HACD", &object, &parts, 4.0 * SPACING, seconds);
+    }
+}
