@@ -87,6 +87,26 @@ impl ObjectShape {
         }
     }
 
+    /// The closest points `(on the object, on the hull)` between the object and a hull placed
+    /// at `pose` (planning frame), or `None` when they touch or intersect.
+    pub fn closest_points(
+        &self,
+        hull: &ConvexHull,
+        pose: &Isometry3<f64>,
+    ) -> Option<(Point3<f64>, Point3<f64>)> {
+        let found = query::closest_points(
+            &Isometry3::identity(),
+            &self.shape,
+            pose,
+            &hull.polyhedron,
+            f64::MAX,
+        );
+        match found {
+            Ok(query::ClosestPoints::WithinMargin(a, b)) if a != b => Some((a, b)),
+            _ => None,
+        }
+    }
+
     /// The clearance of every link (indexed like `robot.links`; `None` without a hull).
     pub fn hand_clearance(
         &self,

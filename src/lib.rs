@@ -6,6 +6,7 @@
 
 pub mod barrier;
 pub mod cli;
+pub mod closing;
 pub mod collision;
 pub mod continuation;
 pub mod export;

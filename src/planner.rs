@@ -9,11 +9,12 @@ use std::time::{Duration, Instant};
 use nalgebra::{Isometry3, Point3, Vector3};
 
 use crate::barrier::LinkPair;
+use crate::closing::{Closer, ClosingSettings, DofClosing};
 use crate::continuation::{Continuation, Schedule};
 use crate::kernel::{Cell, Structure};
 use crate::kinematics::Configuration;
 use crate::problem::{BarrierSettings, GraspProblem, Objective, State};
-use crate::sqp::{merit, min, Progress, Sqp, SqpSettings, SqpState};
+use crate::sqp::{merit, min, Point, Progress, Sqp, SqpSettings, SqpState};
 use crate::wrench::{contact_forces, WrenchDirections};
 
 /// Contact forces are reported at object samples whose normalised contact strength is at least
@@ -33,6 +34,10 @@ pub struct PlanParams {
     /// reported contact forces.
     pub friction: f64,
     pub torque_length: f64,
+    /// The closing stage after the SQP ([`crate::closing`]); `None` switches it off.
+    pub closing: Option<ClosingSettings>,
+    /// The stall test; `None` switches it off.
+    pub stall: Option<Stall>,
 }
 
 /// How a plan ended.
@@ -134,6 +139,10 @@ pub struct Outcome {
     pub alpha_final: f64,
     /// The kernel evaluator that was used.
     pub kernel_method: String,
+    /// What the closing stage did to each joint variable (empty when it did not run), and in
+    /// how many rounds.
+    pub closing: Vec<DofClosing>,
+    pub closing_rounds: usize,
     pub total_time: Duration,
     pub kernel_time: Duration,
 }
@@ -156,10 +165,32 @@ pub struct Planner<'a, O: Objective> {
     continuation: Continuation,
 }
 
+/// What the run does after an iteration.
+enum Next {
+    Continue,
+    AdvanceAlpha,
+    Stop(Status),
+}
+
+/// The stall test of [`Planner::stalled`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Stall {
+    /// Accepted steps the merit's decrease is measured over.
+    pub window: usize,
+    /// Relative decrease below which the stage counts as stalled.
+    pub tolerance: f64,
+}
+
 /// The counters of a run.
 struct Run {
     status: Status,
+    /// Accepted SQP iterations.
     iteration: usize,
+    /// Iterates reported (SQP iterations, then closing rounds): the viewer's timeline.
+    iteration_reported: usize,
+    closing_rounds: usize,
+    /// The merit after each accepted step of the current stage.
+    stage_merits: Vec<f64>,
     /// Consecutive iterations without an accepted step.
     failures: usize,
     /// Notable events since the last reported iterate; they go out with the next one.
@@ -196,6 +227,9 @@ impl<'a, O: Objective> Planner<'a, O> {
         let mut run = Run {
             status: Status::MaxIterations,
             iteration: 0,
+            iteration_reported: 0,
+            closing_rounds: 0,
+            stage_merits: Vec::new(),
             failures: 0,
             notes: Vec::new(),
         };
@@ -204,46 +238,132 @@ impl<'a, O: Objective> Planner<'a, O> {
             if std::mem::take(&mut next_stage) && !self.next_stage(&mut state, &mut run) {
                 break;
             }
-            let progress = match self.sqp.iterate(&mut self.problem, &mut state) {
-                Ok(p) => p,
-                Err(e) => {
-                    run.status = Status::Failed(e.to_string());
-                    break;
+            let next = match self.sqp.iterate(&mut self.problem, &mut state) {
+                Err(e) => Next::Stop(Status::Failed(e.to_string())),
+                Ok(Progress::Stalled { .. }) if stop.load(Ordering::Relaxed) => {
+                    Next::Stop(Status::Interrupted)
                 }
-            };
-            match progress {
-                Progress::Stalled { converged } => {
-                    if stop.load(Ordering::Relaxed) {
-                        run.status = Status::Interrupted;
-                        break;
-                    }
-                    // No descent at this alpha: next stage of the continuation, or done.
+                Ok(Progress::Stalled { converged }) => {
                     run.failures += 1;
-                    let done_here = converged || run.failures >= 2;
-                    if done_here && !self.continuation.is_last_stage() {
-                        next_stage = true;
-                    } else if done_here {
-                        run.status = Status::Converged;
-                        break;
+                    if converged || run.failures >= 2 {
+                        self.stage_done()
                     } else {
                         run.notes.push("line search failed: Hessian reset".into());
                         self.sqp.reset_hessian(&mut state);
+                        Next::Continue
                     }
                 }
-                Progress::Accepted { step } => {
-                    run.failures = 0;
-                    run.iteration += 1;
-                    self.continuation.count_iteration();
-                    observer(&self.iterate(&state, step, &mut run));
+                Ok(Progress::Accepted { step }) => {
+                    self.accepted(&state, step, &mut run, observer);
                     if stop.load(Ordering::Relaxed) {
-                        run.status = Status::Interrupted;
-                        break;
+                        Next::Stop(Status::Interrupted)
+                    } else if self.stalled(&mut run) {
+                        self.stage_done()
+                    } else if self.continuation.stage_exhausted() {
+                        Next::AdvanceAlpha
+                    } else {
+                        Next::Continue
                     }
-                    next_stage = self.continuation.stage_exhausted();
+                }
+            };
+            match next {
+                Next::Continue => {}
+                Next::AdvanceAlpha => next_stage = true,
+                Next::Stop(status) => {
+                    run.status = status;
+                    break;
                 }
             }
         }
-        self.outcome(run.status, run.iteration, state.cfg, clock, q_inf_initial)
+        let finished = matches!(run.status, Status::Converged | Status::MaxIterations);
+        let (cfg, closing) = match self.params.closing {
+            Some(settings) if finished => self.close_fingers(&state, settings, &mut run, observer),
+            _ => (state.cfg, Vec::new()),
+        };
+        let mut outcome = self.outcome(run.status, run.iteration, cfg, clock, q_inf_initial);
+        outcome.closing_rounds = run.closing_rounds;
+        outcome.closing = closing;
+        outcome
+    }
+
+    /// The closing stage from the SQP's last state; every round is reported as an iterate.
+    fn close_fingers(
+        &mut self,
+        state: &SqpState<State<O::State>>,
+        settings: ClosingSettings,
+        run: &mut Run,
+        observer: &mut dyn FnMut(&Iterate),
+    ) -> (Configuration, Vec<DofClosing>) {
+        use crate::sqp::Problem;
+        let pairs = self.problem.self_collision_pairs();
+        let closer = Closer::new(
+            self.problem.robot(),
+            self.problem.object_shape(),
+            &pairs,
+            settings,
+        );
+        run.notes.push("closing the fingers".into());
+        let (cfg, closing) = closer.close(&state.cfg, &mut |cfg: &Configuration| {
+            // Collision-free by the closer's exact check; the planes follow the fingers.
+            self.problem.refit_planes(cfg);
+            if let Some(point) = self.problem.evaluate(cfg) {
+                run.closing_rounds += 1;
+                let q = min(&point.g).0;
+                let it = self.iterate(cfg, &point, q, state.rho, 1.0, run);
+                observer(&it);
+            }
+        });
+        (cfg, closing)
+    }
+
+    /// Counts and reports an accepted step.
+    fn accepted(
+        &mut self,
+        state: &SqpState<State<O::State>>,
+        step: f64,
+        run: &mut Run,
+        observer: &mut dyn FnMut(&Iterate),
+    ) {
+        run.failures = 0;
+        run.iteration += 1;
+        self.continuation.count_iteration();
+        let it = self.iterate(&state.cfg, &state.point, state.q, state.rho, step, run);
+        run.stage_merits.push(it.merit);
+        observer(&it);
+    }
+
+    /// No more progress at this alpha: the next stage of the continuation, or done.
+    fn stage_done(&self) -> Next {
+        if self.continuation.is_last_stage() {
+            Next::Stop(Status::Converged)
+        } else {
+            Next::AdvanceAlpha
+        }
+    }
+
+    /// Whether the merit has stopped decreasing: over the last `stall.window` accepted steps
+    /// of this stage it fell by less than `stall.tolerance` of its size. A line search that
+    /// keeps accepting full steps of negligible gain would otherwise crawl to the iteration
+    /// limit.
+    fn stalled(&self, run: &mut Run) -> bool {
+        let Some(stall) = self.params.stall else {
+            return false;
+        };
+        let merits = &run.stage_merits;
+        let n = merits.len();
+        if n <= stall.window {
+            return false;
+        }
+        let (before, now) = (merits[n - 1 - stall.window], merits[n - 1]);
+        let stalled = before - now <= stall.tolerance * now.abs().max(f64::MIN_POSITIVE);
+        if stalled {
+            run.notes.push(format!(
+                "stalled: the merit fell by {:.2e} over the last {} iterations",
+                before - now,
+                stall.window
+            ));
+        }
+        stalled
     }
 
     /// Moves the continuation to its next alpha and restarts the SQP there; `false` (with the
@@ -252,6 +372,7 @@ impl<'a, O: Objective> Planner<'a, O> {
     fn next_stage(&mut self, state: &mut SqpState<State<O::State>>, run: &mut Run) -> bool {
         let (from, to) = self.continuation.advance();
         run.notes.push(format!("alpha {from:.3e} -> {to:.3e} m^2"));
+        run.stage_merits.clear();
         self.problem.objective.set_alpha(to);
         run.failures = 0;
         if self.sqp.restart(&mut self.problem, state) {
@@ -266,8 +387,16 @@ impl<'a, O: Objective> Planner<'a, O> {
     }
 
     /// The report of an accepted iterate.
-    fn iterate(&self, state: &SqpState<State<O::State>>, step: f64, run: &mut Run) -> Iterate {
-        let point = &state.point;
+    fn iterate(
+        &self,
+        cfg: &Configuration,
+        point: &Point<State<O::State>>,
+        q: f64,
+        rho: f64,
+        step: f64,
+        run: &mut Run,
+    ) -> Iterate {
+        run.iteration_reported += 1;
         let (q_hat, binding) = min(&point.g);
         let objective = &self.problem.objective;
         let weight = self.problem.barrier_weight();
@@ -284,15 +413,15 @@ impl<'a, O: Objective> Planner<'a, O> {
         let structure: Structure = objective.structure();
         let closest = point.state.object.min_distance;
         Iterate {
-            iteration: run.iteration,
+            iteration: run.iteration_reported,
             alpha: self.continuation.alpha(),
-            configuration: state.cfg.clone(),
+            configuration: cfg.clone(),
             link_poses: point.state.poses.clone(),
             q_inf: q_hat * objective.scale(),
             binding_direction: binding,
-            merit: merit(point.barrier, state.q, &point.g, state.rho),
+            merit: merit(point.barrier, q, &point.g, rho),
             step,
-            rho: state.rho,
+            rho,
             barrier_object: weight * point.state.object.value,
             barrier_self: weight * point.state.self_collision.value,
             closest_within_reach: closest.is_finite().then_some(closest),
@@ -338,6 +467,8 @@ impl<'a, O: Objective> Planner<'a, O> {
             q_inf_final_alpha,
             alpha_final: alpha,
             kernel_method: self.problem.objective.method(),
+            closing: Vec::new(),
+            closing_rounds: 0,
             total_time: clock.elapsed(),
             kernel_time: self.problem.objective.kernel_time(),
         }

@@ -7,6 +7,7 @@ use std::path::Path;
 
 use serde::Serialize;
 
+use crate::closing::Stop;
 use crate::kernel::plane_integral;
 use crate::metrics::{Evaluation, EvaluationError, GraspMetrics};
 use crate::planner::Outcome;
@@ -32,6 +33,9 @@ pub struct PlanReport {
     pub parameters: Parameters,
     pub robot: RobotFile,
     pub object: ObjectFile,
+    /// What the closing stage did ([`crate::closing`]); absent when it did not run.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub closing: Option<Closing>,
     /// Does the grasp hold? The evaluation independent of the optimiser ([`crate::metrics`]).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub evaluation: Option<Evaluation>,
@@ -55,6 +59,53 @@ pub struct QInf {
     /// compare across alpha (the kernel integral of a plane grows as `pi alpha`).
     pub initial_over_pi_alpha: f64,
     pub final_over_pi_alpha: f64,
+}
+
+/// The closing stage: rounds, and per joint variable how it closed.
+#[derive(Serialize)]
+pub struct Closing {
+    pub rounds: usize,
+    pub joints: Vec<ClosingJoint>,
+}
+
+#[derive(Serialize)]
+pub struct ClosingJoint {
+    pub joint: String,
+    /// +1 or -1: the closing direction; 0: the joint does not close.
+    pub direction: f64,
+    /// How far it moved, rad or m.
+    pub travel: f64,
+    /// `not_closing`, `contact`, `self_contact` or `limit`.
+    pub stop: String,
+}
+
+impl Closing {
+    fn of(robot: &Robot, outcome: &Outcome) -> Option<Closing> {
+        if outcome.closing.is_empty() {
+            return None;
+        }
+        let joints = robot
+            .dofs
+            .iter()
+            .zip(&outcome.closing)
+            .map(|(dof, c)| ClosingJoint {
+                joint: dof.name.clone(),
+                direction: c.direction,
+                travel: c.travel,
+                stop: match c.stop {
+                    Stop::NotClosing => "not_closing",
+                    Stop::Contact => "contact",
+                    Stop::SelfContact => "self_contact",
+                    Stop::Limit => "limit",
+                }
+                .to_string(),
+            })
+            .collect();
+        Some(Closing {
+            rounds: outcome.closing_rounds,
+            joints,
+        })
+    }
 }
 
 #[derive(Serialize)]
@@ -223,6 +274,7 @@ impl PlanReport {
                     setup.object.translation.z,
                 ],
             },
+            closing: Closing::of(&setup.robot, outcome),
             evaluation_error: evaluation.as_ref().err().map(ToString::to_string),
             evaluation: evaluation.ok(),
         }

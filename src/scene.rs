@@ -47,6 +47,7 @@ pub struct Scene {
     pub wrench: Wrench,
     pub solver: Solver,
     pub evaluation: EvaluationSpec,
+    pub closing: ClosingSpec,
     /// Seed of every random choice (Poisson-disk sampling): same scene and seed, same result.
     pub seed: u64,
 }
@@ -132,6 +133,21 @@ pub struct EvaluationSpec {
     pub density: f64,
 }
 
+/// The closing stage after the SQP ([`crate::closing`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ClosingSpec {
+    pub enabled: bool,
+    /// Largest joint step per round, rad or m.
+    pub step: f64,
+    /// A finger stops within this distance of the object, m.
+    pub contact_gap: f64,
+}
+
+/// Default closing step, rad.
+pub const DEFAULT_CLOSING_STEP: f64 = 0.02;
+/// Default closing contact gap, m.
+pub const DEFAULT_CLOSING_GAP: f64 = 2e-4;
+
 /// Default friction of the evaluation.
 pub const DEFAULT_EVALUATION_FRICTION: f64 = 0.5;
 /// Default object density of the evaluation, kg/m^3 (a light plastic or wood object).
@@ -158,6 +174,10 @@ pub struct Solver {
     pub max_step_joint: f64,
     /// Distance under which a link counts as touching the object in the result, m.
     pub contact_tolerance: f64,
+    /// The stall test: a stage ends when the merit falls by less than `stall_tolerance` of its
+    /// size over `stall_window` accepted iterations (`stall_window = 0` switches it off).
+    pub stall_window: usize,
+    pub stall_tolerance: f64,
 }
 
 impl Default for Solver {
@@ -173,6 +193,8 @@ impl Default for Solver {
             max_step_rotation: 0.1,
             max_step_joint: 0.1,
             contact_tolerance: 1e-3,
+            stall_window: 20,
+            stall_tolerance: 1e-3,
         }
     }
 }
@@ -219,7 +241,17 @@ struct SceneFile {
     #[serde(default)]
     evaluation: EvaluationFile,
     #[serde(default)]
+    closing: ClosingFile,
+    #[serde(default)]
     seed: u64,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct ClosingFile {
+    enabled: Option<bool>,
+    step: Option<f64>,
+    contact_gap: Option<f64>,
 }
 
 #[derive(Deserialize, Default)]
@@ -293,6 +325,8 @@ struct SolverFile {
     max_step_rotation: Option<f64>,
     max_step_joint: Option<f64>,
     contact_tolerance: Option<f64>,
+    stall_window: Option<usize>,
+    stall_tolerance: Option<f64>,
 }
 
 impl Scene {
@@ -331,6 +365,7 @@ impl Scene {
             wrench: check.wrench(file.wrench, &object)?,
             solver: check.solver(file.solver)?,
             evaluation: check.evaluation(file.evaluation)?,
+            closing: check.closing(file.closing)?,
             object,
             seed: file.seed,
         })
@@ -649,6 +684,12 @@ impl Check<'_> {
                 s.contact_tolerance.unwrap_or(d.contact_tolerance),
                 "m",
             )?,
+            stall_window: s.stall_window.unwrap_or(d.stall_window),
+            stall_tolerance: self.positive(
+                "solver.stall_tolerance",
+                s.stall_tolerance.unwrap_or(d.stall_tolerance),
+                "",
+            )?,
         };
         if solver.max_hessian_condition < 1.0 {
             return Err(self.fail(
@@ -664,6 +705,22 @@ impl Check<'_> {
 }
 
 impl Check<'_> {
+    fn closing(&self, c: ClosingFile) -> Result<ClosingSpec, SceneError> {
+        Ok(ClosingSpec {
+            enabled: c.enabled.unwrap_or(true),
+            step: self.positive(
+                "closing.step",
+                c.step.unwrap_or(DEFAULT_CLOSING_STEP),
+                "rad or m",
+            )?,
+            contact_gap: self.positive(
+                "closing.contact_gap",
+                c.contact_gap.unwrap_or(DEFAULT_CLOSING_GAP),
+                "m",
+            )?,
+        })
+    }
+
     fn evaluation(&self, e: EvaluationFile) -> Result<EvaluationSpec, SceneError> {
         let friction = e.friction.unwrap_or(DEFAULT_EVALUATION_FRICTION);
         if !(friction.is_finite() && friction >= 0.0) {

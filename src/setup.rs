@@ -7,11 +7,12 @@ use std::time::{Duration, Instant};
 
 use nalgebra::Point3;
 
+use crate::closing::ClosingSettings;
 use crate::collision::ObjectShape;
 use crate::continuation::Schedule;
 use crate::kinematics::{link_poses, Configuration};
 use crate::mesh::{self, MeshError, NormalizedMesh, SurfaceSamples, TriMesh};
-use crate::planner::PlanParams;
+use crate::planner::{PlanParams, Stall};
 use crate::problem::BarrierSettings;
 use crate::robot::{Robot, RobotError};
 use crate::scene::{DirectionSet, Scene, SceneError};
@@ -205,6 +206,14 @@ pub fn plan_params(scene: &Scene) -> PlanParams {
         max_iterations: s.max_iterations,
         friction: scene.wrench.friction,
         torque_length: scene.wrench.torque_length,
+        stall: (s.stall_window > 0).then_some(Stall {
+            window: s.stall_window,
+            tolerance: s.stall_tolerance,
+        }),
+        closing: scene.closing.enabled.then_some(ClosingSettings {
+            step: scene.closing.step,
+            contact_gap: scene.closing.contact_gap,
+        }),
     }
 }
 

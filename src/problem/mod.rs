@@ -125,6 +125,29 @@ impl<'a, O: Objective> GraspProblem<'a, O> {
         &self.self_collision.pairs
     }
 
+    /// Re-fits the separating planes to `cfg` (after a move made outside the SQP).
+    pub fn refit_planes(&mut self, cfg: &Configuration) {
+        let poses = link_poses(self.robot, cfg);
+        self.self_collision.update_planes(self.robot, &poses);
+    }
+
+    /// The link pairs kept apart by separating planes.
+    pub fn self_collision_pairs(&self) -> Vec<(usize, usize)> {
+        self.self_collision
+            .pairs
+            .iter()
+            .map(|p| (p.p, p.q))
+            .collect()
+    }
+
+    pub fn robot(&self) -> &'a Robot {
+        self.robot
+    }
+
+    pub fn object_shape(&self) -> &'a ObjectShape {
+        self.object_shape
+    }
+
     /// The barrier weight of the settings.
     pub fn barrier_weight(&self) -> f64 {
         self.settings.weight

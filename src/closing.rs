@@ -1,0 +1,274 @@
+//! The closing stage: after the SQP, every finger that can close toward the object is flexed
+//! until one of its links touches the object (or another link, or its joint limit), as
+//! GraspIt!'s auto-grasp does. The kernel-integral objective (Eq. 6) attracts links only within
+//! a few kernel widths, and the continuation shrinks that width to the contact scale, so a
+//! finger the SQP left a few centimetres off the object would stay there; closing it puts the
+//! grasp's contacts where a real hand, squeezing, would put them.
+//!
+//! Every configuration the stage visits is collision-free by the exact check (object mesh
+//! against hulls, and hull against hull for the self-collision pairs): a step that would
+//! collide is shortened by bisection until it stops short of contact.
+
+use nalgebra::Isometry3;
+
+use crate::collision::ObjectShape;
+use crate::kinematics::{link_poses, Configuration};
+use crate::robot::{Drive, Robot};
+
+/// How the fingers close.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClosingSettings {
+    /// Largest step of a joint per round, rad or m.
+    pub step: f64,
+    /// A finger stops once one of its links is within this distance of the object, m.
+    pub contact_gap: f64,
+}
+
+/// Why a joint variable stopped closing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stop {
+    /// It does not move its links toward the object (e.g. a spread joint).
+    NotClosing,
+    /// One of its links touches the object.
+    Contact,
+    /// One of its links would meet another link.
+    SelfContact,
+    /// It reached its joint limit.
+    Limit,
+}
+
+/// What the stage did to one joint variable.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DofClosing {
+    /// +1 or -1: the direction that closes; 0 when it does not close.
+    pub direction: f64,
+    /// How far it moved (rad or m, in the closing direction).
+    pub travel: f64,
+    pub stop: Stop,
+}
+
+/// The fingers of a robot and how to test a configuration.
+pub struct Closer<'a> {
+    robot: &'a Robot,
+    object: &'a ObjectShape,
+    /// Pairs of links that must stay apart.
+    pairs: &'a [(usize, usize)],
+    /// Per joint variable, the links with hulls it moves.
+    moved: Vec<Vec<usize>>,
+    settings: ClosingSettings,
+}
+
+/// A joint variable moves its links at least this share of their speed toward the object to
+/// count as closing.
+const CLOSING_SHARE: f64 = 0.3;
+/// Bisection steps when a step would collide: the stop lands within `step / 2^n` of contact.
+const BISECTIONS: usize = 8;
+/// Rounds at most: every active variable moves one step per round.
+const MAX_ROUNDS: usize = 400;
+
+impl<'a> Closer<'a> {
+    pub fn new(
+        robot: &'a Robot,
+        object: &'a ObjectShape,
+        pairs: &'a [(usize, usize)],
+        settings: ClosingSettings,
+    ) -> Closer<'a> {
+        Closer {
+            moved: moved_links(robot),
+            robot,
+            object,
+            pairs,
+            settings,
+        }
+    }
+
+    /// Closes the fingers from `cfg`; `observer` sees the configuration after every round in
+    /// which something moved. Returns the closed configuration and what each variable did.
+    pub fn close(
+        &self,
+        cfg: &Configuration,
+        observer: &mut dyn FnMut(&Configuration),
+    ) -> (Configuration, Vec<DofClosing>) {
+        let mut cfg = cfg.clone();
+        let mut report: Vec<DofClosing> = (0..self.robot.dofs.len())
+            .map(|k| {
+                let direction = self.closing_direction(&cfg, k);
+                DofClosing {
+                    direction,
+                    travel: 0.0,
+                    stop: if direction == 0.0 {
+                        Stop::NotClosing
+                    } else if self.touches(&cfg, k) {
+                        Stop::Contact
+                    } else {
+                        Stop::Limit // provisional: replaced while it moves
+                    },
+                }
+            })
+            .collect();
+        let mut active: Vec<bool> = report
+            .iter()
+            .map(|r| r.direction != 0.0 && r.stop != Stop::Contact)
+            .collect();
+        for _ in 0..MAX_ROUNDS {
+            if !active.iter().any(|&a| a) {
+                break;
+            }
+            for k in 0..active.len() {
+                if active[k] {
+                    let (moved, stop) = self.advance(&mut cfg, k, report[k].direction);
+                    report[k].travel += moved;
+                    if let Some(stop) = stop {
+                        report[k].stop = stop;
+                        active[k] = false;
+                    }
+                }
+            }
+            observer(&cfg);
+        }
+        (cfg, report)
+    }
+
+    /// Moves variable `k` one step in `direction` (shorter when it would come closer than half
+    /// the contact gap to the object, meet another link, or pass its limit); returns the
+    /// distance moved and why it stopped, if it did.
+    fn advance(&self, cfg: &mut Configuration, k: usize, direction: f64) -> (f64, Option<Stop>) {
+        let dof = &self.robot.dofs[k];
+        let bound = if direction > 0.0 {
+            dof.upper
+        } else {
+            dof.lower
+        };
+        let room = (bound - cfg.q[k]) * direction;
+        let full = self.settings.step.min(room.max(0.0));
+        let at_limit = full < self.settings.step;
+        let trial = |t: f64| {
+            let mut c = cfg.clone();
+            c.q[k] += direction * t;
+            c
+        };
+        if let Some(stop) = self.blocked(&trial(full), k) {
+            // Bisect for the longest part of the step that keeps its distance.
+            let (mut lo, mut hi) = (0.0, full);
+            for _ in 0..BISECTIONS {
+                let mid = 0.5 * (lo + hi);
+                if self.blocked(&trial(mid), k).is_some() {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            *cfg = trial(lo);
+            return (lo, Some(stop));
+        }
+        *cfg = trial(full);
+        if self.touches(cfg, k) {
+            return (full, Some(Stop::Contact));
+        }
+        (full, at_limit.then_some(Stop::Limit))
+    }
+
+    /// `Some(kind)` when a link moved by `k` comes closer to the object than half the contact
+    /// gap, or intersects another link, at `cfg`. Keeping that small distance leaves every
+    /// stop strictly collision-free for the planner's barriers too.
+    fn blocked(&self, cfg: &Configuration, k: usize) -> Option<Stop> {
+        let poses = link_poses(self.robot, cfg);
+        if self.distance(&poses, k) < 0.5 * self.settings.contact_gap {
+            return Some(Stop::Contact);
+        }
+        let moved = &self.moved[k];
+        let meets = self
+            .pairs
+            .iter()
+            .filter(|(p, q)| moved.contains(p) || moved.contains(q))
+            .any(|&(p, q)| self.hulls_intersect(&poses, p, q));
+        meets.then_some(Stop::SelfContact)
+    }
+
+    fn hulls_intersect(&self, poses: &[Isometry3<f64>], p: usize, q: usize) -> bool {
+        let links = &self.robot.links;
+        match (&links[p].hull, &links[q].hull) {
+            (Some(a), Some(b)) => parry3d_f64::query::intersection_test(
+                &poses[p],
+                &a.polyhedron,
+                &poses[q],
+                &b.polyhedron,
+            )
+            .unwrap_or(true),
+            _ => false,
+        }
+    }
+
+    /// Whether a link moved by `k` is within the contact gap of the object at `cfg`.
+    fn touches(&self, cfg: &Configuration, k: usize) -> bool {
+        self.distance(&link_poses(self.robot, cfg), k) <= self.settings.contact_gap
+    }
+
+    /// The smallest distance between the object and the links moved by `k`, m.
+    fn distance(&self, poses: &[Isometry3<f64>], k: usize) -> f64 {
+        self.moved[k]
+            .iter()
+            .filter_map(|&l| {
+                let hull = self.robot.links[l].hull.as_ref()?;
+                Some(self.object.clearance(hull, &poses[l]).distance)
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// +1 or -1 when moving variable `k` that way moves the point of its links closest to the
+    /// object toward the object, at least [`CLOSING_SHARE`] of that point's speed (a flexion
+    /// toward the object); 0 when it moves it mostly sideways (a spread) or away, or when a
+    /// link already touches.
+    fn closing_direction(&self, cfg: &Configuration, k: usize) -> f64 {
+        let here = link_poses(self.robot, cfg);
+        let closest = self.moved[k]
+            .iter()
+            .filter_map(|&l| {
+                let hull = self.robot.links[l].hull.as_ref()?;
+                let (on_object, on_hull) = self.object.closest_points(hull, &here[l])?;
+                Some((l, on_object, on_hull))
+            })
+            .min_by(|a, b| (a.2 - a.1).norm().total_cmp(&(b.2 - b.1).norm()));
+        let Some((l, on_object, on_hull)) = closest else {
+            return 0.0;
+        };
+        let away = (on_hull - on_object).normalize();
+        let local = here[l].inverse_transform_point(&on_hull);
+        let dof = &self.robot.dofs[k];
+        let h = 1e-4;
+        for direction in [1.0, -1.0] {
+            let mut c = cfg.clone();
+            c.q[k] = (c.q[k] + direction * h).clamp(dof.lower, dof.upper);
+            let moved = link_poses(self.robot, &c)[l] * local - on_hull;
+            let approach = -away.dot(&moved);
+            if moved.norm() > 0.0 && approach >= CLOSING_SHARE * moved.norm() {
+                return direction;
+            }
+        }
+        0.0
+    }
+}
+
+/// Per joint variable, the links with hulls whose root path has a joint it drives.
+fn moved_links(robot: &Robot) -> Vec<Vec<usize>> {
+    let mut moved = vec![Vec::new(); robot.dofs.len()];
+    for (l, link) in robot.links.iter().enumerate() {
+        if link.hull.is_none() {
+            continue;
+        }
+        let mut drivers = Vec::new();
+        let mut joint = link.parent_joint;
+        while let Some(j) = joint {
+            if let Drive::Dof { dof, .. } = robot.joints[j].drive {
+                drivers.push(dof);
+            }
+            joint = robot.links[robot.joints[j].parent].parent_joint;
+        }
+        drivers.sort_unstable();
+        drivers.dedup();
+        for k in drivers {
+            moved[k].push(l);
+        }
+    }
+    moved
+}
