@@ -10,31 +10,33 @@
 //! Each object is normalised to SIZE m (the scene's `object.size`; by default the bundled
 //! objects at sizes the Barrett wraps: mug 0.12, bottle 0.15, hourglass 0.13, torus 0.12 m).
 //! Every convex part is measured on its hull vertices and on samples of each hull face at most
-//! [`SPACING`] apart for the tiles (finer than the tiler's own 1 mm check, and without its cap
-//! on long faces), 2 mm for V-HACD's parts: a point's outward deviation is its distance to the mesh when it is outside,
-//! 0 inside. Inside is decided by the generalised winding number (right for the mug's handle,
-//! a second shell whose ends lie in the cup wall) for every point farther than 1 µm from the
-//! surface on the outer side by parry's pseudo-normal test. It prints per object and method
-//! the part count, the largest deviation (mm) and the share of sampled points outside by more
-//! than 0.2 mm (the tiles' tolerance).
+//! [`SPACING`] apart for the tiles (twice as fine as the tiler's own 1 mm check), 2 mm for
+//! V-HACD's parts: a point's outward deviation is its distance to the mesh when it is outside,
+//! 0 inside. Inside is decided by parry's pseudo-normal test, and by the generalised winding
+//! number (right for the mug's handle, a second shell whose ends lie in the cup wall) for a
+//! point that test puts more than 0.2 mm outside. It prints per object and method the part
+//! count, the largest deviation (mm) and the sampled points outside by more than 0.2 mm (the
+//! tiles' tolerance).
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use grasp_viz::collision::ObjectShape;
-use grasp_viz::export::tiles::{surface_tiles, winding_number, TileParams};
+use grasp_viz::export::tiles::{face_samples, surface_tiles, winding_number, TileParams};
 use grasp_viz::mesh::{self, NormalizedMesh, TriMesh};
 use nalgebra::Point3;
 use parry3d_f64::transformation::vhacd::{VHACDParameters, VHACD};
 use rayon::prelude::*;
 
-/// Sampling of a tile's faces, m (see [`hull_points`]; 2 mm on V-HACD's parts, whose
+/// Sampling of a tile's faces, m (`face_samples`; 2 mm on V-HACD's parts, whose
 /// deviation is millimetres). Between samples a flat face over a surface of curvature radius
 /// `R` can stand out by `spacing² / 8R` more: 3 µm for the torus tube's R = 1 cm.
 const SPACING: f64 = 0.0005;
 
-/// Points farther than this outside the surface (pseudo-normal test) get the winding number.
-const CHECK_BEYOND: f64 = 1e-6;
+/// Points farther than this outside the surface by parry's pseudo-normal test get the winding
+/// number (m): nearer ones count as outside as they are, which can only overstate a deviation
+/// (the pseudo-normal test never calls an outside point inside, see `export::tiles`).
+const CHECK_BEYOND: f64 = 0.0002;
 
 /// The largest outward deviation (m) and the count of points beyond `limit`, of `points`.
 fn deviation(
@@ -56,31 +58,10 @@ fn deviation(
         .reduce(|| (0.0, 0), |a, b| (a.0.max(b.0), a.1 + b.1))
 }
 
-/// A hull's vertices and, on each face, the centroids of the triangles of its longest-edge
-/// bisection down to edges of at most `spacing` (so every face point is within `spacing` of a
-/// sample, and a sliver face gets as few samples as its area needs).
+/// A hull's vertices and its face samples (`export::tiles::face_samples`).
 fn hull_points(hull: &TriMesh, spacing: f64) -> Vec<Point3<f64>> {
     let mut points = hull.vertices.clone();
-    let mut stack: Vec<[Point3<f64>; 3]> = hull
-        .triangles
-        .iter()
-        .map(|t| t.map(|i| hull.vertices[i as usize]))
-        .collect();
-    while let Some([a, b, c]) = stack.pop() {
-        let edges = [(b - a).norm(), (c - b).norm(), (a - c).norm()];
-        let longest = (0..3)
-            .max_by(|&i, &j| edges[i].total_cmp(&edges[j]))
-            .unwrap_or(0);
-        if edges[longest] <= spacing {
-            points.push(Point3::from((a.coords + b.coords + c.coords) / 3.0));
-            continue;
-        }
-        // Rotate so that the longest edge is (p, q), then halve it.
-        let [p, q, r] = [[a, b, c], [b, c, a], [c, a, b]][longest];
-        let m = p + (q - p) / 2.0;
-        stack.push([p, m, r]);
-        stack.push([m, q, r]);
-    }
+    points.extend(face_samples(hull, spacing));
     points
 }
 
@@ -109,12 +90,12 @@ fn report(method: &str, object: &NormalizedMesh, parts: &[TriMesh], spacing: f64
     let limit = TileParams::default().tolerance;
     let (largest, beyond) = deviation(&object.mesh, &shape, &points, limit);
     println!(
-        "  {method:<6} {:5} parts in {seconds:6.1} s: largest outward deviation {:7.3} mm, \
-         {:.3} % of {} points beyond {} mm",
+        "  {method:<6} {:5} parts in {seconds:6.1} s: largest outward deviation {:8.4} mm, \
+         {beyond} of {} points ({:.3} %) beyond {} mm",
         parts.len(),
         largest * 1e3,
-        100.0 * beyond as f64 / points.len() as f64,
         points.len(),
+        100.0 * beyond as f64 / points.len() as f64,
         limit * 1e3
     );
 }
@@ -153,7 +134,7 @@ fn main() {
         let seconds = began.elapsed().as_secs_f64();
         report("tiles", &object, &tiling.tiles, SPACING, seconds);
         println!(
-            "         (the tiler's own check: {:.3} mm, {} triangles uncovered)",
+            "         (the tiler's own check: {:.4} mm, {} triangles uncovered)",
             tiling.max_outside * 1e3,
             tiling.uncovered
         );

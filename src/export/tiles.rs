@@ -2,9 +2,10 @@
 //! *tiles* that follow the exact surface from inside.
 //!
 //! A convex decomposition (V-HACD) approximates a concave object by parts that bulge out past
-//! its surface (on the mug by about 12 mm, 3 to 4 mm even at high resolution), so a grasp that
-//! touches the mesh already overlaps the parts. A tile instead is the convex hull of a small
-//! patch of the mesh surface and of the same vertices moved inward along their normals:
+//! its surface (by 6.1 mm on the mug at 0.12 m with 32 parts at most, 2.6 mm on the torus:
+//! `examples/tile_deviation`), so a grasp that touches the mesh already overlaps the parts. A
+//! tile instead is the convex hull of a small patch of the mesh surface and of the same
+//! vertices moved inward along their normals:
 //!
 //! ```text
 //! tile(P) = hull { v, v - h n_v : v a vertex of a triangle of P }
@@ -14,7 +15,7 @@
 //! position) and `h` the depth (m). Its outer side is the patch itself where the patch is
 //! convex; where it is concave the hull spans it by chords that stand out by the sagitta
 //! `s² / 8R` (patch diameter `s`, radius of curvature `R`). So every tile is *measured*: points
-//! on each hull face (a barycentric grid of spacing at most [`FACE_SAMPLE_SPACING`]) and its
+//! on each hull face (at most [`FACE_SAMPLE_SPACING`] apart, [`face_samples`]) and its
 //! vertices are located against the mesh, and a tile is kept only when none lies more than
 //! `tolerance` outside the object. Otherwise, when a moved vertex is outside (the object is
 //! thinner than `h` there) the patch is retried at half the depth, else it is split in two
@@ -41,14 +42,13 @@ use rayon::prelude::*;
 use crate::collision::ObjectShape;
 use crate::mesh::{MeshError, TriMesh};
 
-/// Largest distance between the points at which a hull face is located against the mesh, m.
-/// The outside distance of a flat face over a surface of curvature radius `R` varies
-/// quadratically, so between samples it exceeds the sampled maximum by at most `δ² / 8R`
-/// (1.3 µm for δ = 1 mm, R = 0.1 m).
+/// Largest edge of the pieces of a hull face whose centroids are located against the mesh, m
+/// ([`face_samples`]). The outside distance of a flat face over a surface of curvature radius
+/// `R` varies quadratically, so a point at `δ` from the nearest sample exceeds the sampled
+/// maximum by at most about `δ² / 2R` (5 µm for δ = 1 mm, R = 0.1 m; more where the surface
+/// curves tightly: `examples/tile_deviation` measures up to 0.21 mm on the bundled hourglass
+/// against the 0.2 mm tolerance).
 pub const FACE_SAMPLE_SPACING: f64 = 0.001;
-
-/// Grid divisions of one hull face at most (faces longer than 16 mm are sampled more coarsely).
-const MAX_FACE_DIVISIONS: usize = 16;
 
 /// How the tiles are cut.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -187,8 +187,9 @@ impl Judge<'_> {
     /// (returning that sample's value) once one exceeds the tolerance.
     fn hull_outside(&self, hull: &TriMesh) -> f64 {
         let mut largest: f64 = 0.0;
-        for p in hull.vertices.iter().copied().chain(face_samples(hull)) {
-            largest = largest.max(self.outside(&p));
+        let samples = face_samples(hull, FACE_SAMPLE_SPACING);
+        for p in hull.vertices.iter().chain(&samples) {
+            largest = largest.max(self.outside(p));
             if largest > self.tolerance {
                 break;
             }
@@ -197,25 +198,33 @@ impl Judge<'_> {
     }
 }
 
-/// Points of a barycentric grid on every face of `hull` with spacing at most
-/// [`FACE_SAMPLE_SPACING`] (coarser on faces longer than [`MAX_FACE_DIVISIONS`] spacings),
-/// corners excluded.
-fn face_samples(hull: &TriMesh) -> impl Iterator<Item = Point3<f64>> + '_ {
-    hull.triangles.iter().flat_map(move |t| {
-        let [a, b, c] = t.map(|i| hull.vertices[i as usize]);
-        let longest = (b - a).norm().max((c - b).norm()).max((a - c).norm());
-        let n = ((longest / FACE_SAMPLE_SPACING).ceil() as usize).clamp(2, MAX_FACE_DIVISIONS);
-        (0..=n).flat_map(move |i| {
-            (0..=n - i).filter_map(move |j| {
-                let k = n - i - j;
-                if i == n || j == n || k == n {
-                    return None;
-                }
-                let (u, v) = (i as f64 / n as f64, j as f64 / n as f64);
-                Some(a + (b - a) * u + (c - a) * v)
-            })
-        })
-    })
+/// Points on every face of `hull`: the centroids of the pieces of its longest-edge bisection
+/// down to edges of at most `spacing` (m), so every face point is within `spacing` of a sample,
+/// a long face is sampled as finely as a short one and a sliver gets as few samples as its area
+/// needs.
+pub fn face_samples(hull: &TriMesh, spacing: f64) -> Vec<Point3<f64>> {
+    let mut samples = Vec::new();
+    let mut pieces: Vec<[Point3<f64>; 3]> = hull
+        .triangles
+        .iter()
+        .map(|t| t.map(|i| hull.vertices[i as usize]))
+        .collect();
+    while let Some([a, b, c]) = pieces.pop() {
+        let edges = [(b - a).norm(), (c - b).norm(), (a - c).norm()];
+        let longest = (0..3)
+            .max_by(|&i, &j| edges[i].total_cmp(&edges[j]))
+            .unwrap_or(0);
+        if !(edges[longest] > spacing) {
+            samples.push(Point3::from((a.coords + b.coords + c.coords) / 3.0));
+            continue;
+        }
+        // Rotated so that the longest edge is (p, q), which is halved.
+        let [p, q, r] = [[a, b, c], [b, c, a], [c, a, b]][longest];
+        let m = p + (q - p) / 2.0;
+        pieces.push([p, m, r]);
+        pieces.push([m, q, r]);
+    }
+    samples
 }
 
 /// The tiles of one patch.
