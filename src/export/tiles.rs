@@ -201,8 +201,9 @@ impl Judge<'_> {
 /// Points on every face of `hull`: the centroids of the pieces of its longest-edge bisection
 /// down to edges of at most `spacing` (m), so every face point is within `spacing` of a sample,
 /// a long face is sampled as finely as a short one and a sliver gets as few samples as its area
-/// needs.
+/// needs. A spacing below 1 µm (or not a number) is taken as 1 µm.
 pub fn face_samples(hull: &TriMesh, spacing: f64) -> Vec<Point3<f64>> {
+    let spacing = spacing.max(1e-6);
     let mut samples = Vec::new();
     let mut pieces: Vec<[Point3<f64>; 3]> = hull
         .triangles
@@ -214,7 +215,7 @@ pub fn face_samples(hull: &TriMesh, spacing: f64) -> Vec<Point3<f64>> {
         let longest = (0..3)
             .max_by(|&i, &j| edges[i].total_cmp(&edges[j]))
             .unwrap_or(0);
-        if !(edges[longest] > spacing) {
+        if edges[longest] <= spacing || !edges[longest].is_finite() {
             samples.push(Point3::from((a.coords + b.coords + c.coords) / 3.0));
             continue;
         }
