@@ -9,6 +9,7 @@ use clap::{Parser, Subcommand};
 use std::io::IsTerminal;
 use std::sync::atomic::{AtomicBool, Ordering};
 
+use crate::batch::{self, BatchOptions, SceneRun, Shard};
 use crate::export::mjcf::export_mjcf_from_result;
 use crate::metrics::result_file::evaluate_result_file;
 use crate::metrics::Evaluation;
@@ -18,6 +19,7 @@ use crate::report::{write_atomically, PlanReport};
 use crate::robot::{Drive, Robot};
 use crate::scene::DEFAULT_RADIUS;
 use crate::setup::Setup;
+use crate::summary::{self, SummaryRow};
 use crate::viz;
 
 /// The terminal progress line: rewritten in place on a terminal, one line per 10 iterations
@@ -109,6 +111,41 @@ pub enum Command {
     /// Export a grasp for a physics simulator.
     #[command(subcommand)]
     Export(Export),
+    /// Plan many scenes, several at once, into one folder: a result file per scene and
+    /// `summary.csv` and `summary.md`. A failing scene is reported and the rest go on; scenes
+    /// whose result is already there are skipped (resume) unless `--force`.
+    Batch {
+        /// The scene files (their names, the file stems, must differ).
+        #[arg(required = true)]
+        scenes: Vec<PathBuf>,
+        /// The output folder (created if needed).
+        #[arg(long, default_value = "results/batch")]
+        out: PathBuf,
+        /// Scenes planned at once (default: the number of cores).
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// Record every plan to `<scene>.rrd` in the output folder.
+        #[arg(long)]
+        save_rrd: bool,
+        /// Plan scenes whose result is already there.
+        #[arg(long)]
+        force: bool,
+        /// Run only the K-th of N slices of the scene list (0 <= K < N): `--shard 0/4`; with
+        /// `env/N`, K is read from SLURM_ARRAY_TASK_ID or JOB_COMPLETION_INDEX.
+        #[arg(long, value_name = "K/N")]
+        shard: Option<String>,
+        #[command(flatten)]
+        overrides: Overrides,
+    },
+    /// Merge the results in one or more folders (e.g. a batch's shards) into one summary.
+    Summarize {
+        /// Folders with `*.result.json` files.
+        #[arg(required = true)]
+        folders: Vec<PathBuf>,
+        /// Write `summary.csv` and `summary.md` into this folder (default: print the table).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
     /// Load a scene (or a bare URDF) and print the robot and the object as the planner sees them.
     Inspect {
         /// A scene file (`scenes/*.toml`) or a URDF file (`*.urdf`).
@@ -192,6 +229,39 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
             );
             Ok(exit::SUCCESS)
         }
+        Command::Batch {
+            scenes,
+            out,
+            jobs,
+            save_rrd,
+            force,
+            shard,
+            overrides,
+        } => {
+            let jobs = jobs.unwrap_or_else(|| {
+                std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+            });
+            let options = BatchOptions {
+                out,
+                jobs,
+                save_rrd,
+                force,
+                overrides,
+            };
+            let scenes = match shard {
+                Some(text) => Shard::parse(&text, |v| std::env::var(v).ok())?.select(&scenes),
+                None => scenes,
+            };
+            batch_command(&scenes, &options)
+        }
+        Command::Summarize { folders, out } => {
+            let rows = summary::summarize(&folders)?;
+            match out {
+                Some(folder) => write_summary(&folder, &rows)?,
+                None => print!("{}", summary::to_markdown(&rows)),
+            }
+            Ok(exit::SUCCESS)
+        }
         Command::Inspect { path, radius, seed } => {
             let overrides = Overrides {
                 radius,
@@ -257,6 +327,96 @@ fn finish_plan(setup: &Setup, report: &PlanReport, out: &Path) -> Result<u8, Err
     })
 }
 
+/// `grasp-viz batch`: runs the scenes with a progress bar and writes the summary of their rows.
+fn batch_command(scenes: &[PathBuf], options: &BatchOptions) -> Result<u8, Error> {
+    std::fs::create_dir_all(&options.out).map_err(|source| Error::Output {
+        path: options.out.clone(),
+        source,
+    })?;
+    let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::Relaxed));
+    let bar = indicatif::ProgressBar::new(scenes.len() as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} {msg}")
+            .expect("a valid template")
+            .progress_chars("=> "),
+    );
+    let running = std::sync::Mutex::new(Vec::<String>::new());
+    let show_running =
+        |list: &Vec<String>| bar.set_message(format!("running: {}", list.join(", ")));
+    let on_start = |scene: &Path| {
+        let mut list = running.lock().expect("no panic while held");
+        list.push(batch::scene_name(scene));
+        show_running(&list);
+    };
+    let on_done = |scene: &Path, run: &SceneRun| {
+        let name = batch::scene_name(scene);
+        let mut list = running.lock().expect("no panic while held");
+        list.retain(|n| *n != name);
+        show_running(&list);
+        let line = describe_scene_run(run);
+        if bar.is_hidden() {
+            eprintln!("{line}");
+        } else {
+            bar.println(line);
+        }
+        bar.inc(1);
+    };
+    let runs = batch::run(scenes, options, &INTERRUPTED, &on_start, &on_done)?;
+    bar.finish_and_clear();
+    let rows: Vec<SummaryRow> = runs.iter().map(|r| r.row().clone()).collect();
+    write_summary(&options.out, &rows)?;
+    print!("{}", summary::to_markdown(&rows));
+    println!(
+        "results and summary.csv, summary.md in {}",
+        options.out.display()
+    );
+    Ok(if INTERRUPTED.load(Ordering::Relaxed) {
+        exit::INTERRUPTED
+    } else if rows.len() == scenes.len() && rows.iter().all(SummaryRow::succeeded) {
+        exit::SUCCESS
+    } else {
+        exit::PLAN_FAILED
+    })
+}
+
+/// One line per finished scene of a batch.
+fn describe_scene_run(run: &SceneRun) -> String {
+    let row = run.row();
+    let what = match run {
+        SceneRun::Planned(_) => "planned",
+        SceneRun::Skipped(_) => "skipped (result already there; --force plans it again)",
+        SceneRun::Failed(_) => "FAILED",
+    };
+    match (&row.figures, &row.error) {
+        (_, Some(error)) => format!("{}: {what}: {error}", row.scene),
+        (Some(f), None) => format!(
+            "{}: {what}, {} after {} iterations, {:.1} s, holds in {} of 6 directions",
+            row.scene,
+            row.status,
+            f.iterations,
+            f.time_s,
+            f.hold_directions.map_or("?".into(), |n| n.to_string())
+        ),
+        (None, None) => format!("{}: {what}", row.scene),
+    }
+}
+
+/// Writes `summary.csv` and `summary.md` of `rows` into `folder`, each whole.
+fn write_summary(folder: &Path, rows: &[SummaryRow]) -> Result<(), Error> {
+    std::fs::create_dir_all(folder).map_err(|source| Error::Output {
+        path: folder.to_path_buf(),
+        source,
+    })?;
+    for (name, text) in [
+        ("summary.csv", summary::to_csv(rows)),
+        ("summary.md", summary::to_markdown(rows)),
+    ] {
+        let path = folder.join(name);
+        write_atomically(&path, &text).map_err(|source| Error::Output { path, source })?;
+    }
+    Ok(())
+}
+
 /// `grasp-viz SCENE`: the plan with the viewer (see [`crate::viz`]).
 fn watch(args: WatchArgs) -> Result<u8, Error> {
     let scene = args
@@ -271,35 +431,27 @@ fn watch(args: WatchArgs) -> Result<u8, Error> {
     if sinks.is_empty() {
         sinks = viz::Sinks::default_for(pipeline::default_output(&setup.scene.name, ".rrd")?);
     }
-    let (rec, warnings) = viz::recording(&setup.scene.name, &sinks);
+    let (streams, warnings) = viz::recording(&setup.scene.name, &sinks);
     for w in &warnings {
         eprintln!("warning: {w}");
     }
-    let Some(rec) = rec else {
+    if streams.is_empty() {
         eprintln!("warning: no viewer or recording: planning without one");
         let report = pipeline::plan(&setup, &INTERRUPTED, &mut progress_line())?;
         return finish_plan(&setup, &report, &out);
-    };
-    let viewer = viz::Viewer::start(rec, viz::SceneData::new(&setup));
-    // The planner in a thread of its own; it hands each iterate to the viz thread's channel.
-    let report = std::thread::scope(|s| {
-        let planner = s.spawn(|| {
-            let mut to_viewer = viewer.observer();
-            let mut progress = progress_line();
-            pipeline::plan(&setup, &INTERRUPTED, &mut |it: &Iterate| {
-                to_viewer(it);
-                progress(it);
-            })
-        });
-        match planner.join() {
-            Ok(report) => report,
-            Err(panic) => std::panic::resume_unwind(panic),
-        }
-    })?;
-    let summary = report.summary_markdown(&setup.scene.name);
-    for w in viewer.finish(summary, sinks.save.as_deref()) {
+    }
+    let mut progress = progress_line();
+    let (report, warnings) = viz::plan_with_recording(
+        &setup,
+        streams,
+        &INTERRUPTED,
+        &mut progress,
+        sinks.save.as_deref(),
+    );
+    for w in warnings {
         eprintln!("warning: {w}");
     }
+    let report = report?;
     let code = finish_plan(&setup, &report, &out)?;
     if let Some(path) = &sinks.save {
         println!(

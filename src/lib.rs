@@ -5,6 +5,7 @@
 //! Data flows one way: [`scene`] -> [`robot`] + [`mesh`] samples ([`setup`]) -> planner.
 
 pub mod barrier;
+pub mod batch;
 pub mod cli;
 pub mod closing;
 pub mod collision;
@@ -24,5 +25,6 @@ pub mod robot;
 pub mod scene;
 pub mod setup;
 pub mod sqp;
+pub mod summary;
 pub mod viz;
 pub mod wrench;

@@ -90,6 +90,10 @@ pub enum Error {
     ResultFile(#[from] ResultFileError),
     #[error(transparent)]
     Export(#[from] ExportError),
+    #[error(transparent)]
+    Batch(#[from] crate::batch::BatchError),
+    #[error(transparent)]
+    Summary(#[from] crate::summary::SummaryError),
     #[error("scene {scene}: {source}; open the hand or change `robot.joints`")]
     Problem {
         scene: String,
@@ -113,7 +117,8 @@ pub mod exit {
     /// Bad input: a command-line value, the scene, a URDF or a mesh, or an initial pose in
     /// collision. Nothing was planned.
     pub const BAD_INPUT: u8 = 2;
-    /// The plan failed (the result is written with `"status": "failed"`).
+    /// The plan failed (the result is written with `"status": "failed"`); for `batch`: some
+    /// scene failed (bad input or a failed plan), the others were planned.
     pub const PLAN_FAILED: u8 = 3;
     /// Interrupted by Ctrl-C (the result is written with `"status": "interrupted"`).
     pub const INTERRUPTED: u8 = 130;
@@ -123,7 +128,9 @@ impl Error {
     /// The exit code for this error ([`exit`]).
     pub fn exit_code(&self) -> u8 {
         match self {
-            Error::Output { .. } | Error::Export(ExportError::Io { .. }) => exit::OUTPUT,
+            Error::Output { .. }
+            | Error::Export(ExportError::Io { .. })
+            | Error::Summary(crate::summary::SummaryError::Read { .. }) => exit::OUTPUT,
             _ => exit::BAD_INPUT,
         }
     }

@@ -17,6 +17,7 @@ use crate::setup::Setup;
 
 #[derive(Serialize)]
 pub struct PlanReport {
+    pub scene: SceneFile,
     pub status: String,
     /// Why the plan failed, when it did.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -203,7 +204,17 @@ impl Parameters {
 
 #[derive(Serialize)]
 pub struct RobotFile {
+    /// The URDF's robot name.
+    pub name: String,
     pub urdf: String,
+}
+
+/// The scene the plan came from.
+#[derive(Serialize)]
+pub struct SceneFile {
+    /// The file stem (`barrett_mug`).
+    pub name: String,
+    pub path: String,
 }
 
 /// What rebuilds the planning frame: `planning = scale * mesh-file coordinates + translation`.
@@ -226,6 +237,10 @@ impl PlanReport {
         let t = cfg.base.translation.vector;
         let r = cfg.base.rotation.coords; // (x, y, z, w)
         PlanReport {
+            scene: SceneFile {
+                name: scene.name.clone(),
+                path: scene.path.display().to_string(),
+            },
             status: outcome.status.name().to_string(),
             failure: match &outcome.status {
                 crate::planner::Status::Failed(why) => Some(why.clone()),
@@ -263,6 +278,7 @@ impl PlanReport {
             timing: Timing::of(outcome),
             parameters: Parameters::of(scene),
             robot: RobotFile {
+                name: setup.robot.name.clone(),
                 urdf: setup.robot.urdf.display().to_string(),
             },
             object: ObjectFile {
@@ -282,7 +298,7 @@ impl PlanReport {
 
     /// The status and main figures as a short markdown document (for the viewer).
     pub fn summary_markdown(&self, scene: &str) -> String {
-        format!(
+        let mut text = format!(
             "{scene}: {} after {} iterations\n\n\
              - Q_inf: {:.4e} -> {:.4e} (scene alpha)\n\
              - links in contact: {}\n\
@@ -302,13 +318,42 @@ impl PlanReport {
             self.collision.self_collision,
             self.timing.total_s,
             self.timing.mean_iteration_ms
-        )
+        );
+        match (&self.evaluation, &self.evaluation_error) {
+            (Some(e), _) => text.push_str(&hold_verdict_markdown(e)),
+            (None, Some(error)) => text.push_str(&format!("- evaluation failed: {error}\n")),
+            (None, None) => {}
+        }
+        text
     }
 
     /// The report as pretty JSON.
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).expect("the report has only serialisable fields")
     }
+}
+
+/// The evaluation's verdict as markdown lines: Q1, force closure and the hold margins.
+fn hold_verdict_markdown(e: &Evaluation) -> String {
+    let held = e.hold.iter().filter(|h| h.holds).count();
+    let margins: Vec<String> = e
+        .hold
+        .iter()
+        .map(|h| format!("{} {:.3}", h.gravity, h.weight_multiple))
+        .collect();
+    format!(
+        "- **{}**: holds its weight in {held} of {} gravity directions (weight multiples: {}), \
+         friction {}, mass {:.3} kg\n\
+         - Q1 {:.4e}, force closure: {}, {} contacts on the exact mesh\n",
+        if e.holds { "holds" } else { "does not hold" },
+        e.hold.len(),
+        margins.join(", "),
+        e.friction,
+        e.mass_kg,
+        e.q1,
+        e.force_closure,
+        e.contacts.len()
+    )
 }
 
 /// Every joint's value for the independent joint values `q`, by name.

@@ -13,12 +13,17 @@
 //! | `metrics/{q_inf,merit,step,rho,barrier_object,barrier_self}` | per iteration | scalars |
 //! | `log` | per iteration and event | text |
 //! | `result` | at the end | the final status and figures (text document) |
+//! | `evaluation/contacts` | at the end | the contact set on the exact mesh, coloured by link |
+//! | `evaluation/contacts/normals` | at the end | the object's outward normals at the contacts |
+//! | `evaluation/hold` | at the end | the six gravity directions from the centre of mass: green holds, red drops |
 
-use nalgebra::Point3;
+use nalgebra::{Point3, Vector3};
 
 use super::colormap::viridis;
 use super::scene_data::{plane_quad, SceneData};
 use crate::mesh::TriMesh;
+use crate::metrics::hold::gravity_directions;
+use crate::metrics::Evaluation;
 use crate::planner::Iterate;
 
 /// The timeline of SQP iterations.
@@ -36,6 +41,14 @@ pub const METRICS: [&str; 6] = [
 
 /// Length of the arrow of a full-strength unit normal force, m.
 const FORCE_ARROW_LENGTH: f64 = 0.02;
+
+/// Length of the contact normals and of the gravity arrows of the hold verdict, m.
+const NORMAL_ARROW_LENGTH: f64 = 0.01;
+const GRAVITY_ARROW_LENGTH: f64 = 0.05;
+
+/// Colours of the hold verdict.
+const HOLDS_RGB: [u8; 3] = [40, 200, 80];
+const DROPS_RGB: [u8; 3] = [230, 50, 40];
 
 pub struct Logger {
     rec: rerun::RecordingStream,
@@ -198,15 +211,83 @@ impl Logger {
         )
     }
 
-    /// Logs the final status and figures.
-    pub fn finish(&self, summary: &str) -> rerun::RecordingStreamResult<()> {
+    /// Logs the final status and figures and, when the grasp was evaluated, its contact set and
+    /// hold verdict (at the last iteration's time, so they appear with the final pose).
+    pub fn finish(
+        &self,
+        summary: &str,
+        evaluation: Option<&Evaluation>,
+    ) -> rerun::RecordingStreamResult<()> {
         self.rec.log_static(
             "result",
             &rerun::TextDocument::from_markdown(summary.to_string()),
         )?;
+        if let Some(evaluation) = evaluation {
+            self.evaluation(evaluation)?;
+        }
         self.rec.log(
             "log",
             &rerun::TextLog::new(summary.lines().next().unwrap_or("done").to_string()),
         )
+    }
+
+    fn evaluation(&self, evaluation: &Evaluation) -> rerun::RecordingStreamResult<()> {
+        let links: Vec<&str> = self.scene.links.iter().map(|l| l.name.as_str()).collect();
+        let link_colour = |name: &str| {
+            let i = links.iter().position(|l| *l == name).unwrap_or(0);
+            viridis(i as f64 / links.len().max(2).saturating_sub(1) as f64)
+        };
+        let contacts = &evaluation.contacts;
+        let points: Vec<[f32; 3]> = contacts
+            .iter()
+            .map(|c| c.point_m.map(|x| x as f32))
+            .collect();
+        self.rec.log(
+            "evaluation/contacts",
+            &rerun::Points3D::new(points.clone())
+                .with_radii([rerun::Radius::new_ui_points(6.0)])
+                .with_colors(contacts.iter().map(|c| link_colour(&c.link)))
+                .with_labels(contacts.iter().map(|c| c.link.clone())),
+        )?;
+        self.rec.log(
+            "evaluation/contacts/normals",
+            &rerun::Arrows3D::from_vectors(
+                contacts
+                    .iter()
+                    .map(|c| c.normal.map(|x| (x * NORMAL_ARROW_LENGTH) as f32)),
+            )
+            .with_origins(points),
+        )?;
+        let centre = evaluation.centre_of_mass_m.map(|x| x as f32);
+        let arrows: Vec<[f32; 3]> = evaluation
+            .hold
+            .iter()
+            .map(|h| {
+                let d = gravity_directions()
+                    .into_iter()
+                    .find(|(name, _)| *name == h.gravity)
+                    .map_or(Vector3::zeros(), |(_, d)| d.into_inner());
+                (d * GRAVITY_ARROW_LENGTH).map(|x| x as f32).into()
+            })
+            .collect();
+        self.rec.log(
+            "evaluation/hold",
+            &rerun::Arrows3D::from_vectors(arrows)
+                .with_origins(std::iter::repeat_n(centre, evaluation.hold.len()))
+                .with_colors(evaluation.hold.iter().map(|h| {
+                    if h.holds {
+                        HOLDS_RGB
+                    } else {
+                        DROPS_RGB
+                    }
+                }))
+                .with_labels(
+                    evaluation
+                        .hold
+                        .iter()
+                        .map(|h| format!("g {}: {:.3}x weight", h.gravity, h.weight_multiple)),
+                ),
+        )?;
+        Ok(())
     }
 }

@@ -11,16 +11,21 @@ mod logger;
 mod scene_data;
 
 use std::path::{Path, PathBuf};
-use std::thread::JoinHandle;
-use std::time::Duration;
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
 
-use crossbeam_channel::{unbounded, Sender};
+use crossbeam_channel::{bounded, unbounded, Receiver, Sender};
 
 pub use colormap::viridis;
 pub use logger::{Logger, METRICS, TIMELINE};
 pub use scene_data::{plane_quad, SceneData};
 
+use crate::metrics::Evaluation;
+use crate::pipeline;
 use crate::planner::Iterate;
+use crate::report::PlanReport;
+use crate::setup::Setup;
 
 /// Where the recording goes; several may be combined.
 #[derive(Clone, Debug, Default)]
@@ -93,6 +98,7 @@ pub fn blueprint() -> rerun::blueprint::Blueprint {
                     "/fgt/**",
                     "/planes/**",
                     "/contacts/**",
+                    "/evaluation/**",
                 ])
                 .into(),
             Vertical::new([
@@ -114,16 +120,23 @@ pub fn blueprint() -> rerun::blueprint::Blueprint {
     .with_selection_panel(SelectionPanel::new().with_state(PanelState::Hidden))
 }
 
-/// A recording stream to the requested sinks. Sinks that cannot be set up are left out with a
-/// warning; `None` when none is left. A file sink writes to `<file>.partial`, see
+/// One recording stream and what it ships to (for messages).
+pub struct Stream {
+    /// `the recording FILE`, `the viewer at URL`, ...
+    pub label: String,
+    pub rec: rerun::RecordingStream,
+}
+
+/// One recording stream per requested sink, all of one recording (the same recording id), so
+/// that a viewer that cannot keep up (or has vanished) never holds back the file. Sinks that
+/// cannot be set up are left out with a warning. A file sink writes to `<file>.partial`, see
 /// [`Viewer::finish`].
-pub fn recording(scene_name: &str, sinks: &Sinks) -> (Option<rerun::RecordingStream>, Vec<String>) {
-    use rerun::sink::LogSink;
+pub fn recording(scene_name: &str, sinks: &Sinks) -> (Vec<Stream>, Vec<String>) {
     let mut warnings = Vec::new();
-    let mut list: Vec<Box<dyn LogSink>> = Vec::new();
+    let mut targets: Vec<(String, Box<dyn rerun::sink::LogSink>)> = Vec::new();
     if let Some(path) = &sinks.save {
         match rerun::sink::FileSink::new(partial_path(path)) {
-            Ok(sink) => list.push(Box::new(sink)),
+            Ok(sink) => targets.push((format!("the recording {}", path.display()), Box::new(sink))),
             Err(e) => warnings.push(format!("cannot record to {}: {e}", path.display())),
         }
     }
@@ -139,27 +152,34 @@ pub fn recording(scene_name: &str, sinks: &Sinks) -> (Option<rerun::RecordingStr
     }
     for url in grpc_urls {
         match url.parse() {
-            Ok(uri) => list.push(Box::new(rerun::sink::GrpcSink::new(uri))),
+            Ok(uri) => targets.push((
+                format!("the viewer at {url}"),
+                Box::new(rerun::sink::GrpcSink::new(uri)),
+            )),
             Err(e) => warnings.push(format!(
                 "--connect {url}: not a viewer address ({e}); use e.g. {}",
                 rerun::DEFAULT_CONNECT_URL
             )),
         }
     }
-    if list.is_empty() {
-        return (None, warnings);
-    }
-    let rec = rerun::RecordingStreamBuilder::new("grasp_viz")
-        .recording_name(scene_name)
-        .with_blueprint(blueprint())
-        .set_sinks(list);
-    match rec {
-        Ok(rec) => (Some(rec), warnings),
-        Err(e) => {
-            warnings.push(format!("cannot start the recording: {e}"));
-            (None, warnings)
+    // Unique per run, shared by the run's streams.
+    let started = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_nanos());
+    let id = format!("{scene_name}-{started}-{}", std::process::id());
+    let mut streams = Vec::new();
+    for (label, sink) in targets {
+        let rec = rerun::RecordingStreamBuilder::new("grasp_viz")
+            .recording_id(id.clone())
+            .recording_name(scene_name)
+            .with_blueprint(blueprint())
+            .set_sinks(vec![sink]);
+        match rec {
+            Ok(rec) => streams.push(Stream { label, rec }),
+            Err(e) => warnings.push(format!("cannot start {label}: {e}")),
         }
     }
+    (streams, warnings)
 }
 
 fn partial_path(path: &Path) -> PathBuf {
@@ -168,66 +188,88 @@ fn partial_path(path: &Path) -> PathBuf {
     PathBuf::from(name)
 }
 
+#[derive(Clone)]
 enum Event {
-    /// The static scene, sent once, first.
-    Scene(Box<SceneData>),
-    Iterate(Box<Iterate>),
-    Finished(String),
+    Iterate(Arc<Iterate>),
+    /// The summary (markdown) and the grasp's evaluation, sent last.
+    Finished(Arc<String>, Option<Arc<Evaluation>>),
 }
 
-/// The viz thread and the channel to it.
-pub struct Viewer {
+/// One viz thread: the channel to it, and where it hands back its warnings when it has
+/// shipped everything.
+struct Worker {
+    label: String,
     sender: Sender<Event>,
-    thread: JoinHandle<Vec<String>>,
+    done: Receiver<Vec<String>>,
 }
+
+/// The viz threads (one per stream) and the channels to them.
+pub struct Viewer {
+    workers: Vec<Worker>,
+}
+
+/// How long the end of a run waits for a stream beyond its flush timeout before leaving it
+/// behind (a gRPC sink whose viewer is gone can block its stream's shutdown for good).
+const SHUTDOWN_GRACE: Duration = Duration::from_secs(2);
 
 impl Viewer {
-    /// Starts the viz thread and sends it the static scene; it then logs every event it
+    /// Starts a viz thread per stream; each logs the static scene, then every event it
     /// receives.
-    pub fn start(rec: rerun::RecordingStream, scene: SceneData) -> Viewer {
-        let (sender, receiver) = unbounded::<Event>();
-        let thread = std::thread::spawn(move || {
-            let mut warnings = Vec::new();
-            let mut logger: Option<Logger> = None;
-            for event in receiver {
-                let result = match (event, logger.as_mut()) {
-                    (Event::Scene(scene), None) => {
-                        Logger::new(rec.clone(), *scene).map(|l| logger = Some(l))
-                    }
-                    (Event::Iterate(it), Some(l)) => l.iterate(&it),
-                    (Event::Finished(summary), Some(l)) => l.finish(&summary),
-                    _ => Ok(()),
-                };
-                if let Err(e) = result {
-                    warnings.push(format!("viewer: {e}; logging stopped"));
-                    break;
+    pub fn start(streams: Vec<Stream>, scene: SceneData) -> Viewer {
+        let workers = streams
+            .into_iter()
+            .map(|Stream { label, rec }| {
+                let (sender, receiver) = unbounded::<Event>();
+                let (done_sender, done) = bounded(1);
+                let scene = scene.clone();
+                std::thread::spawn(move || {
+                    let warnings = log_events(rec, scene, receiver);
+                    let _ = done_sender.send(warnings);
+                });
+                Worker {
+                    label,
+                    sender,
+                    done,
                 }
-            }
-            if let Err(e) = rec.flush_with_timeout(FLUSH_TIMEOUT) {
-                warnings.push(format!("the viewer did not take all data: {e}"));
-            }
-            warnings
-        });
-        let _ = sender.send(Event::Scene(Box::new(scene)));
-        Viewer { sender, thread }
+            })
+            .collect();
+        Viewer { workers }
     }
 
-    /// The planner's observer: a copy of each iterate into the channel; never blocks.
+    /// The planner's observer: the iterate into every stream's channel; never blocks.
     pub fn observer(&self) -> impl FnMut(&Iterate) + '_ {
         move |it: &Iterate| {
-            let _ = self.sender.send(Event::Iterate(Box::new(it.clone())));
+            let it = Arc::new(it.clone());
+            for w in &self.workers {
+                let _ = w.sender.send(Event::Iterate(it.clone()));
+            }
         }
     }
 
-    /// Logs the final summary, waits for the viz thread to drain (and the sinks to flush, at
-    /// most a few seconds), and moves a recorded file into place. Returns the warnings.
-    pub fn finish(self, summary: String, saved: Option<&Path>) -> Vec<String> {
-        let _ = self.sender.send(Event::Finished(summary));
-        drop(self.sender);
-        let mut warnings = self
-            .thread
-            .join()
-            .unwrap_or_else(|_| vec!["the viz thread stopped unexpectedly".into()]);
+    /// Logs the final summary and the grasp's evaluation (contacts and hold verdict), waits
+    /// for the viz threads to drain and their sinks to flush (a few seconds at most; a stream
+    /// that takes longer is left behind with a warning), and moves a recorded file into place.
+    /// Returns the warnings.
+    pub fn finish(
+        self,
+        summary: String,
+        evaluation: Option<&Evaluation>,
+        saved: Option<&Path>,
+    ) -> Vec<String> {
+        let finished = Event::Finished(Arc::new(summary), evaluation.cloned().map(Arc::new));
+        let deadline = Instant::now() + FLUSH_TIMEOUT + SHUTDOWN_GRACE;
+        let mut warnings = Vec::new();
+        for w in self.workers {
+            let _ = w.sender.send(finished.clone());
+            drop(w.sender);
+            match w.done.recv_deadline(deadline) {
+                Ok(more) => warnings.extend(more),
+                Err(_) => warnings.push(format!(
+                    "{} did not take all data in time; left behind",
+                    w.label
+                )),
+            }
+        }
         if let Some(path) = saved {
             let partial = partial_path(path);
             if partial.exists() {
@@ -241,4 +283,70 @@ impl Viewer {
         }
         warnings
     }
+}
+
+/// The body of a viz thread: the static scene, then every event until the channel closes;
+/// then a flush. Returns the warnings.
+fn log_events(
+    rec: rerun::RecordingStream,
+    scene: SceneData,
+    events: Receiver<Event>,
+) -> Vec<String> {
+    let mut warnings = Vec::new();
+    match Logger::new(rec.clone(), scene) {
+        Ok(mut logger) => {
+            for event in events {
+                let result = match event {
+                    Event::Iterate(it) => logger.iterate(&it),
+                    Event::Finished(summary, evaluation) => {
+                        logger.finish(&summary, evaluation.as_deref())
+                    }
+                };
+                if let Err(e) = result {
+                    warnings.push(format!("viewer: {e}; logging stopped"));
+                    break;
+                }
+            }
+        }
+        Err(e) => warnings.push(format!("viewer: {e}; nothing logged")),
+    }
+    if let Err(e) = rec.flush_with_timeout(FLUSH_TIMEOUT) {
+        warnings.push(format!("the viewer did not take all data: {e}"));
+    }
+    // Dropping the last handle closes the sink (a file is finished here).
+    drop(rec);
+    warnings
+}
+
+/// Plans `setup` in a thread of its own while the viz threads log every iterate to the
+/// streams (the planner never waits for them); `observer` sees the iterates too. At the end the summary
+/// and the evaluation are logged and a recording saved at `saved` is moved into place. Returns
+/// the plan's report and the viewer's warnings.
+pub fn plan_with_recording(
+    setup: &Setup,
+    streams: Vec<Stream>,
+    stop: &AtomicBool,
+    observer: &mut (dyn FnMut(&Iterate) + Send),
+    saved: Option<&Path>,
+) -> (Result<PlanReport, pipeline::Error>, Vec<String>) {
+    let viewer = Viewer::start(streams, SceneData::new(setup));
+    let report = std::thread::scope(|s| {
+        let planner = s.spawn(|| {
+            let mut to_viewer = viewer.observer();
+            pipeline::plan(setup, stop, &mut |it: &Iterate| {
+                to_viewer(it);
+                observer(it);
+            })
+        });
+        match planner.join() {
+            Ok(report) => report,
+            Err(panic) => std::panic::resume_unwind(panic),
+        }
+    });
+    let (summary, evaluation) = match &report {
+        Ok(r) => (r.summary_markdown(&setup.scene.name), r.evaluation.as_ref()),
+        Err(e) => (format!("{}: {e}", setup.scene.name), None),
+    };
+    let warnings = viewer.finish(summary, evaluation, saved);
+    (report, warnings)
 }

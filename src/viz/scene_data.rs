@@ -9,6 +9,7 @@ use crate::robot::Shape;
 use crate::setup::Setup;
 
 /// A link as displayed: its hull and its visual meshes, in the link frame.
+#[derive(Clone)]
 pub struct LinkData {
     pub name: String,
     pub hull: Option<TriMesh>,
@@ -18,6 +19,7 @@ pub struct LinkData {
 }
 
 /// The static part of a run: everything logged once.
+#[derive(Clone)]
 pub struct SceneData {
     pub name: String,
     pub object_mesh: TriMesh,

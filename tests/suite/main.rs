@@ -5,7 +5,9 @@
 mod common;
 
 mod barrier;
+mod batch;
 mod bundled;
+mod closing;
 mod collision;
 mod evaluation;
 mod mesh;

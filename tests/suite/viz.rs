@@ -11,7 +11,7 @@ use std::time::{Duration, Instant};
 use grasp_viz::pipeline::plan;
 use grasp_viz::scene::Scene;
 use grasp_viz::setup::Setup;
-use grasp_viz::viz::{SceneData, Viewer, METRICS};
+use grasp_viz::viz::{SceneData, Stream, Viewer, METRICS};
 
 fn setup(iterations: usize) -> Setup {
     let mut scene = Scene::load(&common::repo().join("scenes/barrett_torus.toml")).unwrap();
@@ -32,14 +32,27 @@ fn a_recorded_plan_holds_every_entity() {
     let (rec, storage) = rerun::RecordingStreamBuilder::new("grasp_viz_test")
         .memory()
         .unwrap();
-    let viewer = Viewer::start(rec, SceneData::new(&setup));
+    let stream = Stream {
+        label: "memory".into(),
+        rec,
+    };
+    let viewer = Viewer::start(vec![stream], SceneData::new(&setup));
+    let mut observed = 0;
     let report = {
-        let mut observer = viewer.observer();
-        plan(&setup, &AtomicBool::new(false), &mut observer).unwrap()
+        let mut to_viewer = viewer.observer();
+        plan(&setup, &AtomicBool::new(false), &mut |it| {
+            observed += 1;
+            to_viewer(it)
+        })
+        .unwrap()
     };
     let with_viewer = report.to_json();
     assert!(viewer
-        .finish(report.summary_markdown("test"), None)
+        .finish(
+            report.summary_markdown("test"),
+            report.evaluation.as_ref(),
+            None
+        )
         .is_empty());
 
     let mut rows: BTreeMap<String, usize> = BTreeMap::new();
@@ -56,8 +69,13 @@ fn a_recorded_plan_holds_every_entity() {
             *table.entry(entity).or_default() += chunk.num_rows();
         }
     }
-    let n = report.iterations;
-    assert!(n > 0);
+    // Every reported iterate: the SQP's and the closing stage's rounds.
+    let n = observed;
+    assert!(
+        n > report.iterations,
+        "{n} iterates, {} SQP iterations",
+        report.iterations
+    );
     let mut per_iteration: Vec<String> = setup
         .robot
         .links
@@ -74,6 +92,12 @@ fn a_recorded_plan_holds_every_entity() {
     // The clustering boxes are logged once per alpha stage.
     let stages = rows.get("/fgt/boxes").copied().unwrap_or(0);
     assert!((1..=n).contains(&stages), "{rows:?}");
+
+    // The evaluation (contact set and hold verdict) is logged once, at the end.
+    assert!(report.evaluation.is_some(), "{:?}", report.evaluation_error);
+    for entity in ["/evaluation/contacts", "/evaluation/hold"] {
+        assert_eq!(rows.get(entity), Some(&1), "{entity}: {rows:?}");
+    }
 
     let mut once: BTreeSet<String> = ["/object/mesh", "/object/samples", "/result"]
         .map(String::from)

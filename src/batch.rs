@@ -1,0 +1,233 @@
+//! Many scenes in one run: `grasp-viz batch`. Each scene goes through the one pipeline
+//! ([`crate::pipeline`]) and leaves `<scene>.result.json` (or `<scene>.error.json` when it
+//! could not be planned) in the output folder; the summary is read back from those files
+//! ([`crate::summary`]), so a resumed run, a shard and `summarize` agree.
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::Mutex;
+
+use thiserror::Error;
+
+use crate::pipeline::{self, Overrides};
+use crate::report::write_atomically;
+use crate::summary::{ErrorRecord, SummaryRow, ERROR_SUFFIX, RESULT_SUFFIX};
+use crate::viz;
+
+/// The environment variables that `--shard env/N` reads the shard index from: a Slurm job
+/// array, then a Kubernetes indexed Job.
+pub const SHARD_INDEX_VARIABLES: [&str; 2] = ["SLURM_ARRAY_TASK_ID", "JOB_COMPLETION_INDEX"];
+
+/// The `index`-th of `count` slices of the scene list (0-based): scenes `index`,
+/// `index + count`, `index + 2 count`, ... of the list as given.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Shard {
+    pub index: usize,
+    pub count: usize,
+}
+
+#[derive(Debug, Error, PartialEq)]
+pub enum BatchError {
+    #[error("--shard {0}: give K/N with 0 <= K < N (e.g. 0/4), or env/N to read K from {vars}", vars = SHARD_INDEX_VARIABLES.join(" or "))]
+    Shard(String),
+    #[error("--shard env/N: none of {} is set to a shard index", SHARD_INDEX_VARIABLES.join(", "))]
+    ShardIndexMissing,
+    #[error("two scenes are named `{name}` ({first} and {second}): their results would share a file; batch them into different --out folders")]
+    DuplicateName {
+        name: String,
+        first: String,
+        second: String,
+    },
+    #[error("--jobs 0: give at least 1")]
+    NoJobs,
+}
+
+impl Shard {
+    /// Parses `K/N`, or `env/N` with K from [`SHARD_INDEX_VARIABLES`] (read through `env`).
+    pub fn parse(text: &str, env: impl Fn(&str) -> Option<String>) -> Result<Shard, BatchError> {
+        let bad = || BatchError::Shard(text.to_string());
+        let (k, n) = text.split_once('/').ok_or_else(bad)?;
+        let count: usize = n.trim().parse().map_err(|_| bad())?;
+        let index: usize = if k.trim() == "env" {
+            let value = SHARD_INDEX_VARIABLES
+                .iter()
+                .find_map(|v| env(v))
+                .ok_or(BatchError::ShardIndexMissing)?;
+            value
+                .trim()
+                .parse()
+                .map_err(|_| BatchError::Shard(format!("{text} (index `{value}`)")))?
+        } else {
+            k.trim().parse().map_err(|_| bad())?
+        };
+        if count == 0 || index >= count {
+            return Err(bad());
+        }
+        Ok(Shard { index, count })
+    }
+
+    /// This shard's scenes, in the given order.
+    pub fn select<T: Clone>(&self, items: &[T]) -> Vec<T> {
+        items
+            .iter()
+            .skip(self.index)
+            .step_by(self.count)
+            .cloned()
+            .collect()
+    }
+}
+
+/// How a batch runs.
+#[derive(Clone, Debug)]
+pub struct BatchOptions {
+    /// The folder of the result files, error records, recordings and the summary.
+    pub out: PathBuf,
+    /// Scenes planned at once.
+    pub jobs: usize,
+    /// Record every plan to `<scene>.rrd` in `out`.
+    pub save_rrd: bool,
+    /// Plan scenes whose result is already there.
+    pub force: bool,
+    pub overrides: Overrides,
+}
+
+/// What happened to one scene.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SceneRun {
+    /// Planned in this run.
+    Planned(SummaryRow),
+    /// A complete result was already there (resumed run without `--force`).
+    Skipped(SummaryRow),
+    /// Could not be planned (bad input or an unwritable output); recorded as an error.
+    Failed(SummaryRow),
+}
+
+impl SceneRun {
+    pub fn row(&self) -> &SummaryRow {
+        match self {
+            SceneRun::Planned(r) | SceneRun::Skipped(r) | SceneRun::Failed(r) => r,
+        }
+    }
+}
+
+/// The scene name of a scene file: its stem (as [`crate::scene::Scene::name`]).
+pub fn scene_name(path: &Path) -> String {
+    path.file_stem().map_or_else(
+        || path.display().to_string(),
+        |s| s.to_string_lossy().into_owned(),
+    )
+}
+
+/// Checks that no two scenes share a name (their results would overwrite each other).
+pub fn check_names(scenes: &[PathBuf]) -> Result<(), BatchError> {
+    for (i, a) in scenes.iter().enumerate() {
+        if let Some(b) = scenes[..i].iter().find(|b| scene_name(b) == scene_name(a)) {
+            return Err(BatchError::DuplicateName {
+                name: scene_name(a),
+                first: b.display().to_string(),
+                second: a.display().to_string(),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Runs `scenes` with `options.jobs` workers; `on_done` sees each scene as it ends (in the
+/// order they end) and `on_start` each as it starts. A scene that fails is recorded and the
+/// rest go on; `stop` ends the batch after the running plans (which are written, interrupted).
+/// Returns the runs in the order of `scenes`.
+pub fn run(
+    scenes: &[PathBuf],
+    options: &BatchOptions,
+    stop: &AtomicBool,
+    on_start: &(dyn Fn(&Path) + Sync),
+    on_done: &(dyn Fn(&Path, &SceneRun) + Sync),
+) -> Result<Vec<SceneRun>, BatchError> {
+    if options.jobs == 0 {
+        return Err(BatchError::NoJobs);
+    }
+    check_names(scenes)?;
+    let next = AtomicUsize::new(0);
+    let runs: Mutex<Vec<Option<SceneRun>>> = Mutex::new(vec![None; scenes.len()]);
+    std::thread::scope(|s| {
+        for _ in 0..options.jobs.min(scenes.len()) {
+            s.spawn(|| loop {
+                let i = next.fetch_add(1, Ordering::SeqCst);
+                if i >= scenes.len() || stop.load(Ordering::Relaxed) {
+                    break;
+                }
+                on_start(&scenes[i]);
+                let outcome = run_scene(&scenes[i], options, stop);
+                on_done(&scenes[i], &outcome);
+                runs.lock().expect("a worker panicked")[i] = Some(outcome);
+            });
+        }
+    });
+    let runs = runs.into_inner().expect("a worker panicked");
+    Ok(runs.into_iter().flatten().collect())
+}
+
+/// Plans one scene into `options.out`, or skips it when its complete result is there.
+fn run_scene(scene: &Path, options: &BatchOptions, stop: &AtomicBool) -> SceneRun {
+    let name = scene_name(scene);
+    let result_path = options.out.join(format!("{name}{RESULT_SUFFIX}"));
+    let error_path = options.out.join(format!("{name}{ERROR_SUFFIX}"));
+    if !options.force {
+        if let Ok(row) = SummaryRow::from_result_file(&result_path) {
+            if row.status != "interrupted" {
+                return SceneRun::Skipped(row);
+            }
+        }
+    }
+    match plan_scene(scene, &result_path, options, stop) {
+        Ok(()) => {
+            // A scene that failed before and now ran leaves no stale error record.
+            let _ = std::fs::remove_file(&error_path);
+            match SummaryRow::from_result_file(&result_path) {
+                Ok(row) => SceneRun::Planned(row),
+                Err(e) => SceneRun::Failed(SummaryRow::error(name, e.to_string())),
+            }
+        }
+        Err(e) => {
+            let record = ErrorRecord {
+                scene: name.clone(),
+                path: scene.display().to_string(),
+                error: e.to_string(),
+            };
+            let json = serde_json::to_string_pretty(&record).expect("serialisable");
+            let mut row = SummaryRow::error(name, e.to_string());
+            if let Err(w) = write_atomically(&error_path, &json) {
+                row.error = Some(format!("{e} (and the error record: {w})"));
+            }
+            SceneRun::Failed(row)
+        }
+    }
+}
+
+fn plan_scene(
+    scene: &Path,
+    result_path: &Path,
+    options: &BatchOptions,
+    stop: &AtomicBool,
+) -> Result<(), pipeline::Error> {
+    let setup = pipeline::load(scene, &options.overrides)?;
+    pipeline::check_writable(result_path)?;
+    let report = if options.save_rrd {
+        let rrd = options.out.join(format!("{}.rrd", setup.scene.name));
+        let sinks = viz::Sinks {
+            save: Some(rrd.clone()),
+            ..viz::Sinks::default()
+        };
+        let (streams, mut warnings) = viz::recording(&setup.scene.name, &sinks);
+        let (report, more) =
+            viz::plan_with_recording(&setup, streams, stop, &mut |_| {}, Some(&rrd));
+        warnings.extend(more);
+        for w in warnings {
+            eprintln!("warning: {}: {w}", setup.scene.name);
+        }
+        report?
+    } else {
+        pipeline::plan(&setup, stop, &mut |_| {})?
+    };
+    pipeline::write_report(&report, result_path)
+}

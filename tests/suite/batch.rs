@@ -1,0 +1,204 @@
+//! `batch` and `summarize`: a batch resumes, a corrupt scene among good ones is reported while
+//! the rest finish, two shards cover the scenes exactly once and the summary of their folders
+//! equals the summary of one run.
+
+use crate::common;
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicBool;
+
+use grasp_viz::batch::{self, BatchError, BatchOptions, SceneRun, Shard};
+use grasp_viz::pipeline::Overrides;
+use grasp_viz::summary::{self, SummaryRow};
+
+/// Copies of bundled scenes with absolute paths, and a corrupt one, in `dir`.
+fn scenes(dir: &Path, names: &[&str]) -> Vec<PathBuf> {
+    let repo = common::repo();
+    names
+        .iter()
+        .map(|name| {
+            let path = dir.join(format!("{name}.toml"));
+            let text = match std::fs::read_to_string(repo.join(format!("scenes/{name}.toml"))) {
+                Ok(t) => t.replace("\"../", &format!("\"{}/", repo.display())),
+                Err(_) => "seed = 0\n[robot\nurdf = \"nowhere.urdf\"\n".to_string(),
+            };
+            std::fs::write(&path, text).unwrap();
+            path
+        })
+        .collect()
+}
+
+fn options(out: &Path) -> BatchOptions {
+    BatchOptions {
+        out: out.to_path_buf(),
+        jobs: 2,
+        save_rrd: false,
+        force: false,
+        overrides: Overrides {
+            radius: Some(0.012),
+            max_iterations: Some(3),
+            ..Overrides::default()
+        },
+    }
+}
+
+fn run(scenes: &[PathBuf], options: &BatchOptions) -> Vec<SceneRun> {
+    std::fs::create_dir_all(&options.out).unwrap();
+    batch::run(
+        scenes,
+        options,
+        &AtomicBool::new(false),
+        &|_| {},
+        &|_, _| {},
+    )
+    .unwrap()
+}
+
+/// The summary CSV without its time column (times differ between runs).
+fn without_times(rows: &[SummaryRow]) -> String {
+    let mut rows = rows.to_vec();
+    for r in &mut rows {
+        if let Some(f) = r.figures.as_mut() {
+            f.time_s = 0.0;
+        }
+    }
+    summary::to_csv(&rows)
+}
+
+#[test]
+fn a_batch_resumes_and_reports_a_corrupt_scene_while_the_rest_finish() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenes = scenes(
+        dir.path(),
+        &["barrett_torus", "not_a_scene", "barrett_bottle"],
+    );
+    let out = dir.path().join("out");
+    let first = run(&scenes, &options(&out));
+    assert_eq!(first.len(), 3);
+    assert!(matches!(first[0], SceneRun::Planned(_)), "{first:?}");
+    assert!(matches!(first[2], SceneRun::Planned(_)), "{first:?}");
+    let SceneRun::Failed(failed) = &first[1] else {
+        panic!("the corrupt scene: {:?}", first[1]);
+    };
+    let error = failed.error.as_deref().unwrap();
+    assert!(error.contains("not_a_scene.toml"), "{error}");
+    assert!(out.join("not_a_scene.error.json").is_file());
+    for row in [first[0].row(), first[2].row()] {
+        assert!(row.succeeded(), "{row:?}");
+        let f = row.figures.as_ref().unwrap();
+        assert_eq!(f.iterations, 3);
+        assert!(f.hold_directions.is_some());
+    }
+
+    // The second run plans only what failed.
+    let second = run(&scenes, &options(&out));
+    assert!(matches!(second[0], SceneRun::Skipped(_)), "{second:?}");
+    assert!(matches!(second[1], SceneRun::Failed(_)), "{second:?}");
+    assert!(matches!(second[2], SceneRun::Skipped(_)), "{second:?}");
+    assert_eq!(second[0].row(), first[0].row());
+
+    // --force plans again, with the same result (determinism), timing aside.
+    let forced = run(
+        &scenes[..1],
+        &BatchOptions {
+            force: true,
+            ..options(&out)
+        },
+    );
+    assert!(matches!(forced[0], SceneRun::Planned(_)));
+    assert_eq!(
+        without_times(&[forced[0].row().clone()]),
+        without_times(&[first[0].row().clone()])
+    );
+
+    // summarize reads the results and the error record back.
+    let rows = summary::summarize(&[out]).unwrap();
+    let names: Vec<&str> = rows.iter().map(|r| r.scene.as_str()).collect();
+    assert_eq!(names, ["barrett_bottle", "barrett_torus", "not_a_scene"]);
+    assert_eq!(rows[2].status, "error");
+    let md = summary::to_markdown(&rows);
+    assert!(md.contains("3 scenes: 2 planned"), "{md}");
+}
+
+#[test]
+fn two_shards_cover_the_scenes_once_and_summarize_to_one_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenes = scenes(
+        dir.path(),
+        &["barrett_torus", "barrett_bottle", "barrett_mug"],
+    );
+    let shards: Vec<Vec<PathBuf>> = (0..2)
+        .map(|k| Shard { index: k, count: 2 }.select(&scenes))
+        .collect();
+    let mut covered: Vec<PathBuf> = shards.concat();
+    covered.sort();
+    let mut all = scenes.clone();
+    all.sort();
+    assert_eq!(covered, all);
+
+    let folders: Vec<PathBuf> = (0..2)
+        .map(|k| dir.path().join(format!("shard{k}")))
+        .collect();
+    for (shard, folder) in shards.iter().zip(&folders) {
+        run(shard, &options(folder));
+    }
+    let single = dir.path().join("single");
+    let runs = run(&scenes, &options(&single));
+    let mut one_run: Vec<SummaryRow> = runs.iter().map(|r| r.row().clone()).collect();
+    one_run.sort_by(|a, b| a.scene.cmp(&b.scene));
+    let merged = summary::summarize(&folders).unwrap();
+    assert_eq!(without_times(&merged), without_times(&one_run));
+}
+
+#[test]
+fn shard_specifications_are_checked() {
+    let no_env = |_: &str| None;
+    assert_eq!(
+        Shard::parse("1/3", no_env),
+        Ok(Shard { index: 1, count: 3 })
+    );
+    for bad in ["3/3", "1", "a/2", "0/0", "-1/2"] {
+        assert!(
+            matches!(Shard::parse(bad, no_env), Err(BatchError::Shard(_))),
+            "{bad}"
+        );
+    }
+    assert_eq!(
+        Shard::parse("env/3", no_env),
+        Err(BatchError::ShardIndexMissing)
+    );
+    let slurm = |v: &str| (v == "SLURM_ARRAY_TASK_ID").then(|| "2".to_string());
+    assert_eq!(
+        Shard::parse("env/3", slurm),
+        Ok(Shard { index: 2, count: 3 })
+    );
+    let k8s = |v: &str| (v == "JOB_COMPLETION_INDEX").then(|| "0".to_string());
+    assert_eq!(Shard::parse("env/4", k8s), Ok(Shard { index: 0, count: 4 }));
+    let names = [PathBuf::from("a/x.toml"), PathBuf::from("b/x.toml")];
+    assert!(matches!(
+        batch::check_names(&names),
+        Err(BatchError::DuplicateName { .. })
+    ));
+}
+
+#[test]
+fn the_batch_command_exits_nonzero_when_a_scene_fails_and_writes_the_summary() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenes = scenes(dir.path(), &["barrett_torus", "not_a_scene"]);
+    let out = dir.path().join("out");
+    let result = std::process::Command::new(env!("CARGO_BIN_EXE_grasp-viz"))
+        .arg("batch")
+        .args(&scenes)
+        .args(["--radius", "0.012", "--max-iters", "2", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&result.stderr);
+    assert_eq!(result.status.code(), Some(3), "{stderr}");
+    assert!(stderr.contains("not_a_scene"), "{stderr}");
+    let md = std::fs::read_to_string(out.join("summary.md")).unwrap();
+    assert!(md.contains("barrett_torus") && md.contains("error"), "{md}");
+    let csv = std::fs::read_to_string(out.join("summary.csv")).unwrap();
+    assert_eq!(csv.lines().next(), Some(summary::CSV_COLUMNS));
+    assert_eq!(csv.lines().count(), 3);
+}

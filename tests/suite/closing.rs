@@ -1,0 +1,92 @@
+//! The closing stage: every finger that moves toward the object ends touching it (or blocked
+//! by another link or its limit), and every configuration it visits is free of object and
+//! self-collision by the exact check.
+
+use crate::common;
+
+use grasp_viz::closing::{Closer, ClosingSettings, Stop};
+use grasp_viz::metrics::GraspMetrics;
+use grasp_viz::robot::pairs::{meeting_pairs, MEETING_MARGIN};
+use grasp_viz::scene::Scene;
+use grasp_viz::setup::Setup;
+
+fn setup(scene: &str) -> Setup {
+    let mut scene = Scene::load(&common::repo().join(scene)).unwrap();
+    scene.sampling.radius = 0.012; // samples are not used by the stage; keep the set-up fast
+    Setup::load(scene).unwrap()
+}
+
+fn close_and_check(setup: &Setup) -> Vec<Stop> {
+    let settings = ClosingSettings {
+        step: 0.02,
+        contact_gap: 2e-4,
+    };
+    let pairs = meeting_pairs(&setup.robot, MEETING_MARGIN);
+    let closer = Closer::new(&setup.robot, &setup.object_shape, &pairs, settings);
+    let mut visited = Vec::new();
+    let (closed, report) = closer.close(&setup.initial, &mut |cfg| visited.push(cfg.clone()));
+    assert!(!visited.is_empty(), "nothing moved");
+    visited.push(closed.clone());
+    for cfg in &visited {
+        let m = GraspMetrics::measure(setup, cfg, 1e-3);
+        assert_eq!(m.max_penetration, 0.0, "penetration at {:?}", cfg.q);
+        assert!(!m.self_collision, "self-collision at {:?}", cfg.q);
+        assert!(m.min_gap > 0.0, "contact at {:?}", cfg.q);
+    }
+    let closed_metrics = GraspMetrics::measure(setup, &closed, 1e-3);
+    for (k, r) in report.iter().enumerate() {
+        let dof = &setup.robot.dofs[k];
+        assert!(r.travel >= 0.0 && r.travel <= dof.upper - dof.lower + 1e-12);
+        match r.stop {
+            Stop::NotClosing => assert_eq!(r.travel, 0.0, "{}", dof.name),
+            Stop::Limit => {
+                let at = closed.q[k];
+                let bound = if r.direction > 0.0 {
+                    dof.upper
+                } else {
+                    dof.lower
+                };
+                assert!(
+                    (at - bound).abs() < 1e-9,
+                    "{} at {at}, limit {bound}",
+                    dof.name
+                );
+            }
+            Stop::Contact | Stop::SelfContact => {}
+        }
+    }
+    assert!(
+        closed_metrics.contact_links.len() >= 2,
+        "{:?}",
+        closed_metrics.contact_links
+    );
+    report.iter().map(|r| r.stop).collect()
+}
+
+#[test]
+fn barrett_fingers_close_onto_the_mug_without_collision() {
+    let setup = setup("scenes/barrett_mug.toml");
+    let stops = close_and_check(&setup);
+    let names: Vec<&str> = setup.robot.dofs.iter().map(|d| d.name.as_str()).collect();
+    for (name, stop) in names.iter().zip(&stops) {
+        if name.starts_with("flex") {
+            assert!(
+                matches!(stop, Stop::Contact | Stop::SelfContact),
+                "{name}: {stop:?}"
+            );
+        } else {
+            // The spread turns the fingers about the palm normal: sideways, not closing.
+            assert_eq!(*stop, Stop::NotClosing, "{name}");
+        }
+    }
+}
+
+#[test]
+fn shadow_fingers_close_without_collision() {
+    let setup = setup("scenes/shadow_mug.toml");
+    let stops = close_and_check(&setup);
+    assert!(
+        stops.iter().filter(|s| **s == Stop::Contact).count() >= 3,
+        "{stops:?}"
+    );
+}
