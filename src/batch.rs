@@ -77,6 +77,26 @@ impl Shard {
     }
 }
 
+/// One run of a batch: a scene under a name, with its own overrides (a sweep's grid point).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Job {
+    pub scene: PathBuf,
+    /// The run's name: its files are `<name>.result.json`, ... and the result's `scene.name`.
+    pub name: String,
+    pub overrides: Overrides,
+}
+
+impl Job {
+    /// The scene under its own name (the file stem) with `overrides`.
+    pub fn of_scene(scene: &Path, overrides: &Overrides) -> Job {
+        Job {
+            scene: scene.to_path_buf(),
+            name: scene_name(scene),
+            overrides: overrides.clone(),
+        }
+    }
+}
+
 /// How a batch runs.
 #[derive(Clone, Debug)]
 pub struct BatchOptions {
@@ -88,7 +108,6 @@ pub struct BatchOptions {
     pub save_rrd: bool,
     /// Plan scenes whose result is already there.
     pub force: bool,
-    pub overrides: Overrides,
 }
 
 /// What happened to one scene.
@@ -118,47 +137,46 @@ pub fn scene_name(path: &Path) -> String {
     )
 }
 
-/// Checks that no two scenes share a name (their results would overwrite each other).
-pub fn check_names(scenes: &[PathBuf]) -> Result<(), BatchError> {
-    for (i, a) in scenes.iter().enumerate() {
-        if let Some(b) = scenes[..i].iter().find(|b| scene_name(b) == scene_name(a)) {
+/// Checks that no two jobs share a name (their results would overwrite each other).
+pub fn check_names(jobs: &[Job]) -> Result<(), BatchError> {
+    for (i, a) in jobs.iter().enumerate() {
+        if let Some(b) = jobs[..i].iter().find(|b| b.name == a.name) {
             return Err(BatchError::DuplicateName {
-                name: scene_name(a),
-                first: b.display().to_string(),
-                second: a.display().to_string(),
+                name: a.name.clone(),
+                first: b.scene.display().to_string(),
+                second: a.scene.display().to_string(),
             });
         }
     }
     Ok(())
 }
 
-/// Runs `scenes` with `options.jobs` workers; `on_done` sees each scene as it ends (in the
-/// order they end) and `on_start` each as it starts. A scene that fails is recorded and the
-/// rest go on; `stop` ends the batch after the running plans (which are written, interrupted).
-/// Returns the runs in the order of `scenes`.
+/// Runs `jobs` with `options.jobs` workers; `on_start` and `on_done` see each job as it starts
+/// and ends. A job that fails is recorded and the rest go on; `stop` ends the batch after the
+/// running plans (which are written, interrupted). Returns the runs in the order of `jobs`.
 pub fn run(
-    scenes: &[PathBuf],
+    jobs: &[Job],
     options: &BatchOptions,
     stop: &AtomicBool,
-    on_start: &(dyn Fn(&Path) + Sync),
-    on_done: &(dyn Fn(&Path, &SceneRun) + Sync),
+    on_start: &(dyn Fn(&Job) + Sync),
+    on_done: &(dyn Fn(&Job, &SceneRun) + Sync),
 ) -> Result<Vec<SceneRun>, BatchError> {
     if options.jobs == 0 {
         return Err(BatchError::NoJobs);
     }
-    check_names(scenes)?;
+    check_names(jobs)?;
     let next = AtomicUsize::new(0);
-    let runs: Mutex<Vec<Option<SceneRun>>> = Mutex::new(vec![None; scenes.len()]);
+    let runs: Mutex<Vec<Option<SceneRun>>> = Mutex::new(vec![None; jobs.len()]);
     std::thread::scope(|s| {
-        for _ in 0..options.jobs.min(scenes.len()) {
+        for _ in 0..options.jobs.min(jobs.len()) {
             s.spawn(|| loop {
                 let i = next.fetch_add(1, Ordering::SeqCst);
-                if i >= scenes.len() || stop.load(Ordering::Relaxed) {
+                if i >= jobs.len() || stop.load(Ordering::Relaxed) {
                     break;
                 }
-                on_start(&scenes[i]);
-                let outcome = run_scene(&scenes[i], options, stop);
-                on_done(&scenes[i], &outcome);
+                on_start(&jobs[i]);
+                let outcome = run_job(&jobs[i], options, stop);
+                on_done(&jobs[i], &outcome);
                 runs.lock().expect("a worker panicked")[i] = Some(outcome);
             });
         }
@@ -167,9 +185,9 @@ pub fn run(
     Ok(runs.into_iter().flatten().collect())
 }
 
-/// Plans one scene into `options.out`, or skips it when its complete result is there.
-fn run_scene(scene: &Path, options: &BatchOptions, stop: &AtomicBool) -> SceneRun {
-    let name = scene_name(scene);
+/// Plans one job into `options.out`, or skips it when its complete result is there.
+fn run_job(job: &Job, options: &BatchOptions, stop: &AtomicBool) -> SceneRun {
+    let name = job.name.clone();
     let result_path = options.out.join(format!("{name}{RESULT_SUFFIX}"));
     let error_path = options.out.join(format!("{name}{ERROR_SUFFIX}"));
     if !options.force {
@@ -179,9 +197,9 @@ fn run_scene(scene: &Path, options: &BatchOptions, stop: &AtomicBool) -> SceneRu
             }
         }
     }
-    match plan_scene(scene, &result_path, options, stop) {
+    match plan_job(job, &result_path, options, stop) {
         Ok(()) => {
-            // A scene that failed before and now ran leaves no stale error record.
+            // A job that failed before and now ran leaves no stale error record.
             let _ = std::fs::remove_file(&error_path);
             match SummaryRow::from_result_file(&result_path) {
                 Ok(row) => SceneRun::Planned(row),
@@ -191,7 +209,7 @@ fn run_scene(scene: &Path, options: &BatchOptions, stop: &AtomicBool) -> SceneRu
         Err(e) => {
             let record = ErrorRecord {
                 scene: name.clone(),
-                path: scene.display().to_string(),
+                path: job.scene.display().to_string(),
                 error: e.to_string(),
             };
             let json = serde_json::to_string_pretty(&record).expect("serialisable");
@@ -204,26 +222,27 @@ fn run_scene(scene: &Path, options: &BatchOptions, stop: &AtomicBool) -> SceneRu
     }
 }
 
-fn plan_scene(
-    scene: &Path,
+fn plan_job(
+    job: &Job,
     result_path: &Path,
     options: &BatchOptions,
     stop: &AtomicBool,
 ) -> Result<(), pipeline::Error> {
-    let setup = pipeline::load(scene, &options.overrides)?;
+    let mut setup = pipeline::load(&job.scene, &job.overrides)?;
+    setup.scene.name = job.name.clone();
     pipeline::check_writable(result_path)?;
     let report = if options.save_rrd {
-        let rrd = options.out.join(format!("{}.rrd", setup.scene.name));
+        let rrd = options.out.join(format!("{}.rrd", job.name));
         let sinks = viz::Sinks {
             save: Some(rrd.clone()),
             ..viz::Sinks::default()
         };
-        let (streams, mut warnings) = viz::recording(&setup.scene.name, &sinks);
+        let (streams, mut warnings) = viz::recording(&job.name, &sinks);
         let (report, more) =
             viz::plan_with_recording(&setup, streams, stop, &mut |_| {}, Some(&rrd));
         warnings.extend(more);
         for w in warnings {
-            eprintln!("warning: {}: {w}", setup.scene.name);
+            eprintln!("warning: {}: {w}", job.name);
         }
         report?
     } else {

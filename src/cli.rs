@@ -9,7 +9,7 @@ use clap::{Parser, Subcommand};
 use std::io::IsTerminal;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use crate::batch::{self, BatchOptions, SceneRun, Shard};
+use crate::batch::{self, BatchOptions, Job, SceneRun, Shard};
 use crate::export::mjcf::export_mjcf_from_result;
 use crate::metrics::result_file::evaluate_result_file;
 use crate::metrics::Evaluation;
@@ -20,6 +20,7 @@ use crate::robot::{Drive, Robot};
 use crate::scene::DEFAULT_RADIUS;
 use crate::setup::Setup;
 use crate::summary::{self, SummaryRow};
+use crate::sweep::{self, Grid};
 use crate::viz;
 
 /// The terminal progress line: rewritten in place on a terminal, one line per 10 iterations
@@ -137,6 +138,48 @@ pub enum Command {
         #[command(flatten)]
         overrides: Overrides,
     },
+    /// Plan one scene over a grid of initial kernel widths and sample radii: a batch of runs
+    /// named `<scene>-alpha<A>-r<R>`, the summary, and SVG plots of Q_inf, Q1, iterations and
+    /// time against alpha and against the relative density.
+    Sweep {
+        /// The scene file.
+        scene: PathBuf,
+        /// Initial kernel widths in m^2, comma-separated: `--alpha 1e-3,5e-4,2.5e-4`.
+        #[arg(
+            long,
+            value_delimiter = ',',
+            required = true,
+            allow_negative_numbers = true
+        )]
+        alpha: Vec<f64>,
+        /// Poisson-disk radii in m, comma-separated: `--radius 0.01,0.005`.
+        #[arg(
+            long,
+            value_delimiter = ',',
+            required = true,
+            allow_negative_numbers = true
+        )]
+        radius: Vec<f64>,
+        /// The output folder (created if needed; default `results/sweep-<scene>`).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Runs at once (default: the number of cores).
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// Record every run to `<run>.rrd`: recordings of one application, so one viewer lists
+        /// the runs side by side (`rerun results/sweep-<scene>/*.rrd`).
+        #[arg(long)]
+        save_rrd: bool,
+        /// Plan runs whose result is already there.
+        #[arg(long)]
+        force: bool,
+        /// SQP iteration limit (overrides `solver.max_iterations`).
+        #[arg(long = "max-iters")]
+        max_iterations: Option<usize>,
+        /// Random seed (overrides `seed`).
+        #[arg(long)]
+        seed: Option<u64>,
+    },
     /// Merge the results in one or more folders (e.g. a batch's shards) into one summary.
     Summarize {
         /// Folders with `*.result.json` files.
@@ -238,21 +281,56 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
             shard,
             overrides,
         } => {
-            let jobs = jobs.unwrap_or_else(|| {
-                std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
-            });
             let options = BatchOptions {
                 out,
-                jobs,
+                jobs: jobs.unwrap_or_else(cores),
                 save_rrd,
                 force,
-                overrides,
             };
             let scenes = match shard {
                 Some(text) => Shard::parse(&text, |v| std::env::var(v).ok())?.select(&scenes),
                 None => scenes,
             };
-            batch_command(&scenes, &options)
+            let jobs: Vec<Job> = scenes
+                .iter()
+                .map(|s| Job::of_scene(s, &overrides))
+                .collect();
+            let rows = run_batch(&jobs, &options)?;
+            Ok(batch_exit_code(&rows, jobs.len()))
+        }
+        Command::Sweep {
+            scene,
+            alpha,
+            radius,
+            out,
+            jobs,
+            save_rrd,
+            force,
+            max_iterations,
+            seed,
+        } => {
+            let grid = Grid::new(&alpha, &radius)?;
+            let base = Overrides {
+                max_iterations,
+                seed,
+                ..Overrides::default()
+            };
+            let runs = grid.jobs(&scene, &base);
+            let out = out.unwrap_or_else(|| {
+                Path::new(pipeline::OUTPUT_FOLDER)
+                    .join(format!("sweep-{}", batch::scene_name(&scene)))
+            });
+            let options = BatchOptions {
+                out,
+                jobs: jobs.unwrap_or_else(cores),
+                save_rrd,
+                force,
+            };
+            let rows = run_batch(&runs, &options)?;
+            for path in sweep::plot(&rows, &grid, &options.out)? {
+                println!("plot: {}", path.display());
+            }
+            Ok(batch_exit_code(&rows, runs.len()))
         }
         Command::Summarize { folders, out } => {
             let rows = summary::summarize(&folders)?;
@@ -327,14 +405,15 @@ fn finish_plan(setup: &Setup, report: &PlanReport, out: &Path) -> Result<u8, Err
     })
 }
 
-/// `grasp-viz batch`: runs the scenes with a progress bar and writes the summary of their rows.
-fn batch_command(scenes: &[PathBuf], options: &BatchOptions) -> Result<u8, Error> {
+/// Runs the jobs of `batch` or `sweep` with a progress bar, writes `summary.csv` and
+/// `summary.md` of their rows into the output folder and prints the table.
+fn run_batch(jobs: &[Job], options: &BatchOptions) -> Result<Vec<SummaryRow>, Error> {
     std::fs::create_dir_all(&options.out).map_err(|source| Error::Output {
         path: options.out.clone(),
         source,
     })?;
     let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::Relaxed));
-    let bar = indicatif::ProgressBar::new(scenes.len() as u64);
+    let bar = indicatif::ProgressBar::new(jobs.len() as u64);
     bar.set_style(
         indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} {msg}")
             .expect("a valid template")
@@ -343,15 +422,14 @@ fn batch_command(scenes: &[PathBuf], options: &BatchOptions) -> Result<u8, Error
     let running = std::sync::Mutex::new(Vec::<String>::new());
     let show_running =
         |list: &Vec<String>| bar.set_message(format!("running: {}", list.join(", ")));
-    let on_start = |scene: &Path| {
+    let on_start = |job: &Job| {
         let mut list = running.lock().expect("no panic while held");
-        list.push(batch::scene_name(scene));
+        list.push(job.name.clone());
         show_running(&list);
     };
-    let on_done = |scene: &Path, run: &SceneRun| {
-        let name = batch::scene_name(scene);
+    let on_done = |job: &Job, run: &SceneRun| {
         let mut list = running.lock().expect("no panic while held");
-        list.retain(|n| *n != name);
+        list.retain(|n| *n != job.name);
         show_running(&list);
         let line = describe_scene_run(run);
         if bar.is_hidden() {
@@ -361,7 +439,7 @@ fn batch_command(scenes: &[PathBuf], options: &BatchOptions) -> Result<u8, Error
         }
         bar.inc(1);
     };
-    let runs = batch::run(scenes, options, &INTERRUPTED, &on_start, &on_done)?;
+    let runs = batch::run(jobs, options, &INTERRUPTED, &on_start, &on_done)?;
     bar.finish_and_clear();
     let rows: Vec<SummaryRow> = runs.iter().map(|r| r.row().clone()).collect();
     write_summary(&options.out, &rows)?;
@@ -370,13 +448,23 @@ fn batch_command(scenes: &[PathBuf], options: &BatchOptions) -> Result<u8, Error
         "results and summary.csv, summary.md in {}",
         options.out.display()
     );
-    Ok(if INTERRUPTED.load(Ordering::Relaxed) {
+    Ok(rows)
+}
+
+/// The number of cores: the default number of runs at once.
+fn cores() -> usize {
+    std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+}
+
+/// The exit code of a batch of `expected` jobs that gave `rows`.
+fn batch_exit_code(rows: &[SummaryRow], expected: usize) -> u8 {
+    if INTERRUPTED.load(Ordering::Relaxed) {
         exit::INTERRUPTED
-    } else if rows.len() == scenes.len() && rows.iter().all(SummaryRow::succeeded) {
+    } else if rows.len() == expected && rows.iter().all(SummaryRow::succeeded) {
         exit::SUCCESS
     } else {
         exit::PLAN_FAILED
-    })
+    }
 }
 
 /// One line per finished scene of a batch.

@@ -26,5 +26,6 @@ pub mod scene;
 pub mod setup;
 pub mod sqp;
 pub mod summary;
+pub mod sweep;
 pub mod viz;
 pub mod wrench;

@@ -94,6 +94,8 @@ pub enum Error {
     Batch(#[from] crate::batch::BatchError),
     #[error(transparent)]
     Summary(#[from] crate::summary::SummaryError),
+    #[error(transparent)]
+    Sweep(#[from] crate::sweep::SweepError),
     #[error("scene {scene}: {source}; open the hand or change `robot.joints`")]
     Problem {
         scene: String,
@@ -130,7 +132,8 @@ impl Error {
         match self {
             Error::Output { .. }
             | Error::Export(ExportError::Io { .. })
-            | Error::Summary(crate::summary::SummaryError::Read { .. }) => exit::OUTPUT,
+            | Error::Summary(crate::summary::SummaryError::Read { .. })
+            | Error::Sweep(crate::sweep::SweepError::Write { .. }) => exit::OUTPUT,
             _ => exit::BAD_INPUT,
         }
     }

@@ -35,6 +35,9 @@ pub struct Figures {
     pub hold_directions: Option<usize>,
     pub iterations: usize,
     pub time_s: f64,
+    /// The run's Poisson-disk radius (m) and initial kernel width (m^2).
+    pub radius_m: f64,
+    pub alpha_m2: f64,
     /// Smallest distance between the object mesh and a link hull, m.
     pub min_gap_m: f64,
     pub max_penetration_m: f64,
@@ -52,6 +55,7 @@ struct ResultFile {
     collision: ResultCollision,
     contact: ResultContact,
     timing: ResultTiming,
+    parameters: ResultParameters,
     robot: NameOnly,
     object: ResultObject,
     evaluation: Option<ResultEvaluation>,
@@ -82,6 +86,12 @@ struct ResultContact {
 #[derive(Deserialize)]
 struct ResultTiming {
     total_s: f64,
+}
+
+#[derive(Deserialize)]
+struct ResultParameters {
+    radius_m: f64,
+    alpha_m2: f64,
 }
 
 #[derive(Deserialize)]
@@ -172,6 +182,8 @@ impl SummaryRow {
                     .map(|e| e.hold.iter().filter(|h| h.holds).count()),
                 iterations: r.iterations,
                 time_s: r.timing.total_s,
+                radius_m: r.parameters.radius_m,
+                alpha_m2: r.parameters.alpha_m2,
                 min_gap_m: r.contact.min_gap_m,
                 max_penetration_m: r.collision.max_penetration_m,
                 self_collision: r.collision.self_collision,
@@ -264,7 +276,8 @@ pub fn summarize(folders: &[PathBuf]) -> Result<Vec<SummaryRow>, SummaryError> {
 
 /// Column names of [`to_csv`].
 pub const CSV_COLUMNS: &str = "scene,object,hand,status,q_inf,q1,hold_directions,iterations,\
-                               time_s,min_gap_mm,penetration_mm,self_collision,error";
+                               time_s,radius_m,alpha_m2,min_gap_mm,penetration_mm,\
+                               self_collision,error";
 
 /// The rows as CSV ([`CSV_COLUMNS`]); empty fields where a figure is missing.
 pub fn to_csv(rows: &[SummaryRow]) -> String {
@@ -283,6 +296,8 @@ pub fn to_csv(rows: &[SummaryRow]) -> String {
                 .map_or(String::new(), |n| n.to_string()),
             f.map_or(String::new(), |f| f.iterations.to_string()),
             f.map_or(String::new(), |f| format!("{:.3}", f.time_s)),
+            f.map_or(String::new(), |f| format!("{:e}", f.radius_m)),
+            f.map_or(String::new(), |f| format!("{:e}", f.alpha_m2)),
             f.map_or(String::new(), |f| format!("{:.4}", f.min_gap_m * 1e3)),
             f.map_or(String::new(), |f| {
                 format!("{:.4}", f.max_penetration_m * 1e3)

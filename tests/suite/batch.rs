@@ -7,7 +7,7 @@ use crate::common;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
-use grasp_viz::batch::{self, BatchError, BatchOptions, SceneRun, Shard};
+use grasp_viz::batch::{self, BatchError, BatchOptions, Job, SceneRun, Shard};
 use grasp_viz::pipeline::Overrides;
 use grasp_viz::summary::{self, SummaryRow};
 
@@ -34,24 +34,26 @@ fn options(out: &Path) -> BatchOptions {
         jobs: 2,
         save_rrd: false,
         force: false,
-        overrides: Overrides {
-            radius: Some(0.012),
-            max_iterations: Some(3),
-            ..Overrides::default()
-        },
     }
+}
+
+/// Each scene, coarse and short.
+fn jobs(scenes: &[PathBuf]) -> Vec<Job> {
+    let overrides = Overrides {
+        radius: Some(0.012),
+        max_iterations: Some(3),
+        ..Overrides::default()
+    };
+    scenes
+        .iter()
+        .map(|s| Job::of_scene(s, &overrides))
+        .collect()
 }
 
 fn run(scenes: &[PathBuf], options: &BatchOptions) -> Vec<SceneRun> {
     std::fs::create_dir_all(&options.out).unwrap();
-    batch::run(
-        scenes,
-        options,
-        &AtomicBool::new(false),
-        &|_| {},
-        &|_, _| {},
-    )
-    .unwrap()
+    let jobs = jobs(scenes);
+    batch::run(&jobs, options, &AtomicBool::new(false), &|_| {}, &|_, _| {}).unwrap()
 }
 
 /// The summary CSV without its time column (times differ between runs).
@@ -174,7 +176,7 @@ fn shard_specifications_are_checked() {
     );
     let k8s = |v: &str| (v == "JOB_COMPLETION_INDEX").then(|| "0".to_string());
     assert_eq!(Shard::parse("env/4", k8s), Ok(Shard { index: 0, count: 4 }));
-    let names = [PathBuf::from("a/x.toml"), PathBuf::from("b/x.toml")];
+    let names = jobs(&[PathBuf::from("a/x.toml"), PathBuf::from("b/x.toml")]);
     assert!(matches!(
         batch::check_names(&names),
         Err(BatchError::DuplicateName { .. })
@@ -201,4 +203,60 @@ fn the_batch_command_exits_nonzero_when_a_scene_fails_and_writes_the_summary() {
     let csv = std::fs::read_to_string(out.join("summary.csv")).unwrap();
     assert_eq!(csv.lines().next(), Some(summary::CSV_COLUMNS));
     assert_eq!(csv.lines().count(), 3);
+}
+
+#[test]
+fn a_sweep_runs_its_grid_and_draws_its_plots() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = &scenes(dir.path(), &["barrett_torus"])[0];
+    let out = dir.path().join("sweep");
+    let result = std::process::Command::new(env!("CARGO_BIN_EXE_grasp-viz"))
+        .arg("sweep")
+        .arg(scene)
+        .args([
+            "--alpha",
+            "1e-3,5e-4",
+            "--radius",
+            "0.014,0.012",
+            "--max-iters",
+            "2",
+        ])
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&result.stderr);
+    assert_eq!(result.status.code(), Some(0), "{stderr}");
+    let rows = summary::summarize(std::slice::from_ref(&out)).unwrap();
+    assert_eq!(rows.len(), 4);
+    let mut grid: Vec<(f64, f64)> = rows
+        .iter()
+        .map(|r| {
+            let f = r.figures.as_ref().unwrap();
+            (f.alpha_m2, f.radius_m)
+        })
+        .collect();
+    grid.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    assert_eq!(
+        grid,
+        [(5e-4, 0.012), (5e-4, 0.014), (1e-3, 0.012), (1e-3, 0.014)]
+    );
+    for metric in ["q_inf", "q1", "iterations", "time"] {
+        let svg = std::fs::read_to_string(out.join(format!("sweep_{metric}.svg"))).unwrap();
+        assert!(
+            svg.starts_with("<svg") && svg.contains("<polyline"),
+            "{metric}"
+        );
+        assert!(svg.contains("relative density"), "{metric}");
+    }
+    assert!(out.join("summary.md").is_file() && out.join("summary.csv").is_file());
+    // Bad grid values are refused before anything runs.
+    let bad = std::process::Command::new(env!("CARGO_BIN_EXE_grasp-viz"))
+        .arg("sweep")
+        .arg(scene)
+        .args(["--alpha", "1e-3,-1", "--radius", "0.01"])
+        .output()
+        .unwrap();
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--alpha -1"));
 }
