@@ -10,6 +10,7 @@ mod collision;
 mod evaluation;
 mod mesh;
 mod mutation;
+mod objects;
 mod planner;
 mod quality;
 mod robot_fixtures;
