@@ -138,15 +138,6 @@ impl Mesh {
         self.placed(rotation::z(0.0), translation)
     }
 
-    /// The mesh scaled by the positive factors `s` along x, y and z (the winding stays
-    /// outward), then moved by `translation`.
-    pub fn stretched(mut self, s: P3, translation: P3) -> Mesh {
-        for v in &mut self.vertices {
-            *v = add([v[0] * s[0], v[1] * s[1], v[2] * s[2]], translation);
-        }
-        self
-    }
-
     /// The axis-aligned bounding box (lowest and highest corner).
     pub fn bounds(&self) -> (P3, P3) {
         let mut lo = [f64::INFINITY; 3];

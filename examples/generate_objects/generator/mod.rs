@@ -157,7 +157,7 @@ const OBJECTS: &[Object] = &[
     },
     Object {
         file: "duck.obj",
-        header: "grasp-viz rubber duck: a blob of four overlapping ellipsoids (four closed pieces).",
+        header: "grasp-viz rubber duck: a smooth blob, one closed surface (the union of four ellipsoids).",
         build: shapes::duck,
     },
 ];

@@ -1,10 +1,9 @@
 //! Shapes: a flat box, a curved tube, prisms with sharp and tiny features, a knot and a blob.
 
-use std::f64::consts::{FRAC_PI_2, PI, TAU};
+use std::f64::consts::{PI, TAU};
 
-use super::super::mesh::{rotation, Mesh, P3};
+use super::super::mesh::{add, dot, rotation, scale, sub, Mesh, Ring, P3};
 use super::super::prism::{gear, holed_prism, prism, rounded_rect, star};
-use super::super::profile::{solid_of_revolution, Profile};
 use super::super::tube::{End, Tube};
 
 /// Book: FLAT and CONVEX, 0.150 x 0.105 x 0.025 m, with 4 mm rounded corners and 1.5 mm
@@ -92,20 +91,93 @@ pub fn trefoil() -> Mesh {
     .closed()
 }
 
-/// Rubber duck: a BLOB of four overlapping closed ellipsoids (body 0.10 x 0.07 x 0.056 m, head
-/// r 0.022, a flat beak, a tilted tail); smooth but NON-CONVEX at the neck. 0.127 x 0.070 x
-/// 0.084 m.
+/// Rubber duck: a smooth BLOB, NON-CONVEX at the neck, made of four ellipsoids (body 0.10 x
+/// 0.07 x 0.056 m, head r 0.022, a flat beak, a tilted tail) but built as ONE closed surface:
+/// the union is star-shaped about a point inside both body and head, so its boundary is the
+/// radial surface r(direction) over a sphere of directions about that point (checked ray by
+/// ray), with no surface hidden inside the solid. 0.120 x 0.070 x 0.084 m.
 pub fn duck() -> Mesh {
-    let mut mesh = ellipsoid([0.050, 0.035, 0.028], [0.0, 0.0, 0.028]);
-    mesh.append(ellipsoid([0.022, 0.022, 0.022], [0.030, 0.0, 0.062]));
-    mesh.append(ellipsoid([0.014, 0.010, 0.005], [0.055, 0.0, 0.060]));
-    let tail = ellipsoid([0.015, 0.012, 0.008], [0.0; 3]);
-    mesh.append(tail.placed(rotation::y(-0.5), [-0.044, 0.0, 0.040]));
-    mesh
+    let parts = [
+        Ellipsoid::new([0.050, 0.035, 0.028], [0.0, 0.0, 0.028], rotation::z(0.0)),
+        Ellipsoid::new([0.022, 0.022, 0.022], [0.030, 0.0, 0.062], rotation::z(0.0)),
+        Ellipsoid::new([0.014, 0.010, 0.005], [0.052, 0.0, 0.060], rotation::z(0.0)),
+        Ellipsoid::new(
+            [0.015, 0.012, 0.008],
+            [-0.040, 0.0, 0.036],
+            rotation::y(-0.5),
+        ),
+    ];
+    let centre = [0.025, 0.0, 0.052];
+    let (polar, around) = (96, 128);
+    let point = |theta: f64, phi: f64| {
+        let (st, ct) = theta.sin_cos();
+        let (sp, cp) = phi.sin_cos();
+        let d = [st * cp, st * sp, ct];
+        add(centre, scale(d, union_reach(&parts, centre, d)))
+    };
+    let mut rings = vec![Ring::Pole(point(0.0, 0.0))];
+    for i in 1..polar {
+        let theta = PI * i as f64 / polar as f64;
+        rings.push(Ring::Loop(
+            (0..around)
+                .map(|k| point(theta, TAU * k as f64 / around as f64))
+                .collect(),
+        ));
+    }
+    rings.push(Ring::Pole(point(PI, 0.0)));
+    Mesh::sweep(&rings, false)
 }
 
-/// The ellipsoid with semi-axes `semi` about `centre`: a unit sphere of revolution, stretched.
-fn ellipsoid(semi: P3, centre: P3) -> Mesh {
-    let sphere = Profile::new().arc((0.0, 0.0), 1.0, -FRAC_PI_2, FRAC_PI_2);
-    solid_of_revolution(&sphere, 0.06, 64).stretched(semi, centre)
+/// An ellipsoid: the unit sphere scaled by `semi`, turned by `rotation` (rows) and moved to
+/// `centre`.
+struct Ellipsoid {
+    semi: P3,
+    centre: P3,
+    rotation: [P3; 3],
+}
+
+impl Ellipsoid {
+    fn new(semi: P3, centre: P3, rotation: [P3; 3]) -> Self {
+        Ellipsoid {
+            semi,
+            centre,
+            rotation,
+        }
+    }
+
+    /// The interval of t where `origin + t d` is inside, if the line meets it: in the
+    /// ellipsoid's unit-sphere coordinates the line is `o + t e`, and |o + t e| = 1 is a
+    /// quadratic in t.
+    fn interval(&self, origin: P3, d: P3) -> Option<(f64, f64)> {
+        // Into the local frame: the transpose of the rotation, then the scaling.
+        let local = |v: P3| {
+            let r = &self.rotation;
+            [0, 1, 2].map(|j| (r[0][j] * v[0] + r[1][j] * v[1] + r[2][j] * v[2]) / self.semi[j])
+        };
+        let (o, e) = (local(sub(origin, self.centre)), local(d));
+        let (a, b, c) = (dot(e, e), dot(o, e), dot(o, o) - 1.0);
+        let disc = b * b - a * c;
+        (disc > 0.0).then(|| ((-b - disc.sqrt()) / a, (-b + disc.sqrt()) / a))
+    }
+}
+
+/// How far from `origin` along the unit direction `d` the union of `parts` ends, asserting
+/// that the union meets the ray in one interval starting at `origin` (star-shapedness).
+fn union_reach(parts: &[Ellipsoid], origin: P3, d: P3) -> f64 {
+    let mut spans: Vec<(f64, f64)> = parts
+        .iter()
+        .filter_map(|p| p.interval(origin, d))
+        .filter(|&(_, t1)| t1 > 0.0)
+        .collect();
+    spans.sort_by(|x, y| x.0.total_cmp(&y.0));
+    let mut reach = 0.0;
+    for (t0, t1) in spans {
+        assert!(
+            t0 <= reach,
+            "duck: not star-shaped about its centre along {d:?} (a gap from {reach} to {t0} m)"
+        );
+        reach = f64::max(reach, t1);
+    }
+    assert!(reach > 0.0, "duck: the centre is outside the union");
+    reach
 }
