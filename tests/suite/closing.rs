@@ -83,7 +83,7 @@ fn barrett_fingers_close_onto_the_mug_without_collision() {
 
 #[test]
 fn shadow_fingers_close_without_collision() {
-    let setup = setup("scenes/shadow_mug.toml");
+    let setup = setup("scenes/shadow_bowl.toml");
     let stops = close_and_check(&setup);
     assert!(
         stops.iter().filter(|s| **s == Stop::Contact).count() >= 3,
