@@ -5,6 +5,7 @@
 //! Data flows one way: [`scene`] -> [`robot`] + [`mesh`] samples ([`setup`]) -> planner.
 
 pub mod barrier;
+pub mod bench;
 pub mod cli;
 pub mod collision;
 pub mod kernel;

@@ -95,7 +95,7 @@ fn moments_match_their_definition() {
             a += k;
             u += (p - y) * k;
         }
-        let row = moments.row(x);
+        let row = moments.get(x, 0);
         assert!((row[0] - a).abs() <= 1e-12 * a.max(1.0));
         assert!((Vector3::new(row[1], row[2], row[3]) - u).amax() <= 1e-12);
         assert!((Vector3::new(row[4], row[5], row[6]) - p.coords.cross(&u)).amax() <= 1e-12);

@@ -1,12 +1,14 @@
-//! The reference evaluator: every (object sample, hand sample) pair, no approximation.
+//! The reference evaluator: every (object sample, hand sample) pair, libm's `exp`, no
+//! approximation.
 
-use nalgebra::Point3;
+use nalgebra::{Point3, Vector3};
 use rayon::prelude::*;
 
-use super::{KernelEvaluator, KernelMoments, SourceLink, Structure, MOMENTS_PER_LINK};
+use super::{KernelEvaluator, KernelMoments, MomentEntry, SourceLink, Structure};
 
 /// Direct summation over all pairs: `O(N M)` exps. Object samples are processed in parallel;
-/// each row is summed in a fixed order, so the result does not depend on the number of threads.
+/// each sum runs in a fixed order, so the result does not depend on the number of threads.
+/// Every (object sample, link) pair gets an entry (the table is dense).
 #[derive(Clone, Debug)]
 pub struct BruteForce {
     targets: Vec<Point3<f64>>,
@@ -38,27 +40,28 @@ impl KernelEvaluator for BruteForce {
 
     fn moments(&mut self, sources: &[SourceLink<'_>]) -> KernelMoments {
         let inv_alpha = 1.0 / self.alpha;
-        let row_len = MOMENTS_PER_LINK * sources.len();
-        let mut data = vec![0.0; self.targets.len() * row_len];
-        data.par_chunks_exact_mut(row_len.max(1))
-            .zip(self.targets.par_iter())
-            .for_each(|(row, x)| {
-                for (source, m) in sources.iter().zip(row.chunks_exact_mut(MOMENTS_PER_LINK)) {
-                    let (mut a, mut u) = (0.0, nalgebra::Vector3::zeros());
+        let entries: Vec<MomentEntry> = self
+            .targets
+            .par_iter()
+            .enumerate()
+            .flat_map_iter(|(x, p)| {
+                sources.iter().enumerate().map(move |(block, source)| {
+                    let (mut a, mut u) = (0.0, Vector3::zeros());
                     for y in source.points {
-                        let d = x - y;
+                        let d = p - y;
                         let k = (-d.norm_squared() * inv_alpha).exp();
                         a += k;
                         u += d * k;
                     }
-                    let xu = x.coords.cross(&u);
-                    m.copy_from_slice(&[a, u.x, u.y, u.z, xu.x, xu.y, xu.z]);
-                }
-            });
-        KernelMoments {
-            links: sources.iter().map(|s| s.link).collect(),
-            data,
-        }
+                    MomentEntry::new(x as u32, block as u32, p, a, u)
+                })
+            })
+            .collect();
+        KernelMoments::new(
+            sources.iter().map(|s| s.link).collect(),
+            self.targets.len(),
+            entries,
+        )
     }
 
     fn structure(&self) -> Structure {

@@ -16,17 +16,81 @@
 //! [`KernelEvaluator`] is the seam between the planner and the ways of computing these sums:
 //! an evaluator is built once over the object samples (they never move), re-prepared when alpha
 //! changes, and asked for the moments of the hand at each configuration.
+//!
+//! # Accuracy
+//! Every approximate evaluator keeps, for every object sample `x` and link `l` with `M_l`
+//! samples, `|a_l(x) - exact| <= tol M_l` and `|u_l(x) - exact| <= tol M_l sqrt(alpha)`: the
+//! error is at most `tol` times the sum of the weights (FGT convention), with `u` measured in
+//! units of the kernel width. Pairs farther apart than [`cutoff_radius`] are dropped: there
+//! `K <= tol` and `|x - y| K <= tol sqrt(alpha)`.
 
 mod brute;
+mod direct;
+mod exp;
+mod grid;
+mod lattice;
+mod method;
+mod moments;
+pub(crate) mod simd;
 
 use std::sync::Arc;
 
 pub use brute::BruteForce;
+pub use grid::Grid;
+pub use method::{build, Method};
+pub use moments::{KernelMoments, MomentEntry};
 
 use nalgebra::{Point3, Vector3};
 
 /// Number of moments per (object sample, link): `a`, `u` (3), `x cross u` (3).
 pub const MOMENTS_PER_LINK: usize = 7;
+
+/// The default error bound, relative to the sum of the weights (the paper's FGT error, 1e-6).
+pub const DEFAULT_TOLERANCE: f64 = 1e-6;
+
+/// The tolerances an evaluator accepts: below 1e-15 the cut-off and expansion orders would
+/// chase rounding errors; above 1e-2 the approximation is no longer the kernel.
+pub const TOLERANCE_RANGE: (f64, f64) = (1e-15, 1e-2);
+
+/// Checks a tolerance against [`TOLERANCE_RANGE`], with a message that names the range.
+pub fn check_tolerance(tolerance: f64) -> Result<(), String> {
+    let (lo, hi) = TOLERANCE_RANGE;
+    if tolerance.is_finite() && (lo..=hi).contains(&tolerance) {
+        Ok(())
+    } else {
+        Err(format!(
+            "kernel tolerance {tolerance} is outside [{lo:e}, {hi:e}] (an error bound relative \
+             to the kernel's total mass; the default is {DEFAULT_TOLERANCE:e})"
+        ))
+    }
+}
+
+/// The reach in kernel widths: the smallest `rho >= 1` with `rho exp(-rho^2) <= tol`, so that
+/// a dropped pair at distance `d >= rho sqrt(alpha)` has `K(d) <= exp(-rho^2) <= tol` and
+/// `d K(d) <= rho sqrt(alpha) exp(-rho^2) <= tol sqrt(alpha)` (`d K(d)` decreases beyond
+/// `sqrt(alpha / 2)`). For `tol = 1e-6`, `rho = 3.8955`; `sqrt(ln(1 / tol)) = 3.717` would
+/// bound `a` alone.
+pub fn reach_in_widths(tolerance: f64) -> f64 {
+    // rho^2 = ln(rho / tol): the fixed-point iteration increases monotonically to the root.
+    let mut rho = (1.0 / tolerance).ln().sqrt().max(1.0);
+    for _ in 0..100 {
+        let next = (rho / tolerance).ln().sqrt().max(1.0);
+        if next <= rho {
+            break;
+        }
+        rho = next;
+    }
+    // The iteration stops a few ulps below the root; step just past it.
+    while rho * (-rho * rho).exp() > tolerance {
+        rho *= 1.0 + 1e-12;
+    }
+    rho
+}
+
+/// The cut-off radius `reach_in_widths(tol) sqrt(alpha)`, m.
+pub fn cutoff_radius(alpha: f64, tolerance: f64) -> f64 {
+    reach_in_widths(tolerance) * alpha.sqrt()
+}
 
 /// One link's samples in the world frame.
 #[derive(Clone, Copy, Debug)]
@@ -34,49 +98,6 @@ pub struct SourceLink<'a> {
     /// Index of the link in `Robot::links`.
     pub link: usize,
     pub points: &'a [Point3<f64>],
-}
-
-/// The moments of every (object sample, link) pair: an `N x 7L` row-major table, row `x`
-/// holding `[a_l, u_l.x, u_l.y, u_l.z, (x cross u_l).x, .y, .z]` for each link `l` in order.
-#[derive(Clone, Debug, PartialEq)]
-pub struct KernelMoments {
-    /// The link indices, in the order of the column blocks.
-    pub links: Vec<usize>,
-    /// `N * 7 * links.len()` values.
-    pub data: Vec<f64>,
-}
-
-impl KernelMoments {
-    /// Number of values per object sample (`7 L`).
-    pub fn row_len(&self) -> usize {
-        MOMENTS_PER_LINK * self.links.len()
-    }
-
-    /// The moments of object sample `x`.
-    pub fn row(&self, x: usize) -> &[f64] {
-        let n = self.row_len();
-        &self.data[x * n..(x + 1) * n]
-    }
-
-    /// Number of object samples.
-    pub fn target_count(&self) -> usize {
-        self.data.len().checked_div(self.row_len()).unwrap_or(0)
-    }
-
-    /// `sum_l weight_l a_l(x)` for every object sample: with `weight_l` the area per sample of
-    /// link `l` this is the kernel integral `int_{S_r} K(|x - y|) dy` of Eq. 4 (m^2).
-    pub fn kernel_integral(&self, link_weights: &[f64]) -> Vec<f64> {
-        assert_eq!(link_weights.len(), self.links.len());
-        (0..self.target_count())
-            .map(|x| {
-                self.row(x)
-                    .chunks_exact(MOMENTS_PER_LINK)
-                    .zip(link_weights)
-                    .map(|(m, w)| w * m[0])
-                    .sum()
-            })
-            .collect()
-    }
 }
 
 /// An axis-aligned box of space an evaluator clusters samples into (the boxes of the fast Gauss
@@ -99,7 +120,7 @@ pub struct Structure {
 
 /// A way of computing [`KernelMoments`]: built once over the fixed object samples.
 pub trait KernelEvaluator: Send {
-    /// A short name for logs and result files (`"brute"`, ...).
+    /// A short name for logs and result files (`"brute"`, `"grid"`, `"auto:grid"`, ...).
     fn name(&self) -> &'static str;
 
     /// Prepares for kernel width `alpha` (m^2): every structure that depends on alpha is
@@ -112,6 +133,68 @@ pub trait KernelEvaluator: Send {
     /// The moments of the hand links `sources` (world frame) at the prepared alpha.
     fn moments(&mut self, sources: &[SourceLink<'_>]) -> KernelMoments;
 
-    /// The cells used by the last evaluation (empty for evaluators without any).
+    /// The occupied cells the last evaluation used (empty for evaluators without any).
     fn structure(&self) -> Structure;
+}
+
+/// Keeps a [`Structure`] up to date: a new generation whenever the list of cells changes.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct StructureTracker {
+    structure: Structure,
+    /// Identifies the current cells (cell indices of the evaluator's current lattice).
+    ids: Vec<u32>,
+}
+
+impl StructureTracker {
+    /// Forgets the cells (a new lattice): the next [`update`](Self::update) makes a new
+    /// generation.
+    pub(crate) fn reset(&mut self) {
+        self.structure.generation += 1;
+        self.structure.cells = Arc::new(Vec::new());
+        self.ids.clear();
+    }
+
+    /// Records the cells `ids`; `cell` makes the box of an id when they changed.
+    pub(crate) fn update(&mut self, ids: Vec<u32>, cell: impl Fn(u32) -> Cell) {
+        if ids != self.ids {
+            self.structure.generation += 1;
+            self.structure.cells = Arc::new(ids.iter().map(|&i| cell(i)).collect());
+            self.ids = ids;
+        }
+    }
+
+    pub(crate) fn get(&self) -> Structure {
+        self.structure.clone()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reach_bounds_both_moments() {
+        for tol in [1e-2, 1e-6, 1e-10, 1e-15] {
+            let rho = reach_in_widths(tol);
+            assert!(
+                rho >= 1.0 && rho * (-rho * rho).exp() <= tol,
+                "tol {tol}: rho {rho}"
+            );
+            // Minimal: a slightly smaller rho breaks the bound.
+            let less = rho * (1.0 - 1e-9);
+            assert!(
+                less * (-less * less).exp() > tol,
+                "tol {tol}: rho {rho} not minimal"
+            );
+        }
+        assert!((reach_in_widths(1e-6) - 3.8955).abs() < 1e-4);
+    }
+
+    #[test]
+    fn tolerance_range_is_checked() {
+        assert!(check_tolerance(1e-6).is_ok());
+        for bad in [0.0, -1e-6, 0.5, f64::NAN, 1e-16] {
+            assert!(check_tolerance(bad).unwrap_err().contains("outside"));
+        }
+    }
 }
