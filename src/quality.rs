@@ -12,8 +12,8 @@
 //! support table with the `N x 7L` moment table, taken over the stored (nonzero) moments.
 
 use nalgebra::{DMatrix, Isometry3, Matrix6xX, Point3};
-use rayon::prelude::*;
 
+use crate::kernel::map_by_work;
 use crate::kernel::simd::Isa;
 use crate::kernel::{KernelMoments, MomentEntry, MOMENTS_PER_LINK};
 use crate::kinematics::LinkJacobian;
@@ -90,7 +90,7 @@ pub fn evaluate(
 
 /// Object samples per tile of the support table in [`support_moments`]: a tile of
 /// 256 x 16 values (32 KB) stays in the first-level cache while the entries of its samples
-/// stream past it.
+/// stream past it; only the columns of samples with entries are copied into it.
 const TILE: usize = 256;
 
 /// The stored moments grouped for the product: `order` lists the entries by
@@ -151,18 +151,17 @@ fn support_moments(support: &SupportTable, moments: &KernelMoments) -> Vec<f64> 
     let runs = Runs::new(moments);
     let isa = Isa::detect();
     let lanes = if isa == Isa::Avx512 { 16 } else { 8 };
-    let parts: Vec<Vec<f64>> = (0..d_count.div_ceil(lanes))
-        .into_par_iter()
-        .map(|db| {
-            let table = SupportTiles {
-                values: support.as_slice(),
-                samples: support.sample_count(),
-                directions: d_count,
-                first: db * lanes,
-            };
-            product_with(isa, table, moments, &runs)
-        })
-        .collect();
+    let d_blocks: Vec<usize> = (0..d_count.div_ceil(lanes)).collect();
+    let work = (moments.entries().len() * MOMENTS_PER_LINK * d_count) as f64;
+    let parts = map_by_work(&d_blocks, work, |&db| {
+        let table = SupportTiles {
+            values: support.as_slice(),
+            samples: support.sample_count(),
+            directions: d_count,
+            first: db * lanes,
+        };
+        product_with(isa, table, moments, &runs)
+    });
     let mut p = vec![0.0; blocks * MOMENTS_PER_LINK * d_count];
     for (db, part) in parts.iter().enumerate() {
         for (row, chunk) in part.chunks_exact(lanes).enumerate() {
@@ -184,21 +183,24 @@ struct SupportTiles<'a> {
 }
 
 impl SupportTiles<'_> {
-    /// Fills `tile[i][j]` with `g_{first + j}(x_{t TILE + i})` (0 past the last direction).
-    /// Not inlined into the vector versions: a plain copy, which they would only vectorise
-    /// into scatters.
-    #[inline(never)]
-    fn transpose<const W: usize>(&self, t: usize, tile: &mut [[f64; W]]) {
-        let x0 = t * TILE;
-        let x1 = (x0 + TILE).min(self.samples);
-        for (j, d) in (self.first..self.first + W).enumerate() {
-            if d < self.directions {
-                let row = &self.values[d * self.samples + x0..d * self.samples + x1];
-                for (cell, &g) in tile.iter_mut().zip(row) {
-                    cell[j] = g;
-                }
-            } else {
-                tile[..x1 - x0].iter_mut().for_each(|cell| cell[j] = 0.0);
+    /// Fills `tile[x - base][j]` with `g_{first + j}(x)` (0 past the last direction) for the
+    /// samples `x` of `entries` (sorted by sample): only the columns the products read.
+    fn fill<const W: usize>(&self, entries: &[MomentEntry], base: usize, tile: &mut [[f64; W]]) {
+        let mut last = u32::MAX;
+        for e in entries {
+            if e.target == last {
+                continue;
+            }
+            last = e.target;
+            let x = e.target as usize;
+            let row = &mut tile[x - base];
+            for (j, g) in row.iter_mut().enumerate() {
+                let d = self.first + j;
+                *g = if d < self.directions {
+                    self.values[d * self.samples + x]
+                } else {
+                    0.0
+                };
             }
         }
     }
@@ -327,9 +329,13 @@ fn product<const W: usize>(
     let mut out = vec![0.0; moments.links.len() * MOMENTS_PER_LINK * W];
     let mut tile = vec![[0.0; W]; TILE];
     let mut loaded = usize::MAX;
+    let entries = moments.entries();
     for run in &runs.runs {
         if run.tile != loaded {
-            table.transpose(run.tile, &mut tile);
+            let base = run.tile * TILE;
+            let from = entries.partition_point(|e| (e.target as usize) < base);
+            let to = entries.partition_point(|e| (e.target as usize) < base + TILE);
+            table.fill(&entries[from..to], base, &mut tile);
             loaded = run.tile;
         }
         let mut acc = [[0.0; W]; MOMENTS_PER_LINK];
@@ -399,23 +405,22 @@ pub fn values(support: &SupportTable, object_weight: f64, kernel_integral: &[f64
         .filter(|(_, &c)| c != 0.0)
         .map(|(x, &c)| (x, c))
         .collect();
-    (0..support.direction_count())
-        .into_par_iter()
-        .map(|d| {
-            let row = support.row(d);
-            let mut acc = [0.0; 8];
-            for chunk in nonzero.chunks(8) {
-                for (a, &(x, c)) in acc.iter_mut().zip(chunk) {
-                    *a = row[x].mul_add(c, *a);
-                }
+    let directions: Vec<usize> = (0..support.direction_count()).collect();
+    let work = (nonzero.len() * directions.len()) as f64;
+    map_by_work(&directions, work, |&d| {
+        let row = support.row(d);
+        let mut acc = [0.0; 8];
+        for chunk in nonzero.chunks(8) {
+            for (a, &(x, c)) in acc.iter_mut().zip(chunk) {
+                *a = row[x].mul_add(c, *a);
             }
-            let pairs = [
-                acc[0] + acc[4],
-                acc[1] + acc[5],
-                acc[2] + acc[6],
-                acc[3] + acc[7],
-            ];
-            object_weight * ((pairs[0] + pairs[2]) + (pairs[1] + pairs[3]))
-        })
-        .collect()
+        }
+        let pairs = [
+            acc[0] + acc[4],
+            acc[1] + acc[5],
+            acc[2] + acc[6],
+            acc[3] + acc[7],
+        ];
+        object_weight * ((pairs[0] + pairs[2]) + (pairs[1] + pairs[3]))
+    })
 }

@@ -29,6 +29,7 @@ fn accumulate_body<const W: usize>(
     inv_alpha: f64,
     reach2: f64,
 ) -> BlockSums {
+    let neg_inv_alpha = -inv_alpha;
     let mut out = [[0.0; LANES]; 4];
     for h in (0..LANES).step_by(W) {
         let px: [f64; W] = std::array::from_fn(|l| targets.x[h + l]);
@@ -46,7 +47,7 @@ fn accumulate_body<const W: usize>(
                 for l in 0..W {
                     let (dx, dy, dz) = (px[l] - sx, py[l] - sy, pz[l] - sz);
                     let d2 = dx.mul_add(dx, dy.mul_add(dy, dz * dz));
-                    let k = exp_nonpositive(-d2 * inv_alpha);
+                    let k = exp_nonpositive(d2 * neg_inv_alpha);
                     let k = if d2 < reach2 { k } else { 0.0 };
                     a[l] += k;
                     ux[l] = dx.mul_add(k, ux[l]);
@@ -55,11 +56,8 @@ fn accumulate_body<const W: usize>(
                 }
             }
         }
-        for l in 0..W {
-            out[0][h + l] = a[l];
-            out[1][h + l] = ux[l];
-            out[2][h + l] = uy[l];
-            out[3][h + l] = uz[l];
+        for (row, sums) in out.iter_mut().zip([a, ux, uy, uz]) {
+            row[h..h + W].copy_from_slice(&sums);
         }
     }
     out
@@ -109,7 +107,7 @@ mod tests {
                     let d = [0, 1, 2].map(|i| column[i] - s[50 * i + j]);
                     let d2 = d[0].mul_add(d[0], d[1].mul_add(d[1], d[2] * d[2]));
                     let k = if d2 < reach2 {
-                        exp_nonpositive(-d2 * inv_alpha)
+                        exp_nonpositive(d2 * -inv_alpha)
                     } else {
                         0.0
                     };

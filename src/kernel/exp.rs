@@ -3,39 +3,40 @@
 //!
 //! Range reduction `x = n ln 2 + r` with `n = round(x / ln 2)` and `|r| <= ln 2 / 2`
 //! (Cody-Waite: `ln 2` split into a high part exact in products with `n` and a low part), then
-//! `e^r` by its Taylor polynomial of degree 11, then the scale `2^n` built from the exponent
-//! bits. The truncation error is below `(ln 2 / 2)^12 / 12! < 7e-15` relative; with rounding
-//! the result is within 1e-14 relative of `e^x` for `x` in `[-700, 0]` (tested against libm).
-//! Arguments below -700 (and NaN) are clamped to -700, whose exponential (1e-304) is still a
-//! normal number: the kernel is far below any tolerance there.
+//! `e^r` by a degree-10 polynomial (the Chebyshev interpolant of `e^r` on
+//! `[-0.347, 0.347]`, relative error 3e-16), then the scale `2^n` made from the exponent bits
+//! of the rounding sum itself. The result is within 1e-15 relative of `e^x` for `x` in
+//! `[-700, 0]` (tested against libm). Arguments below -700 (and NaN) are clamped to -700,
+//! whose exponential (1e-304) is still a normal number: the kernel is far below any
+//! tolerance there.
 
 /// `1 / ln 2`.
 const LOG2E: f64 = std::f64::consts::LOG2_E;
-/// `1.5 * 2^52`: adding it rounds a number of magnitude below `2^51` to an integer, which then
-/// sits in the low mantissa bits.
-const SHIFTER: f64 = 6_755_399_441_055_744.0;
+/// `1.5 * 2^52 + 1023`: adding it rounds a number of magnitude below `2^50` to an integer
+/// `n`, and leaves `n + 1023`, the biased exponent of `2^n`, in the low mantissa bits.
+const SHIFTER: f64 = 6_755_399_441_056_767.0;
 /// High part of `ln 2` (fdlibm's `ln2_hi`: its low 21 bits are zero, so `n * LN2_HI` is exact
 /// for `|n| < 2^21`).
-const LN2_HI: f64 = 6.931_471_803_691_238_164_90e-1;
+const LN2_HI: f64 = 0.693_147_180_369_123_8;
 /// `ln 2 - LN2_HI`.
-const LN2_LO: f64 = 1.908_214_929_270_587_700_02e-10;
+const LN2_LO: f64 = 1.908_214_929_270_587_7e-10;
 /// Smallest argument: `e^-700` is a normal number, so the exponent bits below never underflow.
 const MIN_ARG: f64 = -700.0;
 
-/// `1 / k!` for `k = 0..=11`.
-const INV_FACTORIAL: [f64; 12] = [
+/// The polynomial's coefficients of `r^0 .. r^10` (Chebyshev interpolation of `e^r` at 11
+/// nodes on `[-0.347, 0.347]`, computed with 50 digits by mpmath's `chebyfit`).
+const POLY: [f64; 11] = [
     1.0,
-    1.0,
-    1.0 / 2.0,
-    1.0 / 6.0,
-    1.0 / 24.0,
-    1.0 / 120.0,
-    1.0 / 720.0,
-    1.0 / 5040.0,
-    1.0 / 40320.0,
-    1.0 / 362_880.0,
-    1.0 / 3_628_800.0,
-    1.0 / 39_916_800.0,
+    1.000_000_000_000_006_9,
+    0.500_000_000_000_000_6,
+    0.166_666_666_665_535_03,
+    0.041_666_666_666_572_39,
+    0.008_333_333_385_982_784,
+    0.001_388_888_893_275_1,
+    0.000_198_411_698_712_027_34,
+    2.480_150_401_442_690_6e-5,
+    2.764_034_682_613_85e-6,
+    2.762_649_554_643_219_6e-7,
 ];
 
 /// `e^x` for `x <= 0` (see the module docs); for `x > 0` the result is wrong by design (the
@@ -48,13 +49,13 @@ pub(crate) fn exp_nonpositive(x: f64) -> f64 {
     let n = shifted - SHIFTER;
     let r = n.mul_add(-LN2_HI, x);
     let r = n.mul_add(-LN2_LO, r);
-    let mut p = INV_FACTORIAL[11];
-    for &c in INV_FACTORIAL[..11].iter().rev() {
+    let mut p = POLY[10];
+    for &c in POLY[..10].iter().rev() {
         p = p.mul_add(r, c);
     }
-    // The low mantissa bits of `shifted` hold `2^51 + n`; adding the exponent bias and shifting
-    // by 52 leaves exactly the biased exponent `n + 1023` (in [323, 1023]) of `2^n`.
-    let scale = f64::from_bits(shifted.to_bits().wrapping_add(1023) << 52);
+    // The low mantissa bits of `shifted` are `2^51 + n + 1023`; shifted up by 52 only the
+    // biased exponent `n + 1023` (in [13, 1023]) remains, with a zero sign and mantissa.
+    let scale = f64::from_bits(shifted.to_bits() << 52);
     p * scale
 }
 
@@ -63,7 +64,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn matches_libm_to_1e_14_relative() {
+    fn matches_libm_to_1e_15_relative() {
         let mut worst: f64 = 0.0;
         let steps = 2_000_000;
         for i in 0..=steps {
@@ -71,7 +72,8 @@ mod tests {
             let (fast, exact) = (exp_nonpositive(x), x.exp());
             worst = worst.max((fast - exact).abs() / exact);
         }
-        assert!(worst <= 1e-14, "worst relative error {worst:e}");
+        println!("worst relative error {worst:e}");
+        assert!(worst <= 1e-15, "worst relative error {worst:e}");
     }
 
     #[test]

@@ -1,27 +1,28 @@
 //! The truncated direct sum: only pairs closer than the cut-off radius `R`
-//! ([`cutoff_radius`]), found through a lattice of cells of side `R / 2` built over the object
-//! samples once per kernel width.
+//! ([`cutoff_radius`]), found through a lattice of cells of side `R / 2` or `R` built over the
+//! object samples once per kernel width.
 //!
 //! At each evaluation the hand samples of every link are binned into the same cells; a
 //! (target cell, source cell) pair is visited only if their bounding boxes are closer than `R`,
 //! and within it a block of [`LANES`] targets only if the block's bounds are. The pair loop
 //! ([`direct::accumulate`]) drops the remaining pairs beyond `R` exactly, so the result is the
 //! sum over the pairs within `R` and the accuracy contract of [`crate::kernel`] holds with
-//! the cut-off error alone (plus the 1e-14 relative error of the exponential).
-
-use nalgebra::{Point3, Vector3};
-use rayon::prelude::*;
+//! the cut-off error alone (plus the 1e-15 relative error of the exponential).
 
 use super::direct::{self, Points};
 use super::lattice::{cell_box, stencil, Key, SourceBins, TargetLattice, LANES};
 use super::simd::Isa;
 use super::{
-    cutoff_radius, KernelEvaluator, KernelMoments, MomentEntry, SourceLink, Structure,
+    cutoff_radius, map_by_work, KernelEvaluator, KernelMoments, MomentEntry, SourceLink, Structure,
     StructureTracker,
 };
+use nalgebra::{Point3, Vector3};
 
-/// Cells per cut-off radius: smaller cells visit fewer pairs beyond `R` but more cells.
-const CELLS_PER_REACH: f64 = 2.0;
+/// Cells of side `R / 2` are used when they hold at least this many targets on average, else
+/// cells of side `R`: smaller cells visit fewer pairs beyond `R` but cost 125 instead of 27
+/// cell lookups per source cell, which only pays while the cells are well filled (measured
+/// on the mug at densities 2 and 8: the break-even lies between 10 and 40).
+const MIN_TARGETS_PER_HALF_CELL: f64 = 24.0;
 
 /// A (target cell, link block, source cell) triple within reach.
 type Interaction = (u32, u32, u32);
@@ -63,27 +64,48 @@ impl Grid {
     }
 
     /// Every (target cell, link block, source cell) triple whose bounds are within reach,
-    /// sorted.
+    /// sorted (a stable counting sort by target cell of the triples made in (block, source
+    /// cell) order).
     fn interactions(&self, bins: &[SourceBins]) -> Vec<Interaction> {
         let reach2 = self.reach * self.reach;
-        let mut pairs: Vec<Interaction> = bins
-            .par_iter()
-            .enumerate()
-            .flat_map_iter(|(block, bin)| {
-                (0..bin.len()).flat_map(move |sc| {
-                    self.stencil.iter().filter_map(move |&by| {
-                        let tc = self.lattice.find(bin.keys[sc], by)?;
-                        let near = self.lattice.cells[tc]
-                            .bounds
-                            .distance_squared(&bin.bounds[sc])
-                            < reach2;
-                        near.then_some((tc as u32, block as u32, sc as u32))
-                    })
-                })
-            })
-            .collect();
-        pairs.sort_unstable();
-        pairs
+        let span = self
+            .stencil
+            .iter()
+            .flatten()
+            .map(|o| o.abs())
+            .max()
+            .unwrap_or(0);
+        let mut found = Vec::new();
+        for (block, bin) in bins.iter().enumerate() {
+            for sc in (0..bin.len()).filter(|&sc| self.lattice.near(bin.keys[sc], span)) {
+                for &by in &self.stencil {
+                    let Some(tc) = self.lattice.find(bin.keys[sc], by) else {
+                        continue;
+                    };
+                    if self.lattice.cells[tc]
+                        .bounds
+                        .distance_squared(&bin.bounds[sc])
+                        < reach2
+                    {
+                        found.push((tc as u32, block as u32, sc as u32));
+                    }
+                }
+            }
+        }
+        let mut next = vec![0usize; self.lattice.cells.len() + 1];
+        for p in &found {
+            next[p.0 as usize + 1] += 1;
+        }
+        for i in 1..next.len() {
+            next[i] += next[i - 1];
+        }
+        let mut sorted = vec![(0, 0, 0); found.len()];
+        for p in found {
+            let slot = &mut next[p.0 as usize];
+            sorted[*slot] = p;
+            *slot += 1;
+        }
+        sorted
     }
 
     /// The entries of one target cell from its interactions (sorted by link block), in
@@ -105,11 +127,9 @@ impl Grid {
             for first in (cell.start..cell.start + cell.len).step_by(LANES) {
                 let bounds = &lattice.block_bounds[first / LANES];
                 runs.clear();
-                runs.extend(group.iter().filter_map(|&(_, _, sc)| {
-                    let sc = sc as usize;
-                    (bounds.distance_squared(&bin.bounds[sc]) < reach2)
-                        .then(|| (bin.starts[sc], bin.starts[sc + 1]))
-                }));
+                for &(_, _, sc) in group {
+                    bin.runs_near(sc as usize, bounds, reach2, &mut runs);
+                }
                 if runs.is_empty() {
                     continue;
                 }
@@ -120,9 +140,9 @@ impl Grid {
                     z: &lattice.z[slots],
                 };
                 let sums = direct::accumulate(self.isa, targets, sources, &runs, inv_alpha, reach2);
-                for l in 0..LANES.min(cell.start + cell.len - first) {
+                let real = LANES.min(cell.start + cell.len - first);
+                for (l, &id) in lattice.ids[first..first + real].iter().enumerate() {
                     if sums[0][l] > 0.0 {
-                        let id = lattice.ids[first + l];
                         let u = Vector3::new(sums[1][l], sums[2][l], sums[3][l]);
                         let x = &self.targets[id as usize];
                         entries.push(MomentEntry::new(id, block, x, sums[0][l], u));
@@ -170,9 +190,15 @@ impl KernelEvaluator for Grid {
         assert!(alpha > 0.0 && alpha.is_finite(), "kernel width {alpha} m^2");
         self.alpha = alpha;
         self.reach = cutoff_radius(alpha, self.tolerance);
-        let side = self.reach / CELLS_PER_REACH;
-        self.lattice = TargetLattice::new(&self.targets, side);
-        self.stencil = stencil(side, self.reach);
+        let half = TargetLattice::new(&self.targets, self.reach / 2.0);
+        let filled =
+            self.targets.len() as f64 >= MIN_TARGETS_PER_HALF_CELL * half.cells.len() as f64;
+        self.lattice = if filled {
+            half
+        } else {
+            TargetLattice::new(&self.targets, self.reach)
+        };
+        self.stencil = stencil(self.lattice.side, self.reach);
         self.structure.reset();
     }
 
@@ -182,16 +208,23 @@ impl KernelEvaluator for Grid {
 
     fn moments(&mut self, sources: &[SourceLink<'_>]) -> KernelMoments {
         let inv_side = 1.0 / self.lattice.side;
-        let bins: Vec<SourceBins> = sources
-            .par_iter()
-            .map(|s| SourceBins::new(s.points, inv_side))
-            .collect();
+        let count: usize = sources.iter().map(|s| s.points.len()).sum();
+        let bins = map_by_work(sources, 100.0 * count as f64, |s| {
+            SourceBins::new(s.points, inv_side)
+        });
         let pairs = self.interactions(&bins);
+        // The pairs of the visited cells bound the pair loop's work.
+        let work: f64 = pairs
+            .iter()
+            .map(|&(tc, block, sc)| {
+                let bin = &bins[block as usize];
+                let sources = bin.leaf_starts[bin.leaves[sc as usize + 1] as usize]
+                    - bin.leaf_starts[bin.leaves[sc as usize] as usize];
+                self.lattice.cells[tc as usize].len as f64 * sources as f64
+            })
+            .sum();
         let tasks: Vec<&[Interaction]> = pairs.chunk_by(|p, q| p.0 == q.0).collect();
-        let parts: Vec<Vec<MomentEntry>> = tasks
-            .par_iter()
-            .map(|task| self.cell_moments(task, &bins))
-            .collect();
+        let parts = map_by_work(&tasks, work, |task| self.cell_moments(task, &bins));
         let (lattice, side) = (&self.lattice, self.lattice.side);
         self.structure
             .update(tasks.iter().map(|t| t[0].0).collect(), |c| {

@@ -32,9 +32,9 @@ impl Aabb {
     };
 
     pub(crate) fn add(&mut self, p: [f64; 3]) {
-        for i in 0..3 {
-            self.lo[i] = self.lo[i].min(p[i]);
-            self.hi[i] = self.hi[i].max(p[i]);
+        for ((lo, hi), c) in self.lo.iter_mut().zip(&mut self.hi).zip(p) {
+            *lo = lo.min(c);
+            *hi = hi.max(c);
         }
     }
 
@@ -52,14 +52,39 @@ impl Aabb {
     }
 }
 
-/// The cell of `p` for cells of side `1 / inv_side` (the float-to-int cast saturates, so
-/// absurd coordinates land in far-away cells instead of wrapping).
+/// `floor(v)` as an integer, saturating at the `i32` range (NaN gives 0), without the libm
+/// call that `f64::floor` is on baseline x86-64.
+fn floor_i32(v: f64) -> i32 {
+    let t = v as i32;
+    if (t as f64) > v {
+        t.saturating_sub(1)
+    } else {
+        t
+    }
+}
+
+/// The cell of `p` for cells of side `1 / inv_side` (saturating, so absurd coordinates land in
+/// far-away cells instead of wrapping).
 pub(crate) fn key_of(p: &Point3<f64>, inv_side: f64) -> Key {
     [
-        (p.x * inv_side).floor() as i32,
-        (p.y * inv_side).floor() as i32,
-        (p.z * inv_side).floor() as i32,
+        floor_i32(p.x * inv_side),
+        floor_i32(p.y * inv_side),
+        floor_i32(p.z * inv_side),
     ]
+}
+
+/// The cells of `points` and their order by (cell, Morton code of the 4 x 4 x 4 sub-cell,
+/// index): within a cell, consecutive points are close.
+fn cell_order(points: &[Point3<f64>], inv_side: f64) -> (Vec<Key>, Vec<u32>) {
+    let keys: Vec<Key> = points.iter().map(|p| key_of(p, inv_side)).collect();
+    let mut sortable: Vec<(Key, u32, u32)> = points
+        .iter()
+        .zip(&keys)
+        .enumerate()
+        .map(|(i, (p, &k))| (k, sub_cell(p, k, inv_side), i as u32))
+        .collect();
+    sortable.sort_unstable();
+    (keys, sortable.into_iter().map(|(_, _, i)| i).collect())
 }
 
 fn offset(key: Key, by: Key) -> Key {
@@ -146,6 +171,9 @@ pub(crate) struct TargetLattice {
     pub ids: Vec<u32>,
     /// Bounds of each block of [`LANES`] slots.
     pub block_bounds: Vec<Aabb>,
+    /// The smallest and largest cell coordinates along each axis.
+    key_lo: Key,
+    key_hi: Key,
     lookup: Lookup,
 }
 
@@ -161,13 +189,7 @@ impl TargetLattice {
     /// Sorts `targets` (m) into cells of side `side` (m).
     pub(crate) fn new(targets: &[Point3<f64>], side: f64) -> TargetLattice {
         assert!(targets.len() < u32::MAX as usize, "too many object samples");
-        let inv_side = 1.0 / side;
-        let keys: Vec<Key> = targets.iter().map(|p| key_of(p, inv_side)).collect();
-        let mut order: Vec<u32> = (0..targets.len() as u32).collect();
-        order.sort_unstable_by_key(|&i| {
-            let i = i as usize;
-            (keys[i], sub_cell(&targets[i], keys[i], inv_side), i)
-        });
+        let (keys, order) = cell_order(targets, 1.0 / side);
         let mut lattice = TargetLattice {
             side,
             cells: Vec::new(),
@@ -176,13 +198,28 @@ impl TargetLattice {
             z: Vec::new(),
             ids: Vec::new(),
             block_bounds: Vec::new(),
+            key_lo: [i32::MAX; 3],
+            key_hi: [i32::MIN; 3],
             lookup: Lookup::Hashed(HashMap::new()),
         };
         for run in order.chunk_by(|&a, &b| keys[a as usize] == keys[b as usize]) {
             lattice.push_cell(keys[run[0] as usize], run, targets);
         }
-        lattice.lookup = Self::index(&lattice.cells);
+        for c in &lattice.cells {
+            for i in 0..3 {
+                lattice.key_lo[i] = lattice.key_lo[i].min(c.key[i]);
+                lattice.key_hi[i] = lattice.key_hi[i].max(c.key[i]);
+            }
+        }
+        lattice.lookup = Self::index(&lattice.cells, lattice.key_lo, lattice.key_hi);
         lattice
+    }
+
+    /// Whether a cell within `n` cells (per axis) of `key` can hold targets.
+    pub(crate) fn near(&self, key: Key, n: i32) -> bool {
+        (0..3).all(|i| {
+            key[i] >= self.key_lo[i].saturating_sub(n) && key[i] <= self.key_hi[i].saturating_add(n)
+        })
     }
 
     fn push_cell(&mut self, key: Key, members: &[u32], targets: &[Point3<f64>]) {
@@ -209,15 +246,7 @@ impl TargetLattice {
         self.cells.push(cell);
     }
 
-    fn index(cells: &[TargetCell]) -> Lookup {
-        let mut lo = [i32::MAX; 3];
-        let mut hi = [i32::MIN; 3];
-        for c in cells {
-            for i in 0..3 {
-                lo[i] = lo[i].min(c.key[i]);
-                hi[i] = hi[i].max(c.key[i]);
-            }
-        }
+    fn index(cells: &[TargetCell], lo: Key, hi: Key) -> Lookup {
         let dims = [0, 1, 2].map(|i| (hi[i] as i64 - lo[i] as i64 + 1).max(0) as usize);
         let total = dims.iter().try_fold(1usize, |a, &d| a.checked_mul(d));
         match total {
@@ -271,13 +300,21 @@ impl TargetLattice {
     }
 }
 
-/// The sources of one link binned into lattice cells: cell `c` holds the sorted samples
-/// `starts[c] .. starts[c + 1]` (in their original order within the cell).
+/// Sources per leaf: the pair loop visits a leaf only if its bounds are within reach of the
+/// target block's, so pairs are pruned at the scale of 8 targets x 16 sources.
+pub(crate) const SOURCE_LEAF: usize = 16;
+
+/// The sources of one link binned into lattice cells, each cell cut into leaves of up to
+/// [`SOURCE_LEAF`] samples in Morton order of a 4 x 4 x 4 subdivision (ties in sample order).
+/// Cell `c` holds the leaves `leaves[c] .. leaves[c + 1]`, leaf `f` the sorted samples
+/// `leaf_starts[f] .. leaf_starts[f + 1]`.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct SourceBins {
     pub keys: Vec<Key>,
-    pub starts: Vec<u32>,
     pub bounds: Vec<Aabb>,
+    pub leaves: Vec<u32>,
+    pub leaf_starts: Vec<u32>,
+    pub leaf_bounds: Vec<Aabb>,
     pub x: Vec<f64>,
     pub y: Vec<f64>,
     pub z: Vec<f64>,
@@ -286,30 +323,59 @@ pub(crate) struct SourceBins {
 impl SourceBins {
     /// Bins `points` (m) into cells of side `1 / inv_side`.
     pub(crate) fn new(points: &[Point3<f64>], inv_side: f64) -> SourceBins {
-        let keys: Vec<Key> = points.iter().map(|p| key_of(p, inv_side)).collect();
-        let mut order: Vec<u32> = (0..points.len() as u32).collect();
-        order.sort_unstable_by_key(|&i| (keys[i as usize], i));
+        let (keys, order) = cell_order(points, inv_side);
         let mut bins = SourceBins::default();
         for run in order.chunk_by(|&a, &b| keys[a as usize] == keys[b as usize]) {
             bins.keys.push(keys[run[0] as usize]);
-            bins.starts.push(bins.x.len() as u32);
+            bins.leaves.push(bins.leaf_bounds.len() as u32);
             let mut bounds = Aabb::EMPTY;
-            for &i in run {
-                let p = points[i as usize];
-                bins.x.push(p.x);
-                bins.y.push(p.y);
-                bins.z.push(p.z);
-                bounds.add(p.coords.into());
+            for leaf in run.chunks(SOURCE_LEAF) {
+                bins.leaf_starts.push(bins.x.len() as u32);
+                let mut leaf_bounds = Aabb::EMPTY;
+                for &i in leaf {
+                    let p = points[i as usize];
+                    bins.x.push(p.x);
+                    bins.y.push(p.y);
+                    bins.z.push(p.z);
+                    leaf_bounds.add(p.coords.into());
+                }
+                bounds.add(leaf_bounds.lo);
+                bounds.add(leaf_bounds.hi);
+                bins.leaf_bounds.push(leaf_bounds);
             }
             bins.bounds.push(bounds);
         }
-        bins.starts.push(bins.x.len() as u32);
+        bins.leaves.push(bins.leaf_bounds.len() as u32);
+        bins.leaf_starts.push(bins.x.len() as u32);
         bins
     }
 
     /// Number of occupied cells.
     pub(crate) fn len(&self) -> usize {
         self.keys.len()
+    }
+
+    /// Appends to `runs` the sample ranges of the leaves of cell `c` within `reach2` (squared
+    /// distance) of `bounds`, merging adjacent leaves.
+    pub(crate) fn runs_near(
+        &self,
+        c: usize,
+        bounds: &Aabb,
+        reach2: f64,
+        runs: &mut Vec<(u32, u32)>,
+    ) {
+        if bounds.distance_squared(&self.bounds[c]) >= reach2 {
+            return;
+        }
+        for f in self.leaves[c] as usize..self.leaves[c + 1] as usize {
+            if bounds.distance_squared(&self.leaf_bounds[f]) < reach2 {
+                let (start, end) = (self.leaf_starts[f], self.leaf_starts[f + 1]);
+                match runs.last_mut() {
+                    Some(last) if last.1 == start => last.1 = end,
+                    _ => runs.push((start, end)),
+                }
+            }
+        }
     }
 }
 

@@ -137,6 +137,27 @@ pub trait KernelEvaluator: Send {
     fn structure(&self) -> Structure;
 }
 
+/// Below this many operations (pairs, multiply-adds) a loop runs on the calling thread: waking
+/// the worker threads costs more than it saves (tens of microseconds, milliseconds on a busy
+/// machine).
+pub(crate) const PARALLEL_MIN_WORK: f64 = 2e5;
+
+/// `items.map(f)` in parallel when `work` (a count of operations) reaches
+/// [`PARALLEL_MIN_WORK`], else in order on this thread: each item is computed on its own, so
+/// the results are the same either way.
+pub(crate) fn map_by_work<T: Sync, R: Send>(
+    items: &[T],
+    work: f64,
+    f: impl Fn(&T) -> R + Sync + Send,
+) -> Vec<R> {
+    use rayon::prelude::*;
+    if work >= PARALLEL_MIN_WORK {
+        items.par_iter().map(f).collect()
+    } else {
+        items.iter().map(f).collect()
+    }
+}
+
 /// Keeps a [`Structure`] up to date: a new generation whenever the list of cells changes.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct StructureTracker {
