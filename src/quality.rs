@@ -410,10 +410,15 @@ pub fn values(support: &SupportTable, object_weight: f64, kernel_integral: &[f64
     map_by_work(&directions, work, |&d| {
         let row = support.row(d);
         let mut acc = [0.0; 8];
-        for chunk in nonzero.chunks(8) {
-            for (a, &(x, c)) in acc.iter_mut().zip(chunk) {
-                *a = row[x].mul_add(c, *a);
+        let chunks = nonzero.chunks_exact(8);
+        let tail = chunks.remainder();
+        for chunk in chunks {
+            for j in 0..8 {
+                acc[j] += row[chunk[j].0] * chunk[j].1;
             }
+        }
+        for (a, &(x, c)) in acc.iter_mut().zip(tail) {
+            *a += row[x] * c;
         }
         let pairs = [
             acc[0] + acc[4],

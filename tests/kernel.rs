@@ -24,7 +24,7 @@ use grasp_viz::wrench::{support_table, SupportTable, WrenchDirections};
 use nalgebra::{Isometry3, Point3, Unit, Vector3};
 
 /// The fast methods under test.
-const FAST: [Method; 1] = [Method::Grid];
+const FAST: [Method; 3] = [Method::Grid, Method::Fgt, Method::Hybrid];
 
 /// Kernel widths from 1e-5 to 1e-2 m^2.
 const ALPHAS: [f64; 4] = [1e-5, 1e-4, 1e-3, 1e-2];

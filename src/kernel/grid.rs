@@ -10,7 +10,7 @@
 //! the cut-off error alone (plus the 1e-15 relative error of the exponential).
 
 use super::direct::{self, Points};
-use super::lattice::{cell_box, stencil, Key, SourceBins, TargetLattice, LANES};
+use super::lattice::{cell_box, interactions, Interaction, SourceBins, TargetLattice, LANES};
 use super::simd::Isa;
 use super::{
     cutoff_radius, map_by_work, KernelEvaluator, KernelMoments, MomentEntry, SourceLink, Structure,
@@ -19,13 +19,10 @@ use super::{
 use nalgebra::{Point3, Vector3};
 
 /// Cells of side `R / 2` are used when they hold at least this many targets on average, else
-/// cells of side `R`: smaller cells visit fewer pairs beyond `R` but cost 125 instead of 27
-/// cell lookups per source cell, which only pays while the cells are well filled (measured
-/// on the mug at densities 2 and 8: the break-even lies between 10 and 40).
+/// cells of side `R`: smaller cells visit fewer pairs beyond `R` but cost more cell tests per
+/// source cell, which only pays while the cells are well filled (measured on the mug at
+/// densities 2 and 8: the break-even lies between 10 and 40).
 const MIN_TARGETS_PER_HALF_CELL: f64 = 24.0;
-
-/// A (target cell, link block, source cell) triple within reach.
-type Interaction = (u32, u32, u32);
 
 /// The truncated direct sum over a cell lattice (see the module docs).
 #[derive(Clone, Debug)]
@@ -35,7 +32,6 @@ pub struct Grid {
     alpha: f64,
     reach: f64,
     lattice: TargetLattice,
-    stencil: Vec<Key>,
     isa: Isa,
     structure: StructureTracker,
 }
@@ -49,8 +45,7 @@ impl Grid {
             tolerance,
             alpha: f64::NAN,
             reach: f64::NAN,
-            lattice: TargetLattice::new(&[], 1.0),
-            stencil: Vec::new(),
+            lattice: TargetLattice::new(&[], 1.0, 1.0),
             isa: Isa::detect(),
             structure: StructureTracker::default(),
         };
@@ -61,51 +56,6 @@ impl Grid {
     /// The cell side, m.
     pub fn cell_side(&self) -> f64 {
         self.lattice.side
-    }
-
-    /// Every (target cell, link block, source cell) triple whose bounds are within reach,
-    /// sorted (a stable counting sort by target cell of the triples made in (block, source
-    /// cell) order).
-    fn interactions(&self, bins: &[SourceBins]) -> Vec<Interaction> {
-        let reach2 = self.reach * self.reach;
-        let span = self
-            .stencil
-            .iter()
-            .flatten()
-            .map(|o| o.abs())
-            .max()
-            .unwrap_or(0);
-        let mut found = Vec::new();
-        for (block, bin) in bins.iter().enumerate() {
-            for sc in (0..bin.len()).filter(|&sc| self.lattice.near(bin.keys[sc], span)) {
-                for &by in &self.stencil {
-                    let Some(tc) = self.lattice.find(bin.keys[sc], by) else {
-                        continue;
-                    };
-                    if self.lattice.cells[tc]
-                        .bounds
-                        .distance_squared(&bin.bounds[sc])
-                        < reach2
-                    {
-                        found.push((tc as u32, block as u32, sc as u32));
-                    }
-                }
-            }
-        }
-        let mut next = vec![0usize; self.lattice.cells.len() + 1];
-        for p in &found {
-            next[p.0 as usize + 1] += 1;
-        }
-        for i in 1..next.len() {
-            next[i] += next[i - 1];
-        }
-        let mut sorted = vec![(0, 0, 0); found.len()];
-        for p in found {
-            let slot = &mut next[p.0 as usize];
-            sorted[*slot] = p;
-            *slot += 1;
-        }
-        sorted
     }
 
     /// The entries of one target cell from its interactions (sorted by link block), in
@@ -190,15 +140,14 @@ impl KernelEvaluator for Grid {
         assert!(alpha > 0.0 && alpha.is_finite(), "kernel width {alpha} m^2");
         self.alpha = alpha;
         self.reach = cutoff_radius(alpha, self.tolerance);
-        let half = TargetLattice::new(&self.targets, self.reach / 2.0);
+        let half = TargetLattice::new(&self.targets, self.reach / 2.0, self.reach);
         let filled =
             self.targets.len() as f64 >= MIN_TARGETS_PER_HALF_CELL * half.cells.len() as f64;
         self.lattice = if filled {
             half
         } else {
-            TargetLattice::new(&self.targets, self.reach)
+            TargetLattice::new(&self.targets, self.reach, self.reach)
         };
-        self.stencil = stencil(self.lattice.side, self.reach);
         self.structure.reset();
     }
 
@@ -212,14 +161,12 @@ impl KernelEvaluator for Grid {
         let bins = map_by_work(sources, 100.0 * count as f64, |s| {
             SourceBins::new(s.points, inv_side)
         });
-        let pairs = self.interactions(&bins);
+        let pairs = interactions(&self.lattice, &bins, self.reach);
         // The pairs of the visited cells bound the pair loop's work.
         let work: f64 = pairs
             .iter()
             .map(|&(tc, block, sc)| {
-                let bin = &bins[block as usize];
-                let sources = bin.leaf_starts[bin.leaves[sc as usize + 1] as usize]
-                    - bin.leaf_starts[bin.leaves[sc as usize] as usize];
+                let sources = bins[block as usize].count(sc as usize);
                 self.lattice.cells[tc as usize].len as f64 * sources as f64
             })
             .sum();

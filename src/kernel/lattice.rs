@@ -15,8 +15,12 @@ pub(crate) type Key = [i32; 3];
 /// vector, 8 lanes of f64), so every loop over targets runs over whole blocks.
 pub(crate) const LANES: usize = 8;
 
-/// Largest dense cell index (cells of the targets' bounding box); beyond it a hash map.
-const MAX_DENSE_CELLS: usize = 1 << 22;
+/// Largest dense index of cell groups (groups of the targets' bounding box); beyond it a
+/// hash map.
+const MAX_DENSE_GROUPS: usize = 1 << 22;
+
+/// A (target cell, link block, source cell) triple within reach.
+pub(crate) type Interaction = (u32, u32, u32);
 
 /// An axis-aligned bounding box, m; empty when `lo > hi`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -87,38 +91,6 @@ fn cell_order(points: &[Point3<f64>], inv_side: f64) -> (Vec<Key>, Vec<u32>) {
     (keys, sortable.into_iter().map(|(_, _, i)| i).collect())
 }
 
-fn offset(key: Key, by: Key) -> Key {
-    [
-        key[0].saturating_add(by[0]),
-        key[1].saturating_add(by[1]),
-        key[2].saturating_add(by[2]),
-    ]
-}
-
-/// The cell offsets `o` whose cells can hold a point within `reach` of a point of cell 0: the
-/// gap between two cells `o` apart is `(|o_i| - 1)^+ side` along axis `i`.
-pub(crate) fn stencil(side: f64, reach: f64) -> Vec<Key> {
-    let n = 1 + (reach / side).floor() as i32;
-    let mut offsets = Vec::new();
-    for i in -n..=n {
-        for j in -n..=n {
-            for k in -n..=n {
-                let gap2: f64 = [i, j, k]
-                    .iter()
-                    .map(|&o| {
-                        let g = (o.abs() - 1).max(0) as f64 * side;
-                        g * g
-                    })
-                    .sum();
-                if gap2 < reach * reach {
-                    offsets.push([i, j, k]);
-                }
-            }
-        }
-    }
-    offsets
-}
-
 /// The cell of `key` for the viewer.
 pub(crate) fn cell_box(key: Key, side: f64) -> Cell {
     let centre = |k: i32| (k as f64 + 0.5) * side;
@@ -145,10 +117,10 @@ impl TargetCell {
     }
 }
 
-/// Where the cell of a key is.
+/// Where the group of a key is.
 #[derive(Clone, Debug)]
-enum Lookup {
-    /// Cell indices over the targets' key box, `u32::MAX` for no cell.
+enum KeyIndex {
+    /// Group indices over the groups' key box, `u32::MAX` for none.
     Dense {
         origin: Key,
         dims: [usize; 3],
@@ -157,9 +129,70 @@ enum Lookup {
     Hashed(HashMap<Key, u32>),
 }
 
-/// The targets sorted into cells of side `side`, as padded structure-of-arrays slots. Within a
-/// cell the targets are in Morton order of a 4 x 4 x 4 subdivision, so each block of
-/// [`LANES`] slots is compact (its bounds prune pairs that the cell's bounds cannot).
+impl KeyIndex {
+    fn new(keys: &[Key]) -> KeyIndex {
+        let mut lo = [i32::MAX; 3];
+        let mut hi = [i32::MIN; 3];
+        for k in keys {
+            for i in 0..3 {
+                lo[i] = lo[i].min(k[i]);
+                hi[i] = hi[i].max(k[i]);
+            }
+        }
+        let dims = [0, 1, 2].map(|i| (hi[i] as i64 - lo[i] as i64 + 1).max(0) as usize);
+        let total = dims.iter().try_fold(1usize, |a, &d| a.checked_mul(d));
+        match total {
+            Some(total) if total <= MAX_DENSE_GROUPS && !keys.is_empty() => {
+                let mut index = vec![u32::MAX; total];
+                for (i, &k) in keys.iter().enumerate() {
+                    index[Self::position(lo, dims, k).unwrap()] = i as u32;
+                }
+                KeyIndex::Dense {
+                    origin: lo,
+                    dims,
+                    index,
+                }
+            }
+            _ => KeyIndex::Hashed(
+                keys.iter()
+                    .enumerate()
+                    .map(|(i, &k)| (k, i as u32))
+                    .collect(),
+            ),
+        }
+    }
+
+    fn position(origin: Key, dims: [usize; 3], key: Key) -> Option<usize> {
+        let mut position = 0;
+        for i in 0..3 {
+            let d = key[i] as i64 - origin[i] as i64;
+            if d < 0 || d >= dims[i] as i64 {
+                return None;
+            }
+            position = position * dims[i] + d as usize;
+        }
+        Some(position)
+    }
+
+    fn get(&self, key: Key) -> Option<usize> {
+        match self {
+            KeyIndex::Dense {
+                origin,
+                dims,
+                index,
+            } => Self::position(*origin, *dims, key)
+                .map(|p| index[p])
+                .filter(|&i| i != u32::MAX)
+                .map(|i| i as usize),
+            KeyIndex::Hashed(map) => map.get(&key).map(|&i| i as usize),
+        }
+    }
+}
+
+/// The targets sorted into cells of side `side`, as padded structure-of-arrays slots, and the
+/// cells into groups at least `reach` wide for finding the cells near a box. Within a cell the
+/// targets are in Morton order of a 4 x 4 x 4 subdivision, so each block of [`LANES`] slots is
+/// compact (its bounds prune pairs that the cell's bounds cannot).
 #[derive(Clone, Debug)]
 pub(crate) struct TargetLattice {
     pub side: f64,
@@ -171,10 +204,13 @@ pub(crate) struct TargetLattice {
     pub ids: Vec<u32>,
     /// Bounds of each block of [`LANES`] slots.
     pub block_bounds: Vec<Aabb>,
-    /// The smallest and largest cell coordinates along each axis.
-    key_lo: Key,
-    key_hi: Key,
-    lookup: Lookup,
+    /// Cells per group side: groups of `group x group x group` cells are at least the reach
+    /// wide, so the cells near a box lie in at most 3 x 3 x 3 groups.
+    group: i32,
+    groups: KeyIndex,
+    /// The cells of group `g` are `group_cells[group_starts[g] .. group_starts[g + 1]]`.
+    group_starts: Vec<u32>,
+    group_cells: Vec<u32>,
 }
 
 /// Morton code of the 4 x 4 x 4 sub-cell of `p` in the cell `key`.
@@ -186,8 +222,8 @@ fn sub_cell(p: &Point3<f64>, key: Key, inv_side: f64) -> u32 {
 }
 
 impl TargetLattice {
-    /// Sorts `targets` (m) into cells of side `side` (m).
-    pub(crate) fn new(targets: &[Point3<f64>], side: f64) -> TargetLattice {
+    /// Sorts `targets` (m) into cells of side `side` (m), grouped for queries within `reach`.
+    pub(crate) fn new(targets: &[Point3<f64>], side: f64, reach: f64) -> TargetLattice {
         assert!(targets.len() < u32::MAX as usize, "too many object samples");
         let (keys, order) = cell_order(targets, 1.0 / side);
         let mut lattice = TargetLattice {
@@ -198,28 +234,16 @@ impl TargetLattice {
             z: Vec::new(),
             ids: Vec::new(),
             block_bounds: Vec::new(),
-            key_lo: [i32::MAX; 3],
-            key_hi: [i32::MIN; 3],
-            lookup: Lookup::Hashed(HashMap::new()),
+            group: ((reach / side).ceil() as i32).max(1),
+            groups: KeyIndex::Hashed(HashMap::new()),
+            group_starts: Vec::new(),
+            group_cells: Vec::new(),
         };
         for run in order.chunk_by(|&a, &b| keys[a as usize] == keys[b as usize]) {
             lattice.push_cell(keys[run[0] as usize], run, targets);
         }
-        for c in &lattice.cells {
-            for i in 0..3 {
-                lattice.key_lo[i] = lattice.key_lo[i].min(c.key[i]);
-                lattice.key_hi[i] = lattice.key_hi[i].max(c.key[i]);
-            }
-        }
-        lattice.lookup = Self::index(&lattice.cells, lattice.key_lo, lattice.key_hi);
+        lattice.build_groups();
         lattice
-    }
-
-    /// Whether a cell within `n` cells (per axis) of `key` can hold targets.
-    pub(crate) fn near(&self, key: Key, n: i32) -> bool {
-        (0..3).all(|i| {
-            key[i] >= self.key_lo[i].saturating_sub(n) && key[i] <= self.key_hi[i].saturating_add(n)
-        })
     }
 
     fn push_cell(&mut self, key: Key, members: &[u32], targets: &[Point3<f64>]) {
@@ -246,58 +270,82 @@ impl TargetLattice {
         self.cells.push(cell);
     }
 
-    fn index(cells: &[TargetCell], lo: Key, hi: Key) -> Lookup {
-        let dims = [0, 1, 2].map(|i| (hi[i] as i64 - lo[i] as i64 + 1).max(0) as usize);
-        let total = dims.iter().try_fold(1usize, |a, &d| a.checked_mul(d));
-        match total {
-            Some(total) if total <= MAX_DENSE_CELLS && !cells.is_empty() => {
-                let mut index = vec![u32::MAX; total];
-                for (i, c) in cells.iter().enumerate() {
-                    index[Self::dense_position(lo, dims, c.key).unwrap()] = i as u32;
-                }
-                Lookup::Dense {
-                    origin: lo,
-                    dims,
-                    index,
-                }
-            }
-            _ => Lookup::Hashed(
-                cells
-                    .iter()
-                    .enumerate()
-                    .map(|(i, c)| (c.key, i as u32))
-                    .collect(),
-            ),
-        }
+    fn group_of(&self, key: Key) -> Key {
+        key.map(|k| k.div_euclid(self.group))
     }
 
-    fn dense_position(origin: Key, dims: [usize; 3], key: Key) -> Option<usize> {
-        let mut position = 0;
-        for i in 0..3 {
-            let d = key[i] as i64 - origin[i] as i64;
-            if d < 0 || d >= dims[i] as i64 {
-                return None;
-            }
-            position = position * dims[i] + d as usize;
+    fn build_groups(&mut self) {
+        let mut by_group: Vec<(Key, u32)> = (0..self.cells.len())
+            .map(|c| (self.group_of(self.cells[c].key), c as u32))
+            .collect();
+        by_group.sort_unstable();
+        let mut keys = Vec::new();
+        for run in by_group.chunk_by(|a, b| a.0 == b.0) {
+            keys.push(run[0].0);
+            self.group_starts.push(self.group_cells.len() as u32);
+            self.group_cells.extend(run.iter().map(|&(_, c)| c));
         }
-        Some(position)
+        self.group_starts.push(self.group_cells.len() as u32);
+        self.groups = KeyIndex::new(&keys);
     }
 
-    /// The index of the cell `key + by`, if it holds targets.
-    pub(crate) fn find(&self, key: Key, by: Key) -> Option<usize> {
-        let key = offset(key, by);
-        match &self.lookup {
-            Lookup::Dense {
-                origin,
-                dims,
-                index,
-            } => Self::dense_position(*origin, *dims, key)
-                .map(|p| index[p])
-                .filter(|&i| i != u32::MAX)
-                .map(|i| i as usize),
-            Lookup::Hashed(map) => map.get(&key).map(|&i| i as usize),
+    /// Appends to `out` the cells whose bounds are closer than `reach` (m) to `bounds`, in a
+    /// fixed order; `reach` must not exceed the one the lattice was built for.
+    pub(crate) fn cells_near(&self, bounds: &Aabb, reach: f64, out: &mut Vec<u32>) {
+        let group_side = self.side * self.group as f64;
+        let range = |i: usize| {
+            let lo = floor_i32((bounds.lo[i] - reach) / group_side);
+            let hi = floor_i32((bounds.hi[i] + reach) / group_side);
+            lo..=hi
+        };
+        let reach2 = reach * reach;
+        for gx in range(0) {
+            for gy in range(1) {
+                for gz in range(2) {
+                    let Some(g) = self.groups.get([gx, gy, gz]) else {
+                        continue;
+                    };
+                    let members = self.group_starts[g] as usize..self.group_starts[g + 1] as usize;
+                    out.extend(self.group_cells[members].iter().filter(|&&c| {
+                        self.cells[c as usize].bounds.distance_squared(bounds) < reach2
+                    }));
+                }
+            }
         }
     }
+}
+
+/// Every (target cell, link block, source cell) triple whose bounds are closer than `reach`,
+/// sorted (a stable counting sort by target cell of the triples made in (block, source cell)
+/// order).
+pub(crate) fn interactions(
+    lattice: &TargetLattice,
+    bins: &[SourceBins],
+    reach: f64,
+) -> Vec<Interaction> {
+    let mut found = Vec::new();
+    let mut near = Vec::new();
+    for (block, bin) in bins.iter().enumerate() {
+        for sc in 0..bin.len() {
+            near.clear();
+            lattice.cells_near(&bin.bounds[sc], reach, &mut near);
+            found.extend(near.iter().map(|&tc| (tc, block as u32, sc as u32)));
+        }
+    }
+    let mut next = vec![0usize; lattice.cells.len() + 1];
+    for p in &found {
+        next[p.0 as usize + 1] += 1;
+    }
+    for i in 1..next.len() {
+        next[i] += next[i - 1];
+    }
+    let mut sorted = vec![(0, 0, 0); found.len()];
+    for p in found {
+        let slot = &mut next[p.0 as usize];
+        sorted[*slot] = p;
+        *slot += 1;
+    }
+    sorted
 }
 
 /// Sources per leaf: the pair loop visits a leaf only if its bounds are within reach of the
@@ -355,6 +403,17 @@ impl SourceBins {
         self.keys.len()
     }
 
+    /// The sorted samples of cell `c`.
+    pub(crate) fn range(&self, c: usize) -> std::ops::Range<usize> {
+        self.leaf_starts[self.leaves[c] as usize] as usize
+            ..self.leaf_starts[self.leaves[c + 1] as usize] as usize
+    }
+
+    /// Number of samples in cell `c`.
+    pub(crate) fn count(&self, c: usize) -> usize {
+        self.range(c).len()
+    }
+
     /// Appends to `runs` the sample ranges of the leaves of cell `c` within `reach2` (squared
     /// distance) of `bounds`, merging adjacent leaves.
     pub(crate) fn runs_near(
@@ -384,20 +443,11 @@ mod tests {
     use super::*;
 
     #[test]
-    fn stencil_reaches_exactly_the_cells_within_reach() {
-        // Side 1: a cell two apart along an axis leaves a gap of 1 there. Reach 1 keeps only
-        // the 27 neighbours (gap 0); reach 1.5 also keeps cells two apart along one axis
-        // (3 axes x 2 signs x 9) or two axes (3 pairs x 4 signs x 3), not all three (gap^2 3).
-        assert_eq!(stencil(1.0, 1.0).len(), 27);
-        assert_eq!(stencil(1.0, 1.5).len(), 27 + 54 + 36);
-    }
-
-    #[test]
     fn cells_cover_every_target_once_with_padded_slots() {
         let targets: Vec<Point3<f64>> = (0..100)
             .map(|i| Point3::new(i as f64 * 0.013, (i % 7) as f64 * 0.01, -0.02))
             .collect();
-        let lattice = TargetLattice::new(&targets, 0.05);
+        let lattice = TargetLattice::new(&targets, 0.05, 0.12);
         let mut seen = vec![0; targets.len()];
         for c in &lattice.cells {
             assert_eq!(c.start % LANES, 0);
@@ -405,17 +455,27 @@ mod tests {
                 seen[lattice.ids[s] as usize] += 1;
                 let p = targets[lattice.ids[s] as usize];
                 assert_eq!(key_of(&p, 1.0 / lattice.side), c.key);
-                assert_eq!(
-                    lattice
-                        .find(c.key, [0, 0, 0])
-                        .map(|i| &lattice.cells[i].key),
-                    Some(&c.key)
-                );
             }
         }
         assert!(seen.iter().all(|&n| n == 1));
         assert_eq!(lattice.x.len(), lattice.block_bounds.len() * LANES);
-        assert_eq!(lattice.find([1000, 0, 0], [0, 0, 0]), None);
+        // Every cell near a query box, and only those, by brute force.
+        for (i, q) in [[0.3, 0.05, -0.02], [0.7, 0.0, 0.05], [5.0, 0.0, 0.0]]
+            .iter()
+            .enumerate()
+        {
+            let mut query = Aabb::EMPTY;
+            query.add(*q);
+            query.add([q[0] + 0.01, q[1] + 0.02, q[2]]);
+            let mut near = Vec::new();
+            lattice.cells_near(&query, 0.12, &mut near);
+            near.sort_unstable();
+            let expected: Vec<u32> = (0..lattice.cells.len() as u32)
+                .filter(|&c| lattice.cells[c as usize].bounds.distance_squared(&query) < 0.0144)
+                .collect();
+            assert_eq!(near, expected, "query {i}");
+            assert_eq!(near.is_empty(), i == 2);
+        }
     }
 
     #[test]

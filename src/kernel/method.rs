@@ -6,7 +6,7 @@ use std::str::FromStr;
 use nalgebra::Point3;
 use serde::Deserialize;
 
-use super::{check_tolerance, BruteForce, Grid, KernelEvaluator};
+use super::{check_tolerance, BruteForce, Fgt, Grid, KernelEvaluator};
 
 /// The ways of computing the kernel sums.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Deserialize)]
@@ -16,17 +16,23 @@ pub enum Method {
     Brute,
     /// The truncated direct sum over a cell lattice ([`Grid`]).
     Grid,
+    /// The paper's fast Gauss transform ([`Fgt::new`]).
+    Fgt,
+    /// Per box pair the cheaper of direct sum and expansion ([`Fgt::hybrid`]).
+    Hybrid,
 }
 
 impl Method {
     /// Every method, in the order of [`Method::name`]s in messages.
-    pub const ALL: [Method; 2] = [Method::Brute, Method::Grid];
+    pub const ALL: [Method; 4] = [Method::Brute, Method::Grid, Method::Fgt, Method::Hybrid];
 
     /// The snake_case name (as in scene files).
     pub fn name(self) -> &'static str {
         match self {
             Method::Brute => "brute",
             Method::Grid => "grid",
+            Method::Fgt => "fgt",
+            Method::Hybrid => "hybrid",
         }
     }
 }
@@ -73,6 +79,8 @@ pub fn build(
     match method {
         Method::Brute => Box::new(BruteForce::new(targets, alpha)),
         Method::Grid => Box::new(Grid::new(targets, alpha, tolerance)),
+        Method::Fgt => Box::new(Fgt::new(targets, alpha, tolerance)),
+        Method::Hybrid => Box::new(Fgt::hybrid(targets, alpha, tolerance)),
     }
 }
 

@@ -27,6 +27,7 @@
 mod brute;
 mod direct;
 mod exp;
+mod fgt;
 mod grid;
 mod lattice;
 mod method;
@@ -36,6 +37,7 @@ pub(crate) mod simd;
 use std::sync::Arc;
 
 pub use brute::BruteForce;
+pub use fgt::Fgt;
 pub use grid::Grid;
 pub use method::{build, Method};
 pub use moments::{KernelMoments, MomentEntry};
