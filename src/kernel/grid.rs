@@ -9,6 +9,7 @@
 //! sum over the pairs within `R` and the accuracy contract of [`crate::kernel`] holds with
 //! the cut-off error alone (plus the 1e-15 relative error of the exponential).
 
+use super::auto::{DIRECT_COST, INTERACTION_COST};
 use super::direct::{self, Points};
 use super::lattice::{cell_box, interactions, Interaction, SourceBins, TargetLattice, LANES};
 use super::simd::Isa;
@@ -23,6 +24,10 @@ use nalgebra::{Point3, Vector3};
 /// source cell, which only pays while the cells are well filled (measured on the mug at
 /// densities 2 and 8: the break-even lies between 10 and 40).
 const MIN_TARGETS_PER_HALF_CELL: f64 = 24.0;
+
+/// The share of the interacting cells' pairs that the leaf bounds leave to the pair loop
+/// (measured on the mug: 0.4 to 0.6 at densities 2 to 8).
+const VISITED_FRACTION: f64 = 0.5;
 
 /// The truncated direct sum over a cell lattice (see the module docs).
 #[derive(Clone, Debug)]
@@ -56,6 +61,36 @@ impl Grid {
     /// The cell side, m.
     pub fn cell_side(&self) -> f64 {
         self.lattice.side
+    }
+
+    /// The (object sample, hand sample) pairs of the interacting cells: an upper bound of the
+    /// pair loop's work.
+    fn pairs_visited(&self, pairs: &[Interaction], bins: &[SourceBins]) -> f64 {
+        pairs
+            .iter()
+            .map(|&(tc, block, sc)| {
+                let sources = bins[block as usize].count(sc as usize);
+                self.lattice.cells[tc as usize].slots() as f64 * sources as f64
+            })
+            .sum()
+    }
+
+    /// The modelled cost (vector operations) of one evaluation with the object samples
+    /// themselves as the hand samples: a hand sampled at the same radius as the object and
+    /// touching it everywhere. [`crate::kernel::Method::Auto`] compares it with the other
+    /// methods' (see `auto.rs` for the calibration).
+    pub fn model_cost(&self) -> f64 {
+        self.model_cost_for(&[&self.targets])
+    }
+
+    pub fn model_cost_for(&self, sources: &[&[Point3<f64>]]) -> f64 {
+        let bins: Vec<SourceBins> = sources
+            .iter()
+            .map(|s| SourceBins::new(s, 1.0 / self.lattice.side))
+            .collect();
+        let pairs = interactions(&self.lattice, &bins, self.reach);
+        let blocks_x_sources = self.pairs_visited(&pairs, &bins) / LANES as f64;
+        blocks_x_sources * DIRECT_COST * VISITED_FRACTION + pairs.len() as f64 * INTERACTION_COST
     }
 
     /// The entries of one target cell from its interactions (sorted by link block), in
@@ -162,14 +197,7 @@ impl KernelEvaluator for Grid {
             SourceBins::new(s.points, inv_side)
         });
         let pairs = interactions(&self.lattice, &bins, self.reach);
-        // The pairs of the visited cells bound the pair loop's work.
-        let work: f64 = pairs
-            .iter()
-            .map(|&(tc, block, sc)| {
-                let sources = bins[block as usize].count(sc as usize);
-                self.lattice.cells[tc as usize].len as f64 * sources as f64
-            })
-            .sum();
+        let work = self.pairs_visited(&pairs, &bins);
         let tasks: Vec<&[Interaction]> = pairs.chunk_by(|p, q| p.0 == q.0).collect();
         let parts = map_by_work(&tasks, work, |task| self.cell_moments(task, &bins));
         let (lattice, side) = (&self.lattice, self.lattice.side);

@@ -6,12 +6,14 @@ use std::str::FromStr;
 use nalgebra::Point3;
 use serde::Deserialize;
 
-use super::{check_tolerance, BruteForce, Fgt, Grid, KernelEvaluator};
+use super::{check_tolerance, Auto, BruteForce, Fgt, Grid, KernelEvaluator};
 
 /// The ways of computing the kernel sums.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Method {
+    /// Per kernel width, the fast method with the smallest modelled cost ([`Auto`]).
+    Auto,
     /// Every pair, libm's exp: the reference.
     Brute,
     /// The truncated direct sum over a cell lattice ([`Grid`]).
@@ -24,11 +26,18 @@ pub enum Method {
 
 impl Method {
     /// Every method, in the order of [`Method::name`]s in messages.
-    pub const ALL: [Method; 4] = [Method::Brute, Method::Grid, Method::Fgt, Method::Hybrid];
+    pub const ALL: [Method; 5] = [
+        Method::Auto,
+        Method::Brute,
+        Method::Grid,
+        Method::Fgt,
+        Method::Hybrid,
+    ];
 
     /// The snake_case name (as in scene files).
     pub fn name(self) -> &'static str {
         match self {
+            Method::Auto => "auto",
             Method::Brute => "brute",
             Method::Grid => "grid",
             Method::Fgt => "fgt",
@@ -77,6 +86,7 @@ pub fn build(
     }
     assert!(alpha > 0.0 && alpha.is_finite(), "kernel width {alpha} m^2");
     match method {
+        Method::Auto => Box::new(Auto::new(targets, alpha, tolerance)),
         Method::Brute => Box::new(BruteForce::new(targets, alpha)),
         Method::Grid => Box::new(Grid::new(targets, alpha, tolerance)),
         Method::Fgt => Box::new(Fgt::new(targets, alpha, tolerance)),
@@ -102,6 +112,6 @@ mod tests {
         assert!("fast"
             .parse::<Method>()
             .unwrap_err()
-            .contains("brute, grid"));
+            .contains("auto, brute, grid, fgt, hybrid"));
     }
 }

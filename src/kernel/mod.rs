@@ -24,6 +24,7 @@
 //! units of the kernel width. Pairs farther apart than [`cutoff_radius`] are dropped: there
 //! `K <= tol` and `|x - y| K <= tol sqrt(alpha)`.
 
+mod auto;
 mod brute;
 mod direct;
 mod exp;
@@ -36,6 +37,7 @@ pub(crate) mod simd;
 
 use std::sync::Arc;
 
+pub use auto::Auto;
 pub use brute::BruteForce;
 pub use fgt::Fgt;
 pub use grid::Grid;

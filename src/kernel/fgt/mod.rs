@@ -25,6 +25,7 @@ mod hermite;
 
 use nalgebra::{Point3, Vector3};
 
+use super::auto::{DIRECT_COST, INTERACTION_COST, VECTOR_LANES};
 use super::direct::{self, Points};
 use super::grid::merge_by_target;
 use super::lattice::{cell_box, interactions, Interaction, Key, SourceBins, TargetLattice, LANES};
@@ -39,11 +40,9 @@ use bound::Tails;
 /// [`bound::MAX_ORDER`] for every box offset within reach.
 const HALF_SIDES: [f64; 4] = [0.25, 0.125, 0.0625, 0.03125];
 
-/// Cost model of [`Fgt::hybrid`], in vector operations (measured on this machine's AVX-512:
-/// the pair loop does one hand sample against 8 object samples in about 35).
-const DIRECT_COST: f64 = 35.0;
-/// Vector lanes of the translation's inner loops (length `q`).
-const LANES_F64: usize = 8;
+/// The share of the interacting boxes' pairs that the leaf bounds leave to the pair loop
+/// (boxes are smaller than the grid's cells, so fewer pairs are pruned).
+const VISITED_FRACTION: f64 = 0.7;
 
 /// Everything that depends on alpha: the box lattice, the order per box offset and the
 /// Hermite functions at every box offset.
@@ -127,9 +126,16 @@ impl Plan {
         k.map(|c| &self.hermite[(c + self.span) as usize][..])
     }
 
-    /// Vector operations of one translation of order `q`.
+    /// Vector operations of one translation of order `q` (three `q x q` by `q x q^2`
+    /// products and the index rotations).
     fn translate_cost(q: usize) -> f64 {
-        (3 * q * q * q * q.div_ceil(LANES_F64)) as f64
+        (3 * q * q * (q * q).div_ceil(VECTOR_LANES) + 4 * q * q * q) as f64
+    }
+
+    /// Vector operations of the Hermite moments of one hand sample.
+    fn moments_cost(&self) -> f64 {
+        let p = self.p;
+        (p * (p * p).div_ceil(VECTOR_LANES) + p * p) as f64
     }
 
     /// Vector operations of evaluating an order-`q` local expansion at one block of targets.
@@ -216,8 +222,8 @@ impl Fgt {
             let start = modes.len();
             let (mut saving, mut q_eff) = (0.0, 0);
             for &pair in group {
-                let direct =
-                    (blocks * bins[pair.1 as usize].count(pair.2 as usize)) as f64 * DIRECT_COST;
+                let count = bins[pair.1 as usize].count(pair.2 as usize);
+                let direct = (blocks * count) as f64 * DIRECT_COST * VISITED_FRACTION;
                 match expand(pair) {
                     Mode::Expand(q) if Plan::translate_cost(q) < direct => {
                         saving += direct - Plan::translate_cost(q);
@@ -232,6 +238,47 @@ impl Fgt {
             }
         }
         modes
+    }
+
+    /// The modelled cost (vector operations) of one evaluation with the object samples
+    /// themselves as the hand samples, like [`crate::kernel::Grid::model_cost`].
+    pub fn model_cost(&self) -> f64 {
+        self.model_cost_for(&[&self.targets])
+    }
+
+    pub fn model_cost_for(&self, sources: &[&[Point3<f64>]]) -> f64 {
+        let bins: Vec<SourceBins> = sources
+            .iter()
+            .map(|s| SourceBins::new(s, 1.0 / self.plan.lattice.side))
+            .collect();
+        let pairs = interactions(&self.plan.lattice, &bins, self.reach);
+        let modes = self.modes(&pairs, &bins);
+        let mut cost = pairs.len() as f64 * INTERACTION_COST;
+        let mut expanded: Vec<Vec<bool>> = bins.iter().map(|b| vec![false; b.len()]).collect();
+        let mut start = 0;
+        for group in pairs.chunk_by(|a, b| (a.0, a.1) == (b.0, b.1)) {
+            let blocks = (self.plan.lattice.cells[group[0].0 as usize].slots() / LANES) as f64;
+            let mut q_eff = 0;
+            for (&(_, b, sc), &mode) in group.iter().zip(&modes[start..]) {
+                let count = bins[b as usize].count(sc as usize) as f64;
+                match mode {
+                    Mode::Direct => cost += blocks * count * DIRECT_COST * VISITED_FRACTION,
+                    Mode::Expand(q) => {
+                        cost += Plan::translate_cost(q);
+                        q_eff = q_eff.max(q);
+                        if !expanded[b as usize][sc as usize] {
+                            expanded[b as usize][sc as usize] = true;
+                            cost += count * self.plan.moments_cost();
+                        }
+                    }
+                }
+            }
+            if q_eff > 0 {
+                cost += blocks * Plan::evaluate_cost(q_eff);
+            }
+            start += group.len();
+        }
+        cost
     }
 
     /// The Hermite moments of every (block, source cell) some pair expands, indexed
