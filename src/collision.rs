@@ -9,7 +9,7 @@ use nalgebra::{Isometry3, Point3};
 use parry3d_f64::query::{self, PointProjection, PointQuery, PointQueryWithLocation};
 use parry3d_f64::shape::{TriMesh as ParryTriMesh, TriMeshFlags};
 
-use crate::mesh::TriMesh;
+use crate::mesh::{MeshError, TriMesh, IN_MEMORY};
 use crate::robot::{ConvexHull, Robot};
 
 /// The object mesh prepared for distance and containment queries.
@@ -32,12 +32,16 @@ pub struct LinkClearance {
 impl ObjectShape {
     /// Builds the query structure; duplicate vertices (STL repeats them) are merged so the
     /// surface is oriented and an inside can be told from an outside.
-    pub fn new(mesh: &TriMesh) -> Result<ObjectShape, String> {
+    pub fn new(mesh: &TriMesh) -> Result<ObjectShape, MeshError> {
         let flags = TriMeshFlags::MERGE_DUPLICATE_VERTICES
             | TriMeshFlags::DELETE_DEGENERATE_TRIANGLES
             | TriMeshFlags::ORIENTED;
         let shape = ParryTriMesh::with_flags(mesh.vertices.clone(), mesh.triangles.clone(), flags)
-            .map_err(|e| format!("the object mesh cannot be used for collision checks: {e:?}"))?;
+            .map_err(|e| MeshError::Parse {
+                origin: IN_MEMORY.to_owned(),
+                format: "mesh",
+                reason: format!("it cannot be used for collision checks ({e:?})"),
+            })?;
         Ok(ObjectShape { shape })
     }
 
@@ -80,6 +84,26 @@ impl ObjectShape {
             distance: 0.0,
             intersects: true,
             penetration,
+        }
+    }
+
+    /// The closest points `(on the object, on the hull)` between the object and a hull placed
+    /// at `pose` (planning frame), or `None` when they touch or intersect.
+    pub fn closest_points(
+        &self,
+        hull: &ConvexHull,
+        pose: &Isometry3<f64>,
+    ) -> Option<(Point3<f64>, Point3<f64>)> {
+        let found = query::closest_points(
+            &Isometry3::identity(),
+            &self.shape,
+            pose,
+            &hull.polyhedron,
+            f64::MAX,
+        );
+        match found {
+            Ok(query::ClosestPoints::WithinMargin(a, b)) if a != b => Some((a, b)),
+            _ => None,
         }
     }
 

@@ -7,9 +7,12 @@ use std::path::Path;
 
 use serde::Serialize;
 
-use crate::metrics::GraspMetrics;
+use crate::closing::Stop;
+use crate::kernel::plane_integral;
+use crate::metrics::{Evaluation, EvaluationError, GraspMetrics};
 use crate::planner::Outcome;
 use crate::robot::Robot;
+use crate::scene::Scene;
 use crate::setup::Setup;
 
 #[derive(Serialize)]
@@ -30,6 +33,15 @@ pub struct PlanReport {
     pub parameters: Parameters,
     pub robot: RobotFile,
     pub object: ObjectFile,
+    /// What the closing stage did ([`crate::closing`]); absent when it did not run.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub closing: Option<Closing>,
+    /// Does the grasp hold? The evaluation independent of the optimiser ([`crate::metrics`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub evaluation: Option<Evaluation>,
+    /// Why the grasp could not be evaluated, when it could not.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub evaluation_error: Option<String>,
 }
 
 /// Q_inf = min_d G_d (Eq. 1, 6), in the paper's units.
@@ -43,6 +55,57 @@ pub struct QInf {
     /// At the final pose, with the last alpha of the continuation.
     pub final_at_alpha_final: f64,
     pub alpha_final_m2: f64,
+    /// `initial / (pi alpha)` and `final_at_alpha_final / (pi alpha_final)`: Q_inf in units that
+    /// compare across alpha (the kernel integral of a plane grows as `pi alpha`).
+    pub initial_over_pi_alpha: f64,
+    pub final_over_pi_alpha: f64,
+}
+
+/// The closing stage: rounds, and per joint variable how it closed.
+#[derive(Serialize)]
+pub struct Closing {
+    pub rounds: usize,
+    pub joints: Vec<ClosingJoint>,
+}
+
+#[derive(Serialize)]
+pub struct ClosingJoint {
+    pub joint: String,
+    /// +1 or -1: the closing direction; 0: the joint does not close.
+    pub direction: f64,
+    /// How far it moved, rad or m.
+    pub travel: f64,
+    /// `not_closing`, `contact`, `self_contact` or `limit`.
+    pub stop: String,
+}
+
+impl Closing {
+    fn of(robot: &Robot, outcome: &Outcome) -> Option<Closing> {
+        if outcome.closing.is_empty() {
+            return None;
+        }
+        let joints = robot
+            .dofs
+            .iter()
+            .zip(&outcome.closing)
+            .map(|(dof, c)| ClosingJoint {
+                joint: dof.name.clone(),
+                direction: c.direction,
+                travel: c.travel,
+                stop: match c.stop {
+                    Stop::NotClosing => "not_closing",
+                    Stop::Contact => "contact",
+                    Stop::SelfContact => "self_contact",
+                    Stop::Limit => "limit",
+                }
+                .to_string(),
+            })
+            .collect();
+        Some(Closing {
+            rounds: outcome.closing_rounds,
+            joints,
+        })
+    }
 }
 
 #[derive(Serialize)]
@@ -97,6 +160,47 @@ pub struct Parameters {
     pub seed: u64,
 }
 
+impl Timing {
+    fn of(outcome: &Outcome) -> Timing {
+        let total = outcome.total_time.as_secs_f64();
+        Timing {
+            total_s: total,
+            mean_iteration_ms: if outcome.iterations > 0 {
+                total * 1e3 / outcome.iterations as f64
+            } else {
+                0.0
+            },
+            kernel_share: if total > 0.0 {
+                outcome.kernel_time.as_secs_f64() / total
+            } else {
+                0.0
+            },
+        }
+    }
+}
+
+impl Parameters {
+    /// The effective values of the scene's parameters.
+    fn of(scene: &Scene) -> Parameters {
+        Parameters {
+            radius_m: scene.sampling.radius,
+            alpha_m2: scene.kernel.alpha,
+            alpha_min_m2: scene.alpha_min(),
+            alpha_shrink: scene.kernel.alpha_shrink,
+            alpha_stage_iterations: scene.kernel.alpha_stage_iterations,
+            friction: scene.wrench.friction,
+            directions: format!("{:?}", scene.wrench.directions).to_lowercase(),
+            direction_count: scene.wrench.count,
+            torque_length_m: scene.wrench.torque_length,
+            barrier_object_d0_m: scene.object_d0(),
+            barrier_self_d0_m: scene.barrier.self_d0,
+            barrier_weight: scene.barrier.weight,
+            max_iterations: scene.solver.max_iterations,
+            seed: scene.seed,
+        }
+    }
+}
+
 #[derive(Serialize)]
 pub struct RobotFile {
     pub urdf: String,
@@ -111,12 +215,16 @@ pub struct ObjectFile {
 }
 
 impl PlanReport {
-    pub fn new(setup: &Setup, outcome: &Outcome, metrics: &GraspMetrics) -> PlanReport {
+    pub fn new(
+        setup: &Setup,
+        outcome: &Outcome,
+        metrics: &GraspMetrics,
+        evaluation: Result<Evaluation, EvaluationError>,
+    ) -> PlanReport {
         let scene = &setup.scene;
         let cfg = &outcome.configuration;
         let t = cfg.base.translation.vector;
         let r = cfg.base.rotation.coords; // (x, y, z, w)
-        let total = outcome.total_time.as_secs_f64();
         PlanReport {
             status: outcome.status.name().to_string(),
             failure: match &outcome.status {
@@ -129,6 +237,9 @@ impl PlanReport {
                 final_: outcome.q_inf_final,
                 final_at_alpha_final: outcome.q_inf_final_alpha,
                 alpha_final_m2: outcome.alpha_final,
+                initial_over_pi_alpha: outcome.q_inf_initial / plane_integral(scene.kernel.alpha),
+                final_over_pi_alpha: outcome.q_inf_final_alpha
+                    / plane_integral(outcome.alpha_final),
             },
             collision: Collision {
                 min_distance_m: metrics.min_sample_distance,
@@ -149,35 +260,8 @@ impl PlanReport {
                 object: setup.object_samples.len(),
                 hand: setup.hand_sample_count(),
             },
-            timing: Timing {
-                total_s: total,
-                mean_iteration_ms: if outcome.iterations > 0 {
-                    total * 1e3 / outcome.iterations as f64
-                } else {
-                    0.0
-                },
-                kernel_share: if total > 0.0 {
-                    outcome.kernel_time.as_secs_f64() / total
-                } else {
-                    0.0
-                },
-            },
-            parameters: Parameters {
-                radius_m: scene.sampling.radius,
-                alpha_m2: scene.kernel.alpha,
-                alpha_min_m2: scene.alpha_min(),
-                alpha_shrink: scene.kernel.alpha_shrink,
-                alpha_stage_iterations: scene.kernel.alpha_stage_iterations,
-                friction: scene.wrench.friction,
-                directions: format!("{:?}", scene.wrench.directions).to_lowercase(),
-                direction_count: scene.wrench.count,
-                torque_length_m: scene.wrench.torque_length,
-                barrier_object_d0_m: scene.object_d0(),
-                barrier_self_d0_m: scene.barrier.self_d0,
-                barrier_weight: scene.barrier.weight,
-                max_iterations: scene.solver.max_iterations,
-                seed: scene.seed,
-            },
+            timing: Timing::of(outcome),
+            parameters: Parameters::of(scene),
             robot: RobotFile {
                 urdf: setup.robot.urdf.display().to_string(),
             },
@@ -190,6 +274,9 @@ impl PlanReport {
                     setup.object.translation.z,
                 ],
             },
+            closing: Closing::of(&setup.robot, outcome),
+            evaluation_error: evaluation.as_ref().err().map(ToString::to_string),
+            evaluation: evaluation.ok(),
         }
     }
 
