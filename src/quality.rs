@@ -20,29 +20,14 @@ use crate::kinematics::LinkJacobian;
 use crate::mesh::SurfaceSamples;
 use crate::wrench::SupportTable;
 
-/// `G_d` for every wrench direction and its Jacobian.
+/// `G_d` for every wrench direction and its Jacobian (`Q_inf = min_d G_d` is
+/// [`crate::sqp::min`] of `g`).
 #[derive(Clone, Debug)]
 pub struct Quality {
     /// `G_d`, one per direction (N m^4-ish units: support value times area squared).
     pub g: Vec<f64>,
     /// `dG_d / dtheta`, `D x n`.
     pub jacobian: DMatrix<f64>,
-}
-
-impl Quality {
-    /// `Q_inf = min_d G_d` and the binding direction `d`.
-    pub fn q_inf(&self) -> (f64, usize) {
-        self.g.iter().enumerate().fold(
-            (f64::INFINITY, 0),
-            |best, (d, &v)| {
-                if v < best.0 {
-                    (v, d)
-                } else {
-                    best
-                }
-            },
-        )
-    }
 }
 
 /// Evaluates `G_d` and `dG_d/dtheta` from the kernel moments.
