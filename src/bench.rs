@@ -5,18 +5,24 @@
 //! scene's initial configuration and kernel width (`kernel.alpha`), every method makes one
 //! full evaluation: the kernel moments and [`quality::evaluate`] (`G_d` and its Jacobian for
 //! all directions). Times are the best of several repetitions after a warm-up.
+//!
+//! The plan benchmark (`grasp-viz bench plan`, [`plan_bench`]) plans the scene with every
+//! method at every density: the paper's Figures 3 and 4.
+
+mod plan;
+
+pub use plan::{plan_bench, plan_csv, plan_table, PlanBenchRow, PLAN_BRUTE_MAX_PAIRS};
 
 use std::fmt::Write as _;
 use std::time::{Duration, Instant};
 
 use nalgebra::{DMatrix, Point3};
 
-use crate::kernel::{self, cutoff_radius, KernelEvaluator, Method, SourceLink, DEFAULT_TOLERANCE};
+use crate::kernel::{self, cutoff_radius, KernelEvaluator, Method, SourceLink};
 use crate::kinematics::{link_jacobians, LinkJacobian};
 use crate::quality::{self, Quality};
-use crate::scene::{DirectionSet, Scene};
+use crate::scene::Scene;
 use crate::setup::{Setup, SetupError};
-use crate::wrench::{support_table, SupportTable, WrenchDirections};
 
 /// Brute force runs only up to this many pairs (`N M`): beyond it one evaluation would take
 /// many minutes. Its rows are then marked skipped, and the other methods have no speedup or
@@ -54,56 +60,55 @@ pub struct KernelBenchRow {
 /// Why the benchmark could not run.
 #[derive(Debug, thiserror::Error)]
 pub enum BenchError {
-    #[error("kernel benchmark at density {density}: {source}")]
+    #[error("benchmark at density {density}: {source}")]
     Setup {
         density: u32,
         #[source]
         source: SetupError,
     },
-    #[error("kernel benchmark: density {0} is not in 1..=64")]
+    #[error("benchmark: density {0} is not in 1..=64")]
     Density(u32),
+    #[error("plan benchmark at density {density} with kernel {method}: {source}")]
+    Plan {
+        density: u32,
+        method: Method,
+        #[source]
+        source: Box<crate::pipeline::Error>,
+    },
 }
 
-/// Everything one density needs: the samples, the support table and the hand at the initial
-/// configuration.
+/// `scene` loaded and sampled at the relative density `density` (`r = 0.01 / density` m).
+fn load_at_density(scene: &Scene, density: u32) -> Result<Setup, BenchError> {
+    if !(1..=64).contains(&density) {
+        return Err(BenchError::Density(density));
+    }
+    let mut scene = scene.clone();
+    scene.sampling.radius = 0.01 / density as f64;
+    Setup::load(scene).map_err(|source| BenchError::Setup { density, source })
+}
+
+/// Everything one density needs: the samples (with their support table) and the hand at
+/// the initial configuration.
 struct Fixture {
     setup: Setup,
-    support: SupportTable,
     world: Vec<Option<Vec<Point3<f64>>>>,
     jacobians: Vec<LinkJacobian>,
     alpha: f64,
+    tolerance: f64,
 }
 
 impl Fixture {
     fn load(scene: &Scene, density: u32) -> Result<Fixture, BenchError> {
-        if !(1..=64).contains(&density) {
-            return Err(BenchError::Density(density));
-        }
-        let mut scene = scene.clone();
-        scene.sampling.radius = 0.01 / density as f64;
-        let setup = Setup::load(scene).map_err(|source| BenchError::Setup { density, source })?;
-        let wrench = &setup.scene.wrench;
-        let directions = match wrench.directions {
-            DirectionSet::Sphere => WrenchDirections::sphere(wrench.count),
-            DirectionSet::Force98 => WrenchDirections::force98(),
-        };
-        let samples = &setup.object_samples;
-        let support = support_table(
-            &directions,
-            &samples.points,
-            &samples.normals,
-            wrench.friction,
-            wrench.torque_length,
-        );
+        let setup = load_at_density(scene, density)?;
         let (poses, jacobians) = link_jacobians(&setup.robot, &setup.initial);
         let world = quality::world_samples(&setup.hand_samples, &poses);
-        let alpha = setup.scene.kernel.alpha;
+        let (alpha, tolerance) = (setup.scene.kernel.alpha, setup.scene.kernel.tolerance);
         Ok(Fixture {
             setup,
-            support,
             world,
             jacobians,
             alpha,
+            tolerance,
         })
     }
 
@@ -126,7 +131,7 @@ impl Fixture {
         let moments = evaluator.moments(&sources);
         let kernel_time = clock.elapsed();
         let q = quality::evaluate(
-            &self.support,
+            &self.setup.support,
             self.setup.object_samples.area_per_sample(),
             &moments,
             &weights,
@@ -184,7 +189,7 @@ pub fn kernel_bench(
         };
         let targets = &fx.setup.object_samples.points;
         let reference = if fx.pairs() <= BRUTE_MAX_PAIRS {
-            let mut brute = kernel::build(Method::Brute, targets, fx.alpha, DEFAULT_TOLERANCE);
+            let mut brute = kernel::build(Method::Brute, targets, fx.alpha, fx.tolerance);
             let (q, kernel_time, total) = fx.measure(brute.as_mut());
             rows.push(KernelBenchRow {
                 seconds: Some(total.as_secs_f64()),
@@ -199,13 +204,9 @@ pub fn kernel_bench(
             None
         };
         let (sources, _) = fx.sources();
-        let useful = useful_pairs(
-            targets,
-            &sources,
-            cutoff_radius(fx.alpha, DEFAULT_TOLERANCE),
-        );
+        let useful = useful_pairs(targets, &sources, cutoff_radius(fx.alpha, fx.tolerance));
         for &method in methods.iter().filter(|&&m| m != Method::Brute) {
-            let mut evaluator = kernel::build(method, targets, fx.alpha, DEFAULT_TOLERANCE);
+            let mut evaluator = kernel::build(method, targets, fx.alpha, fx.tolerance);
             let (q, kernel_time, total) = fx.measure(evaluator.as_mut());
             rows.push(KernelBenchRow {
                 seconds: Some(total.as_secs_f64()),

@@ -9,14 +9,16 @@ use clap::{Parser, Subcommand};
 use std::io::IsTerminal;
 use std::sync::atomic::{AtomicBool, Ordering};
 
+use crate::bench;
 use crate::export::mjcf::export_mjcf_from_result;
+use crate::kernel::Method;
 use crate::metrics::result_file::evaluate_result_file;
 use crate::metrics::Evaluation;
 use crate::pipeline::{self, exit, Error, Overrides};
 use crate::planner::Iterate;
 use crate::report::{write_atomically, PlanReport};
 use crate::robot::{Drive, Robot};
-use crate::scene::DEFAULT_RADIUS;
+use crate::scene::{Scene, DEFAULT_RADIUS};
 use crate::setup::Setup;
 use crate::viz;
 
@@ -109,6 +111,9 @@ pub enum Command {
     /// Export a grasp for a physics simulator.
     #[command(subcommand)]
     Export(Export),
+    /// Benchmarks of the kernel methods at relative densities k (r = 0.01 / k m).
+    #[command(subcommand)]
+    Bench(Bench),
     /// Load a scene (or a bare URDF) and print the robot and the object as the planner sees them.
     Inspect {
         /// A scene file (`scenes/*.toml`) or a URDF file (`*.urdf`).
@@ -124,6 +129,43 @@ pub enum Command {
 
 /// Set by Ctrl-C: the planner stops at the end of the current iteration.
 static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+
+/// The benchmarks ([`crate::bench`]); each prints a table and can write it as CSV.
+#[derive(Subcommand, Debug)]
+pub enum Bench {
+    /// One full evaluation (moments, G_d and its Jacobian) per method at the scene's initial
+    /// pose and alpha, against brute force measured in the same run.
+    Kernel {
+        /// The scene file.
+        scene: PathBuf,
+        #[command(flatten)]
+        options: BenchOptions,
+    },
+    /// A plan per density and method: mean SQP iteration time and final Q_inf.
+    Plan {
+        /// The scene file.
+        scene: PathBuf,
+        /// SQP iteration limit of each plan.
+        #[arg(long = "max-iters", default_value_t = 40)]
+        max_iterations: usize,
+        #[command(flatten)]
+        options: BenchOptions,
+    },
+}
+
+/// What both benchmarks take.
+#[derive(clap::Args, Debug)]
+pub struct BenchOptions {
+    /// Write the rows as CSV here (written whole).
+    #[arg(long)]
+    pub csv: Option<PathBuf>,
+    /// Relative densities k, comma-separated.
+    #[arg(long, value_delimiter = ',', default_value = "1,2,3,4,5,6,7,8")]
+    pub densities: Vec<u32>,
+    /// Kernel methods, comma-separated (brute force is the reference either way).
+    #[arg(long, value_delimiter = ',', default_value = "brute,auto,grid,fgt,hybrid", value_parser = pipeline::parse_method)]
+    pub methods: Vec<Method>,
+}
 
 /// The export formats.
 #[derive(Subcommand, Debug)]
@@ -192,6 +234,7 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
             );
             Ok(exit::SUCCESS)
         }
+        Command::Bench(bench) => run_bench(bench),
         Command::Inspect { path, radius, seed } => {
             let overrides = Overrides {
                 radius,
@@ -214,6 +257,37 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
             Ok(exit::SUCCESS)
         }
     }
+}
+
+/// Runs a benchmark, prints its table and writes its CSV.
+fn run_bench(bench: Bench) -> Result<u8, Error> {
+    let (scene, options) = match &bench {
+        Bench::Kernel { scene, options } | Bench::Plan { scene, options, .. } => (scene, options),
+    };
+    let scene = Scene::load(scene)?;
+    let (table, csv) = match &bench {
+        Bench::Kernel { .. } => {
+            let rows = bench::kernel_bench(&scene, &options.densities, &options.methods)?;
+            (bench::to_table(&rows), bench::to_csv(&rows))
+        }
+        Bench::Plan { max_iterations, .. } => {
+            let rows = bench::plan_bench(
+                &scene,
+                &options.densities,
+                &options.methods,
+                *max_iterations,
+            )?;
+            (bench::plan_table(&rows), bench::plan_csv(&rows))
+        }
+    };
+    print!("{table}");
+    if let Some(path) = &options.csv {
+        write_atomically(path, &csv).map_err(|source| Error::Output {
+            path: path.clone(),
+            source,
+        })?;
+    }
+    Ok(exit::SUCCESS)
 }
 
 /// Loads a scene with the command-line overrides, checks that the result can be written,

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
 use crate::export::mjcf::ExportError;
-use crate::kernel::BruteForce;
+use crate::kernel::{self, Method};
 use crate::metrics::result_file::ResultFileError;
 use crate::metrics::{evaluate_grasp, EvaluationParams, GraspMetrics};
 use crate::planner::{Iterate, PlanInput, Planner};
@@ -31,6 +31,15 @@ pub struct Overrides {
     /// Random seed (overrides `seed`).
     #[arg(long)]
     pub seed: Option<u64>,
+    /// How the kernel sums are computed: auto, brute, grid, fgt or hybrid (overrides
+    /// `kernel.method`).
+    #[arg(long = "kernel", value_name = "METHOD", value_parser = parse_method)]
+    pub kernel: Option<Method>,
+}
+
+/// A `--kernel` (or `--methods`) value: a method name, or an error listing the methods.
+pub fn parse_method(name: &str) -> Result<Method, String> {
+    name.parse()
 }
 
 /// A command-line value that cannot be used.
@@ -71,6 +80,9 @@ impl Overrides {
         if let Some(s) = self.seed {
             scene.seed = s;
         }
+        if let Some(method) = self.kernel {
+            scene.kernel.method = method;
+        }
         Ok(())
     }
 }
@@ -90,6 +102,8 @@ pub enum Error {
     ResultFile(#[from] ResultFileError),
     #[error(transparent)]
     Export(#[from] ExportError),
+    #[error(transparent)]
+    Bench(#[from] crate::bench::BenchError),
     #[error("scene {scene}: {source}; open the hand or change `robot.joints`")]
     Problem {
         scene: String,
@@ -144,9 +158,15 @@ pub fn plan(
     observer: &mut dyn FnMut(&Iterate),
 ) -> Result<PlanReport, Error> {
     let params = &setup.params;
-    let evaluator = BruteForce::new(&setup.object_samples.points, params.continuation.alpha);
+    let kernel = &setup.scene.kernel;
+    let evaluator = kernel::build(
+        kernel.method,
+        &setup.object_samples.points,
+        params.continuation.alpha,
+        kernel.tolerance,
+    );
     let objective = QInf::new(
-        Box::new(evaluator),
+        evaluator,
         &setup.hand_samples,
         &setup.support,
         setup.object_samples.area_per_sample(),

@@ -139,12 +139,24 @@ pub struct Outcome {
     pub alpha_final: f64,
     /// The kernel evaluator that was used.
     pub kernel_method: String,
+    /// Every alpha stage of the continuation with the kernel evaluator it used (`auto`
+    /// picks per stage), in order.
+    pub kernel_stages: Vec<KernelStage>,
     /// What the closing stage did to each joint variable (empty when it did not run), and in
     /// how many rounds.
     pub closing: Vec<DofClosing>,
     pub closing_rounds: usize,
     pub total_time: Duration,
     pub kernel_time: Duration,
+}
+
+/// One alpha stage and the kernel evaluator that computed it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct KernelStage {
+    /// Kernel width, m^2.
+    pub alpha: f64,
+    /// [`crate::kernel::KernelEvaluator::name`] (`auto:grid`, `brute`, ...).
+    pub method: String,
 }
 
 /// What the planner needs besides the problem: the data an iterate reports.
@@ -195,6 +207,17 @@ struct Run {
     failures: usize,
     /// Notable events since the last reported iterate; they go out with the next one.
     notes: Vec<String>,
+    kernel_stages: Vec<KernelStage>,
+}
+
+impl Run {
+    /// Records the stage that starts at `alpha` with the evaluator `method`, for the log and
+    /// the result file.
+    fn stage_started(&mut self, alpha: f64, method: String) {
+        self.notes
+            .push(format!("alpha {alpha:.3e} m^2: kernel sums by {method}"));
+        self.kernel_stages.push(KernelStage { alpha, method });
+    }
 }
 
 impl<'a, O: Objective> Planner<'a, O> {
@@ -232,7 +255,9 @@ impl<'a, O: Objective> Planner<'a, O> {
             stage_merits: Vec::new(),
             failures: 0,
             notes: Vec::new(),
+            kernel_stages: Vec::new(),
         };
+        run.stage_started(self.continuation.alpha(), self.problem.objective.method());
         let mut next_stage = false;
         while run.iteration < self.params.max_iterations {
             if std::mem::take(&mut next_stage) && !self.next_stage(&mut state, &mut run) {
@@ -283,6 +308,7 @@ impl<'a, O: Objective> Planner<'a, O> {
         let mut outcome = self.outcome(run.status, run.iteration, cfg, clock, q_inf_initial);
         outcome.closing_rounds = run.closing_rounds;
         outcome.closing = closing;
+        outcome.kernel_stages = run.kernel_stages;
         outcome
     }
 
@@ -374,6 +400,7 @@ impl<'a, O: Objective> Planner<'a, O> {
         run.notes.push(format!("alpha {from:.3e} -> {to:.3e} m^2"));
         run.stage_merits.clear();
         self.problem.objective.set_alpha(to);
+        run.stage_started(to, self.problem.objective.method());
         run.failures = 0;
         if self.sqp.restart(&mut self.problem, state) {
             return true;
@@ -410,7 +437,8 @@ impl<'a, O: Objective> Planner<'a, O> {
             self.params.torque_length,
             CONTACT_FORCE_MIN_STRENGTH,
         );
-        let structure: Structure = objective.structure();
+        // The cells of the accepted point's own evaluation, not of the last trial.
+        let structure: Structure = objective.structure(&point.state.objective);
         let closest = point.state.object.min_distance;
         Iterate {
             iteration: run.iteration_reported,
@@ -467,6 +495,7 @@ impl<'a, O: Objective> Planner<'a, O> {
             q_inf_final_alpha,
             alpha_final: alpha,
             kernel_method: self.problem.objective.method(),
+            kernel_stages: Vec::new(),
             closing: Vec::new(),
             closing_rounds: 0,
             total_time: clock.elapsed(),

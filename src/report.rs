@@ -31,6 +31,7 @@ pub struct PlanReport {
     pub samples: Samples,
     pub timing: Timing,
     pub parameters: Parameters,
+    pub kernel: Kernel,
     pub robot: RobotFile,
     pub object: ObjectFile,
     /// What the closing stage did ([`crate::closing`]); absent when it did not run.
@@ -140,6 +141,41 @@ pub struct Timing {
     pub mean_iteration_ms: f64,
     /// Share of the total spent in the kernel sums.
     pub kernel_share: f64,
+}
+
+/// How the kernel sums were computed: the scene's request and, per alpha stage, the
+/// evaluator that did it (`auto` picks per stage).
+#[derive(Serialize)]
+pub struct Kernel {
+    /// `kernel.method` (after `--kernel`).
+    pub method: String,
+    /// `kernel.tolerance`, relative to the kernel's total mass.
+    pub tolerance: f64,
+    pub stages: Vec<KernelStage>,
+}
+
+#[derive(Serialize)]
+pub struct KernelStage {
+    pub alpha_m2: f64,
+    /// The evaluator's name, e.g. `auto:grid`.
+    pub method: String,
+}
+
+impl Kernel {
+    fn of(scene: &Scene, outcome: &Outcome) -> Kernel {
+        Kernel {
+            method: scene.kernel.method.name().to_string(),
+            tolerance: scene.kernel.tolerance,
+            stages: outcome
+                .kernel_stages
+                .iter()
+                .map(|s| KernelStage {
+                    alpha_m2: s.alpha,
+                    method: s.method.clone(),
+                })
+                .collect(),
+        }
+    }
 }
 
 #[derive(Serialize)]
@@ -262,6 +298,7 @@ impl PlanReport {
             },
             timing: Timing::of(outcome),
             parameters: Parameters::of(scene),
+            kernel: Kernel::of(scene, outcome),
             robot: RobotFile {
                 urdf: setup.robot.urdf.display().to_string(),
             },

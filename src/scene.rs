@@ -9,6 +9,8 @@ use std::path::{Path, PathBuf};
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 use serde::Deserialize;
 
+use crate::kernel::{check_tolerance, Method, DEFAULT_TOLERANCE};
+
 /// Kernel width alpha of `K(d) = exp(-d^2 / alpha)`, m^2 (paper, Sec. VI).
 pub const DEFAULT_ALPHA: f64 = 1e-3;
 /// Poisson-disk radius r, m ("relative density 2" of the reference runs).
@@ -86,6 +88,12 @@ pub struct Kernel {
     pub alpha_min: Option<f64>,
     pub alpha_shrink: f64,
     pub alpha_stage_iterations: usize,
+    /// How the kernel sums are computed (`kernel.method`, default `auto`: per alpha stage the
+    /// fast method with the smallest modelled cost; see [`crate::kernel::Auto`]).
+    pub method: Method,
+    /// Error bound of the approximate methods, relative to the kernel's total mass (see
+    /// [`crate::kernel`]); brute force is exact.
+    pub tolerance: f64,
 }
 
 /// The collision barriers (Eq. 7 and the separating planes of Sec. IV-A).
@@ -293,6 +301,8 @@ struct KernelFile {
     alpha_min: Option<f64>,
     alpha_shrink: Option<f64>,
     alpha_stage_iterations: Option<usize>,
+    method: Option<String>,
+    tolerance: Option<f64>,
 }
 
 #[derive(Deserialize, Default)]
@@ -581,6 +591,17 @@ impl Check<'_> {
             alpha_stage_iterations: file
                 .alpha_stage_iterations
                 .unwrap_or(DEFAULT_ALPHA_STAGE_ITERATIONS),
+            method: match file.method {
+                Some(name) => name.parse().map_err(|e: String| {
+                    self.fail("kernel.method", format!("= \"{name}\": {e}"))
+                })?,
+                None => Method::Auto,
+            },
+            tolerance: {
+                let tolerance = file.tolerance.unwrap_or(DEFAULT_TOLERANCE);
+                check_tolerance(tolerance).map_err(|e| self.fail("kernel.tolerance", e))?;
+                tolerance
+            },
         })
     }
 

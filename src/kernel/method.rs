@@ -82,7 +82,7 @@ pub fn build(
     tolerance: f64,
 ) -> Box<dyn KernelEvaluator> {
     if let Err(e) = check_tolerance(tolerance) {
-        panic!("{e}");
+        panic!("kernel tolerance {e}");
     }
     assert!(alpha > 0.0 && alpha.is_finite(), "kernel width {alpha} m^2");
     match method {

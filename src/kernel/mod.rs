@@ -63,8 +63,8 @@ pub fn check_tolerance(tolerance: f64) -> Result<(), String> {
         Ok(())
     } else {
         Err(format!(
-            "kernel tolerance {tolerance} is outside [{lo:e}, {hi:e}] (an error bound relative \
-             to the kernel's total mass; the default is {DEFAULT_TOLERANCE:e})"
+            "= {tolerance} is outside [{lo:e}, {hi:e}]: give an error bound relative to the \
+             kernel's total mass (the default is {DEFAULT_TOLERANCE:e})"
         ))
     }
 }

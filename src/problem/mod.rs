@@ -56,8 +56,9 @@ pub trait Objective {
     /// touching it), for display.
     fn contact_strength(&self, state: &Self::State) -> Vec<f64>;
 
-    /// The cells the kernel sums used last (empty without any), for display.
-    fn structure(&self) -> Structure;
+    /// The cells the kernel sums used at the configuration of `state` (empty without any),
+    /// for display.
+    fn structure(&self, state: &Self::State) -> Structure;
 
     /// How `G_d` is computed, for logs and the result file (e.g. the kernel evaluator).
     fn method(&self) -> String;

@@ -38,6 +38,8 @@ pub struct QInf<'a> {
 #[derive(Clone, Debug)]
 pub struct QInfState {
     pub moments: KernelMoments,
+    /// The cells the evaluator used for these moments.
+    pub structure: Structure,
 }
 
 impl<'a> QInf<'a> {
@@ -95,7 +97,8 @@ impl Objective for QInf<'_> {
             .into_iter()
             .map(|v| v / scale)
             .collect();
-        (g, QInfState { moments })
+        let structure = self.evaluator.structure();
+        (g, QInfState { moments, structure })
     }
 
     fn jacobian(&self, state: &QInfState, jacobians: &[LinkJacobian]) -> DMatrix<f64> {
@@ -130,8 +133,8 @@ impl Objective for QInf<'_> {
             .collect()
     }
 
-    fn structure(&self) -> Structure {
-        self.evaluator.structure()
+    fn structure(&self, state: &QInfState) -> Structure {
+        state.structure.clone()
     }
 
     fn method(&self) -> String {

@@ -12,11 +12,13 @@
 use crate::common;
 
 use std::path::Path;
+use std::sync::atomic::AtomicBool;
 
 use grasp_viz::kernel::{
     build, BruteForce, KernelEvaluator, KernelMoments, Method, SourceLink, DEFAULT_TOLERANCE,
 };
 use grasp_viz::kinematics::{link_jacobians, Configuration, LinkJacobian};
+use grasp_viz::pipeline;
 use grasp_viz::quality::{evaluate, world_samples};
 use grasp_viz::scene::Scene;
 use grasp_viz::setup::Setup;
@@ -476,4 +478,36 @@ fn structure_changes_only_with_the_cells() {
             "{method}: cells shrink with alpha"
         );
     }
+}
+
+/// A short plan of the default scene with the fast method ends at a Q_inf within 1% of brute
+/// force's, and the result file names the method of every alpha stage.
+#[test]
+fn a_short_plan_with_auto_matches_brute_force() {
+    let plan = |method: Method| {
+        let mut scene = Scene::load(&common::repo().join("scenes/barrett_mug.toml")).unwrap();
+        scene.sampling.radius = 0.01;
+        scene.solver.max_iterations = 12;
+        scene.kernel.alpha_stage_iterations = 6;
+        scene.kernel.method = method;
+        let setup = Setup::load(scene).unwrap();
+        pipeline::plan(&setup, &AtomicBool::new(false), &mut |_| {}).unwrap()
+    };
+    let (brute, auto) = (plan(Method::Brute), plan(Method::Auto));
+    let (q_brute, q_auto) = (brute.q_inf.final_, auto.q_inf.final_);
+    assert!(
+        (q_auto - q_brute).abs() <= 0.01 * q_brute.abs(),
+        "final Q_inf: auto {q_auto:e}, brute force {q_brute:e}"
+    );
+    assert_eq!(auto.kernel.method, "auto");
+    assert!(auto.kernel.stages.len() >= 2, "two alpha stages");
+    for stage in &auto.kernel.stages {
+        assert!(
+            ["auto:grid", "auto:hybrid"].contains(&stage.method.as_str()),
+            "stage at alpha {:e}: {}",
+            stage.alpha_m2,
+            stage.method
+        );
+    }
+    assert!(brute.kernel.stages.iter().all(|s| s.method == "brute"));
 }

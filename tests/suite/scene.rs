@@ -78,6 +78,8 @@ fn defaults_and_paths() {
     assert!(scene.robot.urdf.is_absolute() && scene.robot.urdf.ends_with("hand.urdf"));
     assert_eq!(scene.sampling.radius, 0.005);
     assert_eq!(scene.kernel.alpha, 1e-3);
+    assert_eq!(scene.kernel.method, grasp_viz::kernel::Method::Auto);
+    assert_eq!(scene.kernel.tolerance, 1e-6);
     assert_eq!(scene.wrench.friction, 0.1);
     assert_eq!(scene.wrench.directions, DirectionSet::Sphere);
     assert_eq!(scene.wrench.count, 128);
@@ -153,6 +155,15 @@ fn negative_and_out_of_range_values_are_rejected() {
     assert_mentions(&msg, &["sampling.radius", "object.size"]);
     let msg = error_of(&GOOD.replace("size = 0.3", "size = 0"));
     assert_mentions(&msg, &["object.size", "> 0"]);
+    for bad in ["-1e-6", "nan", "0.5"] {
+        let msg = error_of(&format!("{GOOD}\n[kernel]\ntolerance = {bad}\n"));
+        assert_mentions(&msg, &["kernel.tolerance", "outside", "1e-6"]);
+    }
+    let msg = error_of(&format!("{GOOD}\n[kernel]\nmethod = \"fast\"\n"));
+    assert_mentions(
+        &msg,
+        &["kernel.method", "fast", "auto, brute, grid, fgt, hybrid"],
+    );
 }
 
 #[test]
