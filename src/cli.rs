@@ -267,7 +267,8 @@ fn run_bench(bench: Bench) -> Result<u8, Error> {
     let scene = Scene::load(scene)?;
     let (table, csv) = match &bench {
         Bench::Kernel { .. } => {
-            let rows = bench::kernel_bench(&scene, &options.densities, &options.methods)?;
+            let rows = bench::kernel_bench(&scene, &options.densities, &options.methods)
+                .map_err(Box::new)?;
             (bench::to_table(&rows), bench::to_csv(&rows))
         }
         Bench::Plan { max_iterations, .. } => {
@@ -276,7 +277,8 @@ fn run_bench(bench: Bench) -> Result<u8, Error> {
                 &options.densities,
                 &options.methods,
                 *max_iterations,
-            )?;
+            )
+            .map_err(Box::new)?;
             (bench::plan_table(&rows), bench::plan_csv(&rows))
         }
     };
