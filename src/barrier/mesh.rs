@@ -14,18 +14,25 @@ use crate::robot::Robot;
 /// `sum_l sum_{v in hull(l)} b(d(v))`, `d(v)` the distance from the world vertex `v` to the
 /// object surface (infeasible when `v` is inside). With the outward direction
 /// `n = (v - p) / d` from the closest surface point `p`, `dd/dtheta_k = n . (v_k + w_k x v)`.
+///
+/// Only the links with `near[l]` are visited (the projections are the cost): a link whose hull
+/// is outside the object and at least `d0` from its surface ([`ObjectShape::clearance`]) has
+/// no vertex inside or within `d0`, so it adds nothing.
 pub fn hull_vertex_barrier(
     object: &ObjectShape,
     robot: &Robot,
     poses: &[Isometry3<f64>],
     jacobians: &[LinkJacobian],
+    near: &[bool],
     d0: f64,
     weight: f64,
 ) -> BarrierValue {
     let dimension = jacobians.first().map_or(0, |j| j.linear.ncols());
     let mut acc = Accumulator::new(robot.links.len(), weight);
     for (l, (link, pose)) in robot.links.iter().zip(poses).enumerate() {
-        let Some(hull) = &link.hull else { continue };
+        let Some(hull) = link.hull.as_ref().filter(|_| near[l]) else {
+            continue;
+        };
         for v in &hull.mesh.vertices {
             let v = pose * v;
             let proj = object.project(&v);

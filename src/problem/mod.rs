@@ -166,17 +166,24 @@ impl<'a, O: Objective> GraspProblem<'a, O> {
         if samples.infeasible {
             return None;
         }
+        let clearance = self.object_shape.hand_clearance(robot, poses);
+        if clearance.iter().flatten().any(|c| c.intersects) {
+            return None;
+        }
+        // The exact check first: it tells which hulls are within the barrier's reach, and only
+        // their vertices need projecting onto the mesh.
         let d0 = self.settings.object_d0;
-        let vertices = hull_vertex_barrier(self.object_shape, robot, poses, jacobians, d0, 1.0);
+        let near: Vec<bool> = clearance
+            .iter()
+            .map(|c| c.is_some_and(|c| c.distance < d0))
+            .collect();
+        let vertices =
+            hull_vertex_barrier(self.object_shape, robot, poses, jacobians, &near, d0, 1.0);
         if vertices.infeasible {
             return None;
         }
         let self_collision = self.self_collision.evaluate(robot, poses, jacobians);
         if self_collision.infeasible {
-            return None;
-        }
-        let clearance = self.object_shape.hand_clearance(robot, poses);
-        if clearance.iter().flatten().any(|c| c.intersects) {
             return None;
         }
         Some((samples.plus(&vertices), self_collision))

@@ -490,14 +490,41 @@ fn hull_vertex_barrier_gradient_matches_finite_differences() {
     scene.sampling.radius = 0.02;
     let setup = grasp_viz::setup::Setup::load(scene).unwrap();
     let d0 = 0.03;
+    let all = vec![true; setup.robot.links.len()];
     let eval = |cfg: &grasp_viz::kinematics::Configuration| {
         let (poses, jac) = link_jacobians(&setup.robot, cfg);
-        hull_vertex_barrier(&setup.object_shape, &setup.robot, &poses, &jac, d0, 1.0)
+        hull_vertex_barrier(
+            &setup.object_shape,
+            &setup.robot,
+            &poses,
+            &jac,
+            &all,
+            d0,
+            1.0,
+        )
     };
     let mut cfg = setup.initial.clone();
     cfg.q = vec![0.2, 0.5, 0.6, 0.7];
     let b = eval(&cfg);
     assert!(!b.infeasible && b.value > 0.0, "{b:?}");
+    // Visiting only the hulls within d0 of the mesh (as the planner does) changes nothing.
+    let (poses, jac) = link_jacobians(&setup.robot, &cfg);
+    let near: Vec<bool> = (setup
+        .object_shape
+        .hand_clearance(&setup.robot, &poses)
+        .iter())
+    .map(|c| c.is_some_and(|c| c.distance < d0))
+    .collect();
+    let masked = hull_vertex_barrier(
+        &setup.object_shape,
+        &setup.robot,
+        &poses,
+        &jac,
+        &near,
+        d0,
+        1.0,
+    );
+    assert_eq!((masked.value, &masked.gradient), (b.value, &b.gradient));
     let scale = b.gradient.iter().fold(0.0f64, |m, g| m.max(g.abs()));
     let h = 1e-7;
     for k in 0..cfg.dimension() {
