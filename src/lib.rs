@@ -6,6 +6,7 @@
 
 pub mod barrier;
 pub mod batch;
+pub mod bench;
 pub mod cli;
 pub mod closing;
 pub mod collision;

@@ -10,6 +10,7 @@ mod bundled;
 mod closing;
 mod collision;
 mod evaluation;
+mod kernel;
 mod mesh;
 mod mutation;
 mod objects;
