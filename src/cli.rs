@@ -9,15 +9,20 @@ use clap::{Parser, Subcommand};
 use std::io::IsTerminal;
 use std::sync::atomic::{AtomicBool, Ordering};
 
+use crate::batch::{self, BatchOptions, Job, SceneRun, Shard};
+use crate::bench;
 use crate::export::mjcf::export_mjcf_from_result;
+use crate::kernel::Method;
 use crate::metrics::result_file::evaluate_result_file;
 use crate::metrics::Evaluation;
 use crate::pipeline::{self, exit, Error, Overrides};
 use crate::planner::Iterate;
 use crate::report::{write_atomically, PlanReport};
 use crate::robot::{Drive, Robot};
-use crate::scene::DEFAULT_RADIUS;
+use crate::scene::{Scene, DEFAULT_RADIUS};
 use crate::setup::Setup;
+use crate::summary::{self, SummaryRow};
+use crate::sweep::{self, Grid};
 use crate::viz;
 
 /// The terminal progress line: rewritten in place on a terminal, one line per 10 iterations
@@ -109,6 +114,86 @@ pub enum Command {
     /// Export a grasp for a physics simulator.
     #[command(subcommand)]
     Export(Export),
+    /// Plan many scenes, several at once, into one folder: a result file per scene and
+    /// `summary.csv` and `summary.md`. A failing scene is reported and the rest go on; scenes
+    /// whose result is already there are skipped (resume) unless `--force`.
+    Batch {
+        /// The scene files (their names, the file stems, must differ).
+        #[arg(required = true)]
+        scenes: Vec<PathBuf>,
+        /// The output folder (created if needed).
+        #[arg(long, default_value = "results/batch")]
+        out: PathBuf,
+        /// Scenes planned at once (default: the number of cores).
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// Record every plan to `<scene>.rrd` in the output folder.
+        #[arg(long)]
+        save_rrd: bool,
+        /// Plan scenes whose result is already there.
+        #[arg(long)]
+        force: bool,
+        /// Run only the K-th of N slices of the scene list (0 <= K < N): `--shard 0/4`; with
+        /// `env/N`, K is read from SLURM_ARRAY_TASK_ID or JOB_COMPLETION_INDEX.
+        #[arg(long, value_name = "K/N")]
+        shard: Option<String>,
+        #[command(flatten)]
+        overrides: Overrides,
+    },
+    /// Plan one scene over a grid of initial kernel widths and sample radii: a batch of runs
+    /// named `<scene>-alpha<A>-r<R>`, the summary, and SVG plots of Q_inf, Q1, iterations and
+    /// time against alpha and against the relative density.
+    Sweep {
+        /// The scene file.
+        scene: PathBuf,
+        /// Initial kernel widths in m^2, comma-separated: `--alpha 1e-3,5e-4,2.5e-4`.
+        #[arg(
+            long,
+            value_delimiter = ',',
+            required = true,
+            allow_negative_numbers = true
+        )]
+        alpha: Vec<f64>,
+        /// Poisson-disk radii in m, comma-separated: `--radius 0.01,0.005`.
+        #[arg(
+            long,
+            value_delimiter = ',',
+            required = true,
+            allow_negative_numbers = true
+        )]
+        radius: Vec<f64>,
+        /// The output folder (created if needed; default `results/sweep-<scene>`).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Runs at once (default: the number of cores).
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// Record every run to `<run>.rrd`: recordings of one application, so one viewer lists
+        /// the runs side by side (`rerun results/sweep-<scene>/*.rrd`).
+        #[arg(long)]
+        save_rrd: bool,
+        /// Plan runs whose result is already there.
+        #[arg(long)]
+        force: bool,
+        /// SQP iteration limit (overrides `solver.max_iterations`).
+        #[arg(long = "max-iters")]
+        max_iterations: Option<usize>,
+        /// Random seed (overrides `seed`).
+        #[arg(long)]
+        seed: Option<u64>,
+    },
+    /// Merge the results in one or more folders (e.g. a batch's shards) into one summary.
+    Summarize {
+        /// Folders with `*.result.json` files.
+        #[arg(required = true)]
+        folders: Vec<PathBuf>,
+        /// Write `summary.csv` and `summary.md` into this folder (default: print the table).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// Benchmarks of the kernel methods at relative densities k (r = 0.01 / k m).
+    #[command(subcommand)]
+    Bench(Bench),
     /// Load a scene (or a bare URDF) and print the robot and the object as the planner sees them.
     Inspect {
         /// A scene file (`scenes/*.toml`) or a URDF file (`*.urdf`).
@@ -124,6 +209,43 @@ pub enum Command {
 
 /// Set by Ctrl-C: the planner stops at the end of the current iteration.
 static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+
+/// The benchmarks ([`crate::bench`]); each prints a table and can write it as CSV.
+#[derive(Subcommand, Debug)]
+pub enum Bench {
+    /// One full evaluation (moments, G_d and its Jacobian) per method at the scene's initial
+    /// pose and alpha, against brute force measured in the same run.
+    Kernel {
+        /// The scene file.
+        scene: PathBuf,
+        #[command(flatten)]
+        options: BenchOptions,
+    },
+    /// A plan per density and method: mean SQP iteration time and final Q_inf.
+    Plan {
+        /// The scene file.
+        scene: PathBuf,
+        /// SQP iteration limit of each plan.
+        #[arg(long = "max-iters", default_value_t = 40)]
+        max_iterations: usize,
+        #[command(flatten)]
+        options: BenchOptions,
+    },
+}
+
+/// What both benchmarks take.
+#[derive(clap::Args, Debug)]
+pub struct BenchOptions {
+    /// Write the rows as CSV here (written whole).
+    #[arg(long)]
+    pub csv: Option<PathBuf>,
+    /// Relative densities k, comma-separated.
+    #[arg(long, value_delimiter = ',', default_value = "1,2,3,4,5,6,7,8")]
+    pub densities: Vec<u32>,
+    /// Kernel methods, comma-separated (brute force is the reference either way).
+    #[arg(long, value_delimiter = ',', default_value = "brute,auto,grid,fgt,hybrid", value_parser = pipeline::parse_method)]
+    pub methods: Vec<Method>,
+}
 
 /// The export formats.
 #[derive(Subcommand, Debug)]
@@ -195,6 +317,75 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
             );
             Ok(exit::SUCCESS)
         }
+        Command::Batch {
+            scenes,
+            out,
+            jobs,
+            save_rrd,
+            force,
+            shard,
+            overrides,
+        } => {
+            let options = BatchOptions {
+                out,
+                jobs: jobs.unwrap_or_else(cores),
+                save_rrd,
+                force,
+            };
+            let scenes = match shard {
+                Some(text) => Shard::parse(&text, |v| std::env::var(v).ok())?.select(&scenes),
+                None => scenes,
+            };
+            let jobs: Vec<Job> = scenes
+                .iter()
+                .map(|s| Job::of_scene(s, &overrides))
+                .collect();
+            let rows = run_batch(&jobs, &options)?;
+            Ok(batch_exit_code(&rows, jobs.len()))
+        }
+        Command::Sweep {
+            scene,
+            alpha,
+            radius,
+            out,
+            jobs,
+            save_rrd,
+            force,
+            max_iterations,
+            seed,
+        } => {
+            let grid = Grid::new(&alpha, &radius)?;
+            let base = Overrides {
+                max_iterations,
+                seed,
+                ..Overrides::default()
+            };
+            let runs = grid.jobs(&scene, &base);
+            let out = out.unwrap_or_else(|| {
+                Path::new(pipeline::OUTPUT_FOLDER)
+                    .join(format!("sweep-{}", batch::scene_name(&scene)))
+            });
+            let options = BatchOptions {
+                out,
+                jobs: jobs.unwrap_or_else(cores),
+                save_rrd,
+                force,
+            };
+            let rows = run_batch(&runs, &options)?;
+            for path in sweep::plot(&rows, &grid, &options.out)? {
+                println!("plot: {}", path.display());
+            }
+            Ok(batch_exit_code(&rows, runs.len()))
+        }
+        Command::Summarize { folders, out } => {
+            let rows = summary::summarize(&folders)?;
+            match out {
+                Some(folder) => write_summary(&folder, &rows)?,
+                None => print!("{}", summary::to_markdown(&rows)),
+            }
+            Ok(exit::SUCCESS)
+        }
+        Command::Bench(bench) => run_bench(bench),
         Command::Inspect { path, radius, seed } => {
             let overrides = Overrides {
                 radius,
@@ -217,6 +408,39 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
             Ok(exit::SUCCESS)
         }
     }
+}
+
+/// Runs a benchmark, prints its table and writes its CSV.
+fn run_bench(bench: Bench) -> Result<u8, Error> {
+    let (scene, options) = match &bench {
+        Bench::Kernel { scene, options } | Bench::Plan { scene, options, .. } => (scene, options),
+    };
+    let scene = Scene::load(scene)?;
+    let (table, csv) = match &bench {
+        Bench::Kernel { .. } => {
+            let rows = bench::kernel_bench(&scene, &options.densities, &options.methods)
+                .map_err(Box::new)?;
+            (bench::to_table(&rows), bench::to_csv(&rows))
+        }
+        Bench::Plan { max_iterations, .. } => {
+            let rows = bench::plan_bench(
+                &scene,
+                &options.densities,
+                &options.methods,
+                *max_iterations,
+            )
+            .map_err(Box::new)?;
+            (bench::plan_table(&rows), bench::plan_csv(&rows))
+        }
+    };
+    print!("{table}");
+    if let Some(path) = &options.csv {
+        write_atomically(path, &csv).map_err(|source| Error::Output {
+            path: path.clone(),
+            source,
+        })?;
+    }
+    Ok(exit::SUCCESS)
 }
 
 /// Loads a scene with the command-line overrides, checks that the result can be written,
@@ -260,6 +484,106 @@ fn finish_plan(setup: &Setup, report: &PlanReport, out: &Path) -> Result<u8, Err
     })
 }
 
+/// Runs the jobs of `batch` or `sweep` with a progress bar, writes `summary.csv` and
+/// `summary.md` of their rows into the output folder and prints the table.
+fn run_batch(jobs: &[Job], options: &BatchOptions) -> Result<Vec<SummaryRow>, Error> {
+    std::fs::create_dir_all(&options.out).map_err(|source| Error::Output {
+        path: options.out.clone(),
+        source,
+    })?;
+    let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::Relaxed));
+    let bar = indicatif::ProgressBar::new(jobs.len() as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} {msg}")
+            .expect("a valid template")
+            .progress_chars("=> "),
+    );
+    let running = std::sync::Mutex::new(Vec::<String>::new());
+    let show_running =
+        |list: &Vec<String>| bar.set_message(format!("running: {}", list.join(", ")));
+    let on_start = |job: &Job| {
+        let mut list = running.lock().expect("no panic while held");
+        list.push(job.name.clone());
+        show_running(&list);
+    };
+    let on_done = |job: &Job, run: &SceneRun| {
+        let mut list = running.lock().expect("no panic while held");
+        list.retain(|n| *n != job.name);
+        show_running(&list);
+        let line = describe_scene_run(run);
+        if bar.is_hidden() {
+            eprintln!("{line}");
+        } else {
+            bar.println(line);
+        }
+        bar.inc(1);
+    };
+    let runs = batch::run(jobs, options, &INTERRUPTED, &on_start, &on_done)?;
+    bar.finish_and_clear();
+    let rows: Vec<SummaryRow> = runs.iter().map(|r| r.row().clone()).collect();
+    write_summary(&options.out, &rows)?;
+    print!("{}", summary::to_markdown(&rows));
+    println!(
+        "results and summary.csv, summary.md in {}",
+        options.out.display()
+    );
+    Ok(rows)
+}
+
+/// The number of cores: the default number of runs at once.
+fn cores() -> usize {
+    std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+}
+
+/// The exit code of a batch of `expected` jobs that gave `rows`.
+fn batch_exit_code(rows: &[SummaryRow], expected: usize) -> u8 {
+    if INTERRUPTED.load(Ordering::Relaxed) {
+        exit::INTERRUPTED
+    } else if rows.len() == expected && rows.iter().all(SummaryRow::succeeded) {
+        exit::SUCCESS
+    } else {
+        exit::PLAN_FAILED
+    }
+}
+
+/// One line per finished scene of a batch.
+fn describe_scene_run(run: &SceneRun) -> String {
+    let row = run.row();
+    let what = match run {
+        SceneRun::Planned(_) => "planned",
+        SceneRun::Skipped(_) => "skipped (result already there; --force plans it again)",
+        SceneRun::Failed(_) => "FAILED",
+    };
+    match (&row.figures, &row.error) {
+        (_, Some(error)) => format!("{}: {what}: {error}", row.scene),
+        (Some(f), None) => format!(
+            "{}: {what}, {} after {} iterations, {:.1} s, holds in {} of 6 directions",
+            row.scene,
+            row.status,
+            f.iterations,
+            f.time_s,
+            f.hold_directions.map_or("?".into(), |n| n.to_string())
+        ),
+        (None, None) => format!("{}: {what}", row.scene),
+    }
+}
+
+/// Writes `summary.csv` and `summary.md` of `rows` into `folder`, each whole.
+fn write_summary(folder: &Path, rows: &[SummaryRow]) -> Result<(), Error> {
+    std::fs::create_dir_all(folder).map_err(|source| Error::Output {
+        path: folder.to_path_buf(),
+        source,
+    })?;
+    for (name, text) in [
+        ("summary.csv", summary::to_csv(rows)),
+        ("summary.md", summary::to_markdown(rows)),
+    ] {
+        let path = folder.join(name);
+        write_atomically(&path, &text).map_err(|source| Error::Output { path, source })?;
+    }
+    Ok(())
+}
+
 /// `grasp-viz SCENE`: the plan with the viewer (see [`crate::viz`]).
 fn watch(args: WatchArgs) -> Result<u8, Error> {
     let scene = args
@@ -274,35 +598,27 @@ fn watch(args: WatchArgs) -> Result<u8, Error> {
     if sinks.is_empty() {
         sinks = viz::Sinks::default_for(pipeline::default_output(&setup.scene.name, ".rrd")?);
     }
-    let (rec, warnings) = viz::recording(&setup.scene.name, &sinks);
+    let (streams, warnings) = viz::recording(&setup.scene.name, &sinks);
     for w in &warnings {
         eprintln!("warning: {w}");
     }
-    let Some(rec) = rec else {
+    if streams.is_empty() {
         eprintln!("warning: no viewer or recording: planning without one");
         let report = pipeline::plan(&setup, &INTERRUPTED, &mut progress_line())?;
         return finish_plan(&setup, &report, &out);
-    };
-    let viewer = viz::Viewer::start(rec, viz::SceneData::new(&setup));
-    // The planner in a thread of its own; it hands each iterate to the viz thread's channel.
-    let report = std::thread::scope(|s| {
-        let planner = s.spawn(|| {
-            let mut to_viewer = viewer.observer();
-            let mut progress = progress_line();
-            pipeline::plan(&setup, &INTERRUPTED, &mut |it: &Iterate| {
-                to_viewer(it);
-                progress(it);
-            })
-        });
-        match planner.join() {
-            Ok(report) => report,
-            Err(panic) => std::panic::resume_unwind(panic),
-        }
-    })?;
-    let summary = report.summary_markdown(&setup.scene.name);
-    for w in viewer.finish(summary, sinks.save.as_deref()) {
+    }
+    let mut progress = progress_line();
+    let (report, warnings) = viz::plan_with_recording(
+        &setup,
+        streams,
+        &INTERRUPTED,
+        &mut progress,
+        sinks.save.as_deref(),
+    );
+    for w in warnings {
         eprintln!("warning: {w}");
     }
+    let report = report?;
     let code = finish_plan(&setup, &report, &out)?;
     if let Some(path) = &sinks.save {
         println!(

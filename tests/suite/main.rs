@@ -5,12 +5,16 @@
 mod common;
 
 mod barrier;
+mod batch;
 mod bundled;
+mod closing;
 mod collision;
 mod evaluation;
+mod kernel;
 mod mesh;
 mod mjcf;
 mod mutation;
+mod objects;
 mod planner;
 mod quality;
 mod robot_fixtures;
