@@ -3,12 +3,12 @@
 //! the V-HACD convex decomposition it replaced.
 //!
 //! ```text
-//! cargo run --release --example tile_deviation                      # the bundled objects
+//! cargo run --release --example tile_deviation                      # every scene's object
 //! cargo run --release --example tile_deviation -- MESH SIZE [MESH SIZE ...]
 //! ```
 //!
-//! Each object is normalised to SIZE m (the scene's `object.size`; by default the bundled
-//! objects at sizes the Barrett wraps: mug 0.12, bottle 0.15, hourglass 0.13, torus 0.12 m).
+//! Each object is normalised to SIZE m (by default every mesh of `scenes/*.toml` at its scene's
+//! `object.size`).
 //! Every convex part is measured on its hull vertices and on samples of each hull face at most
 //! [`SPACING`] apart for the tiles (twice as fine as the tiler's own 1 mm check), 2 mm for
 //! V-HACD's parts: a point's outward deviation is its distance to the mesh when it is outside,
@@ -24,6 +24,7 @@ use std::time::Instant;
 use grasp_viz::collision::ObjectShape;
 use grasp_viz::export::tiles::{face_samples, surface_tiles, winding_number, TileParams};
 use grasp_viz::mesh::{self, NormalizedMesh, TriMesh};
+use grasp_viz::scene::Scene;
 use nalgebra::Point3;
 use parry3d_f64::transformation::vhacd::{VHACDParameters, VHACD};
 use rayon::prelude::*;
@@ -100,19 +101,30 @@ fn report(method: &str, object: &NormalizedMesh, parts: &[TriMesh], spacing: f64
     );
 }
 
+/// The object and size of every scene in `scenes/` (each mesh once, at its first scene's size,
+/// in file-name order).
+fn bundled_objects() -> Vec<(PathBuf, f64)> {
+    let folder = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&folder)
+        .expect("the scenes folder")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    let mut objects: Vec<(PathBuf, f64)> = Vec::new();
+    for file in files {
+        let scene = Scene::load(&file).unwrap_or_else(|e| panic!("{e}"));
+        if !objects.iter().any(|(mesh, _)| *mesh == scene.object.mesh) {
+            objects.push((scene.object.mesh, scene.object.size));
+        }
+    }
+    objects
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("objects");
     let objects: Vec<(PathBuf, f64)> = if args.is_empty() {
-        [
-            ("mug.obj", 0.12),
-            ("bottle.stl", 0.15),
-            ("hourglass.obj", 0.13),
-            ("torus.obj", 0.12),
-        ]
-        .iter()
-        .map(|(name, size)| (root.join(name), *size))
-        .collect()
+        bundled_objects()
     } else {
         args.chunks(2)
             .map(|pair| match pair {
