@@ -5,6 +5,7 @@
 //! Data flows one way: [`scene`] -> [`robot`] + [`mesh`] samples ([`setup`]) -> planner.
 
 pub mod barrier;
+pub mod batch;
 pub mod bench;
 pub mod cli;
 pub mod closing;
@@ -25,5 +26,7 @@ pub mod robot;
 pub mod scene;
 pub mod setup;
 pub mod sqp;
+pub mod summary;
+pub mod sweep;
 pub mod viz;
 pub mod wrench;

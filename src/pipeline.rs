@@ -104,6 +104,12 @@ pub enum Error {
     Export(#[from] ExportError),
     #[error(transparent)]
     Bench(#[from] Box<crate::bench::BenchError>),
+    #[error(transparent)]
+    Batch(#[from] crate::batch::BatchError),
+    #[error(transparent)]
+    Summary(#[from] crate::summary::SummaryError),
+    #[error(transparent)]
+    Sweep(#[from] crate::sweep::SweepError),
     #[error("scene {scene}: {source}; open the hand or change `robot.joints`")]
     Problem {
         scene: String,
@@ -127,7 +133,8 @@ pub mod exit {
     /// Bad input: a command-line value, the scene, a URDF or a mesh, or an initial pose in
     /// collision. Nothing was planned.
     pub const BAD_INPUT: u8 = 2;
-    /// The plan failed (the result is written with `"status": "failed"`).
+    /// The plan failed (the result is written with `"status": "failed"`); for `batch`: some
+    /// scene failed (bad input or a failed plan), the others were planned.
     pub const PLAN_FAILED: u8 = 3;
     /// Interrupted by Ctrl-C (the result is written with `"status": "interrupted"`).
     pub const INTERRUPTED: u8 = 130;
@@ -137,7 +144,10 @@ impl Error {
     /// The exit code for this error ([`exit`]).
     pub fn exit_code(&self) -> u8 {
         match self {
-            Error::Output { .. } | Error::Export(ExportError::Io { .. }) => exit::OUTPUT,
+            Error::Output { .. }
+            | Error::Export(ExportError::Io { .. })
+            | Error::Summary(crate::summary::SummaryError::Read { .. })
+            | Error::Sweep(crate::sweep::SweepError::Write { .. }) => exit::OUTPUT,
             _ => exit::BAD_INPUT,
         }
     }
