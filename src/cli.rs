@@ -114,9 +114,6 @@ pub enum Command {
     /// Export a grasp for a physics simulator.
     #[command(subcommand)]
     Export(Export),
-    /// Benchmarks of the kernel methods at relative densities k (r = 0.01 / k m).
-    #[command(subcommand)]
-    Bench(Bench),
     /// Plan many scenes, several at once, into one folder: a result file per scene and
     /// `summary.csv` and `summary.md`. A failing scene is reported and the rest go on; scenes
     /// whose result is already there are skipped (resume) unless `--force`.
@@ -194,6 +191,9 @@ pub enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+    /// Benchmarks of the kernel methods at relative densities k (r = 0.01 / k m).
+    #[command(subcommand)]
+    Bench(Bench),
     /// Load a scene (or a bare URDF) and print the robot and the object as the planner sees them.
     Inspect {
         /// A scene file (`scenes/*.toml`) or a URDF file (`*.urdf`).
@@ -314,7 +314,6 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
             );
             Ok(exit::SUCCESS)
         }
-        Command::Bench(bench) => run_bench(bench),
         Command::Batch {
             scenes,
             out,
@@ -383,6 +382,7 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
             }
             Ok(exit::SUCCESS)
         }
+        Command::Bench(bench) => run_bench(bench),
         Command::Inspect { path, radius, seed } => {
             let overrides = Overrides {
                 radius,

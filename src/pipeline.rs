@@ -103,13 +103,13 @@ pub enum Error {
     #[error(transparent)]
     Export(#[from] ExportError),
     #[error(transparent)]
-    Bench(#[from] Box<crate::bench::BenchError>),
-    #[error(transparent)]
     Batch(#[from] crate::batch::BatchError),
     #[error(transparent)]
     Summary(#[from] crate::summary::SummaryError),
     #[error(transparent)]
     Sweep(#[from] crate::sweep::SweepError),
+    #[error(transparent)]
+    Bench(#[from] Box<crate::bench::BenchError>),
     #[error("scene {scene}: {source}; open the hand or change `robot.joints`")]
     Problem {
         scene: String,
