@@ -124,15 +124,8 @@ pub enum Command {
         /// The output folder (created if needed).
         #[arg(long, default_value = "results/batch")]
         out: PathBuf,
-        /// Scenes planned at once (default: the number of cores).
-        #[arg(long)]
-        jobs: Option<usize>,
-        /// Record every plan to `<scene>.rrd` in the output folder.
-        #[arg(long)]
-        save_rrd: bool,
-        /// Plan scenes whose result is already there.
-        #[arg(long)]
-        force: bool,
+        #[command(flatten)]
+        runs: RunFlags,
         /// Run only the K-th of N slices of the scene list (0 <= K < N): `--shard 0/4`; with
         /// `env/N`, K is read from SLURM_ARRAY_TASK_ID or JOB_COMPLETION_INDEX.
         #[arg(long, value_name = "K/N")]
@@ -165,16 +158,8 @@ pub enum Command {
         /// The output folder (created if needed; default `results/sweep-<scene>`).
         #[arg(long)]
         out: Option<PathBuf>,
-        /// Runs at once (default: the number of cores).
-        #[arg(long)]
-        jobs: Option<usize>,
-        /// Record every run to `<run>.rrd`: recordings of one application, so one viewer lists
-        /// the runs side by side (`rerun results/sweep-<scene>/*.rrd`).
-        #[arg(long)]
-        save_rrd: bool,
-        /// Plan runs whose result is already there.
-        #[arg(long)]
-        force: bool,
+        #[command(flatten)]
+        runs: RunFlags,
         /// SQP iteration limit (overrides `solver.max_iterations`).
         #[arg(long = "max-iters")]
         max_iterations: Option<usize>,
@@ -205,6 +190,34 @@ pub enum Command {
         #[arg(long)]
         seed: Option<u64>,
     },
+}
+
+/// How the runs of `batch` and `sweep` go.
+#[derive(clap::Args, Debug)]
+pub struct RunFlags {
+    /// Runs at once (default: the number of cores).
+    #[arg(long)]
+    jobs: Option<usize>,
+    /// Record every run to `<run>.rrd` in the output folder: recordings of one application, so
+    /// one viewer lists the runs side by side (`rerun DIR/*.rrd`).
+    #[arg(long)]
+    save_rrd: bool,
+    /// Plan runs whose result is already there.
+    #[arg(long)]
+    force: bool,
+}
+
+impl RunFlags {
+    fn options(self, out: PathBuf) -> BatchOptions {
+        BatchOptions {
+            out,
+            jobs: self
+                .jobs
+                .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
+            save_rrd: self.save_rrd,
+            force: self.force,
+        }
+    }
 }
 
 /// Set by Ctrl-C: the planner stops at the end of the current iteration.
@@ -320,18 +333,11 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
         Command::Batch {
             scenes,
             out,
-            jobs,
-            save_rrd,
-            force,
+            runs,
             shard,
             overrides,
         } => {
-            let options = BatchOptions {
-                out,
-                jobs: jobs.unwrap_or_else(cores),
-                save_rrd,
-                force,
-            };
+            let options = runs.options(out);
             let scenes = match shard {
                 Some(text) => Shard::parse(&text, |v| std::env::var(v).ok())?.select(&scenes),
                 None => scenes,
@@ -348,9 +354,7 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
             alpha,
             radius,
             out,
-            jobs,
-            save_rrd,
-            force,
+            runs: flags,
             max_iterations,
             seed,
         } => {
@@ -365,12 +369,7 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
                 Path::new(pipeline::OUTPUT_FOLDER)
                     .join(format!("sweep-{}", batch::scene_name(&scene)))
             });
-            let options = BatchOptions {
-                out,
-                jobs: jobs.unwrap_or_else(cores),
-                save_rrd,
-                force,
-            };
+            let options = flags.options(out);
             let rows = run_batch(&runs, &options)?;
             for path in sweep::plot(&rows, &grid, &options.out)? {
                 println!("plot: {}", path.display());
@@ -528,11 +527,6 @@ fn run_batch(jobs: &[Job], options: &BatchOptions) -> Result<Vec<SummaryRow>, Er
         options.out.display()
     );
     Ok(rows)
-}
-
-/// The number of cores: the default number of runs at once.
-fn cores() -> usize {
-    std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
 }
 
 /// The exit code of a batch of `expected` jobs that gave `rows`.
