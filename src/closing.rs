@@ -147,34 +147,39 @@ impl<'a> Closer<'a> {
             c.q[k] += direction * t;
             c
         };
-        if let Some(stop) = self.blocked(&trial(full), k) {
-            // Bisect for the longest part of the step that keeps its distance.
-            let (mut lo, mut hi) = (0.0, full);
-            for _ in 0..BISECTIONS {
-                let mid = 0.5 * (lo + hi);
-                if self.blocked(&trial(mid), k).is_some() {
-                    hi = mid;
-                } else {
-                    lo = mid;
+        let distance = match self.check(&trial(full), k) {
+            Ok(distance) => distance,
+            Err(stop) => {
+                // Bisect for the longest part of the step that keeps its distance.
+                let (mut lo, mut hi) = (0.0, full);
+                for _ in 0..BISECTIONS {
+                    let mid = 0.5 * (lo + hi);
+                    if self.check(&trial(mid), k).is_err() {
+                        hi = mid;
+                    } else {
+                        lo = mid;
+                    }
                 }
+                *cfg = trial(lo);
+                return (lo, Some(stop));
             }
-            *cfg = trial(lo);
-            return (lo, Some(stop));
-        }
+        };
         *cfg = trial(full);
-        if self.touches(cfg, k) {
+        if distance <= self.settings.contact_gap {
             return (full, Some(Stop::Contact));
         }
         (full, at_limit.then_some(Stop::Limit))
     }
 
-    /// `Some(kind)` when a link moved by `k` comes closer to the object than half the contact
-    /// gap, or intersects another link, at `cfg`. Keeping that small distance leaves every
-    /// stop strictly collision-free for the planner's barriers too.
-    fn blocked(&self, cfg: &Configuration, k: usize) -> Option<Stop> {
+    /// The distance (m) between the object and the links moved by `k` at `cfg`, or why `cfg`
+    /// is blocked: a link comes closer to the object than half the contact gap (`Contact`), or
+    /// intersects another link (`SelfContact`). Keeping that small distance leaves every stop
+    /// strictly collision-free for the planner's barriers too.
+    fn check(&self, cfg: &Configuration, k: usize) -> Result<f64, Stop> {
         let poses = link_poses(self.robot, cfg);
-        if self.distance(&poses, k) < 0.5 * self.settings.contact_gap {
-            return Some(Stop::Contact);
+        let distance = self.distance(&poses, k);
+        if distance < 0.5 * self.settings.contact_gap {
+            return Err(Stop::Contact);
         }
         let moved = &self.moved[k];
         let meets = self
@@ -182,7 +187,11 @@ impl<'a> Closer<'a> {
             .iter()
             .filter(|(p, q)| moved.contains(p) || moved.contains(q))
             .any(|&(p, q)| self.hulls_intersect(&poses, p, q));
-        meets.then_some(Stop::SelfContact)
+        if meets {
+            Err(Stop::SelfContact)
+        } else {
+            Ok(distance)
+        }
     }
 
     fn hulls_intersect(&self, poses: &[Isometry3<f64>], p: usize, q: usize) -> bool {
