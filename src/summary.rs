@@ -147,8 +147,13 @@ pub enum SummaryError {
 pub const RESULT_SUFFIX: &str = ".result.json";
 pub const ERROR_SUFFIX: &str = ".error.json";
 
-fn read(path: &Path) -> Result<String, SummaryError> {
-    std::fs::read_to_string(path).map_err(|source| SummaryError::Read {
+/// The JSON file at `path` as a `T`.
+fn read_json<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, SummaryError> {
+    let text = std::fs::read_to_string(path).map_err(|source| SummaryError::Read {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    serde_json::from_str(&text).map_err(|source| SummaryError::Parse {
         path: path.to_path_buf(),
         source,
     })
@@ -163,11 +168,7 @@ fn file_stem(path: &str) -> String {
 impl SummaryRow {
     /// The row of the result file at `path`.
     pub fn from_result_file(path: &Path) -> Result<SummaryRow, SummaryError> {
-        let r: ResultFile =
-            serde_json::from_str(&read(path)?).map_err(|source| SummaryError::Parse {
-                path: path.to_path_buf(),
-                source,
-            })?;
+        let r: ResultFile = read_json(path)?;
         Ok(SummaryRow {
             scene: r.scene.name,
             object: file_stem(&r.object.mesh),
@@ -194,11 +195,7 @@ impl SummaryRow {
 
     /// The row of an error record at `path`.
     pub fn from_error_file(path: &Path) -> Result<SummaryRow, SummaryError> {
-        let e: ErrorRecord =
-            serde_json::from_str(&read(path)?).map_err(|source| SummaryError::Parse {
-                path: path.to_path_buf(),
-                source,
-            })?;
+        let e: ErrorRecord = read_json(path)?;
         Ok(SummaryRow::error(e.scene, e.error))
     }
 
