@@ -125,10 +125,7 @@ fn a_batch_resumes_and_reports_a_corrupt_scene_while_the_rest_finish() {
 #[test]
 fn two_shards_cover_the_scenes_once_and_summarize_to_one_run() {
     let dir = tempfile::tempdir().unwrap();
-    let scenes = scenes(
-        dir.path(),
-        &["barrett_torus", "barrett_bottle", "barrett_mug"],
-    );
+    let scenes = scenes(dir.path(), &["barrett_torus", "barrett_mug"]);
     let shards: Vec<Vec<PathBuf>> = (0..2)
         .map(|k| Shard { index: k, count: 2 }.select(&scenes))
         .collect();

@@ -69,6 +69,7 @@ fn every_bundled_scene_loads_and_starts_free_and_near() {
 /// same scenes, the same initial-pose rules. They are sampled at 1 cm here, since their own
 /// radius puts up to 57 000 samples on a 0.5 m object and the pose check does not use them.
 #[test]
+#[ignore = "slow tier: `cargo test --release -- --ignored` (CI runs it)"]
 fn the_paper_scenes_match_the_bundled_ones_and_start_free_and_near() {
     let scenes = scenes_in(&common::repo().join("scenes/paper"));
     assert_eq!(

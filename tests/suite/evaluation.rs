@@ -6,7 +6,6 @@ use crate::common;
 use std::path::{Path, PathBuf};
 
 use grasp_viz::collision::ObjectShape;
-use grasp_viz::export::mjcf::{export_mjcf, MjcfOptions};
 use grasp_viz::kinematics::{link_poses, Configuration};
 use grasp_viz::mesh::{self, NormalizedMesh, TriMesh};
 use grasp_viz::metrics::contacts::Contact;
@@ -517,108 +516,6 @@ fn bad_result_files_name_the_file_and_the_field() {
     value["joints"].as_object_mut().unwrap().remove("tip_1");
     std::fs::write(&path, value.to_string()).unwrap();
     assert_eq!(GraspFile::load(&path).unwrap().configuration, cfg);
-}
-
-// ---------------------------------------------------------------------------------------------
-// MuJoCo export
-
-#[test]
-fn the_mjcf_export_has_the_hand_tree_and_a_free_object() {
-    let robot = barrett();
-    let object = cylinder_object();
-    let cfg = barrett_wrap(&robot, &object);
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("wrap.xml");
-    let written = export_mjcf(&robot, &object, &cfg, &MjcfOptions::new(0.3, 0.5), &out).unwrap();
-    // The three flexions close (raising them pushes the fingers into the cylinder); the spread
-    // does not.
-    assert_eq!(written.closing, vec![0.0, 1.0, 1.0, 1.0]);
-    assert!(written.object_parts >= 1);
-
-    let text = std::fs::read_to_string(&out).unwrap();
-    let doc = roxmltree::Document::parse(&text).unwrap();
-    let named = |tag: &str, name: &str| {
-        doc.descendants()
-            .find(|n| n.has_tag_name(tag) && n.attribute("name") == Some(name))
-    };
-    let mesh_file = |mesh: &str| {
-        let asset = named("mesh", mesh).unwrap_or_else(|| panic!("mesh asset {mesh}"));
-        dir.path().join(asset.attribute("file").unwrap())
-    };
-    let bodies = doc.descendants().filter(|n| n.has_tag_name("body")).count();
-    assert_eq!(
-        bodies,
-        robot.links.len() + 1,
-        "one body per link and the object"
-    );
-    for link in &robot.links {
-        let body = named("body", &link.name).unwrap_or_else(|| panic!("body {}", link.name));
-        let geom = body
-            .children()
-            .find(|n| n.has_tag_name("geom"))
-            .unwrap_or_else(|| panic!("{} has no geom", link.name));
-        let file = mesh_file(geom.attribute("mesh").unwrap());
-        let loaded = TriMesh::load(&file).unwrap();
-        let hull = &link.hull.as_ref().unwrap().mesh;
-        assert_eq!(
-            loaded.vertices.len(),
-            hull.vertices.len(),
-            "{}",
-            file.display()
-        );
-        // Moving joints are in the body of their child link, with their axis.
-        if let Some(j) = link.parent_joint {
-            let joint = &robot.joints[j];
-            let element = body.children().find(|n| n.has_tag_name("joint"));
-            assert_eq!(
-                element.is_some(),
-                joint.kind != grasp_viz::robot::JointKind::Fixed,
-                "{}",
-                joint.name
-            );
-        }
-    }
-    let palm = named("body", "palm").unwrap();
-    assert!(palm.parent().unwrap().has_tag_name("worldbody"));
-    assert!(
-        palm.children().all(|n| !n.has_tag_name("joint")),
-        "the root is welded"
-    );
-
-    let body = named("body", "object").unwrap();
-    assert!(body.children().any(|n| n.has_tag_name("freejoint")));
-    let inertial = body
-        .children()
-        .find(|n| n.has_tag_name("inertial"))
-        .unwrap();
-    assert_eq!(inertial.attribute("mass"), Some("0.3"));
-    let parts = body
-        .children()
-        .filter(|n| n.has_tag_name("geom") && n.attribute("contype").is_none())
-        .count();
-    assert_eq!(parts, written.object_parts);
-    for m in &written.meshes {
-        assert!(m.is_file(), "{}", m.display());
-    }
-
-    let mimics = robot.joints.iter().filter(|j| j.mimics.is_some()).count();
-    let equalities = doc
-        .descendants()
-        .filter(|n| n.has_tag_name("joint") && n.attribute("joint1").is_some());
-    assert_eq!(equalities.count(), mimics);
-    let actuators = doc
-        .descendants()
-        .filter(|n| n.has_tag_name("position"))
-        .count();
-    assert_eq!(actuators, robot.dofs.len());
-    let key = named("key", "grasp").unwrap();
-    let qpos = key.attribute("qpos").unwrap().split_whitespace().count();
-    let moving = robot
-        .joints
-        .iter()
-        .filter(|j| j.kind != grasp_viz::robot::JointKind::Fixed)
-        .count();
-    assert_eq!(qpos, moving + 7);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -253,6 +253,7 @@ fn random_problem(seed: u64) -> Problem {
 }
 
 #[test]
+#[ignore = "slow tier: `cargo test --release -- --ignored` (CI runs it)"]
 fn fast_methods_match_brute_force_on_random_scenes() {
     for seed in [1, 2] {
         let problem = random_problem(seed);

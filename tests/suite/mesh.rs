@@ -6,7 +6,6 @@ use std::{
     fmt::Write as _,
     fs,
     path::{Path, PathBuf},
-    time::Instant,
 };
 
 use grasp_viz::mesh::{
@@ -641,24 +640,6 @@ fn expected_area_per_sample_factor_matches_a_large_square() {
          (EXPECTED_AREA_PER_SAMPLE_FACTOR = {EXPECTED_AREA_PER_SAMPLE_FACTOR})"
     );
     assert!((factor / EXPECTED_AREA_PER_SAMPLE_FACTOR - 1.0).abs() < 0.03);
-}
-
-/// Prints the sampling time of a 0.2 m² sphere at r = 5 mm:
-/// `cargo test --release mesh::sampling_time -- --ignored --nocapture`.
-#[test]
-#[ignore = "timing report, not a check"]
-fn sampling_time() {
-    let sphere = uv_sphere((0.2 / (4.0 * PI)).sqrt(), 64, 128);
-    for seed in 0..5 {
-        let start = Instant::now();
-        let samples = poisson_disk(&sphere, 0.005, seed).unwrap();
-        println!(
-            "{} samples of {:.3} m^2 at r = 0.005 m in {:?}",
-            samples.len(),
-            samples.surface_area,
-            start.elapsed()
-        );
-    }
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -7,8 +7,9 @@ use crate::evaluation::{barrett_wrap, cylinder_object, cylinder_x, CYLINDER};
 
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
 
-use grasp_viz::export::mjcf::export_mjcf_from_result;
+use grasp_viz::export::mjcf::{export_mjcf_from_result, MjcfExport};
 use grasp_viz::export::tiles::TileParams;
 use grasp_viz::mesh::TriMesh;
 use grasp_viz::metrics::result_file::GraspFile;
@@ -39,11 +40,19 @@ fn prism_outside(p: &Point3<f64>) -> f64 {
     sides.fold(p.x.abs() - half, f64::max)
 }
 
-/// The MJCF written for `result` into `dir`, parsed; with the export's summary.
-fn export(result: &Path, dir: &Path) -> (String, grasp_viz::export::mjcf::MjcfExport) {
-    let out = dir.join("wrap.xml");
-    let written = export_mjcf_from_result(result, &out, None, None).unwrap();
-    (std::fs::read_to_string(&out).unwrap(), written)
+/// The MJCF of tools/validation's wrap, its export summary and its folder. It is exported once
+/// (into the tests' scratch folder in target/) for the tests that read it: the convex tiling of
+/// the cylinder is most of the export's time.
+fn exported_wrap() -> &'static (String, MjcfExport, PathBuf) {
+    static WRAP: OnceLock<(String, MjcfExport, PathBuf)> = OnceLock::new();
+    WRAP.get_or_init(|| {
+        let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("mjcf_wrap");
+        std::fs::create_dir_all(&dir).unwrap();
+        let out = dir.join("wrap.xml");
+        let result = validation("barrett_cylinder_wrap.result.json");
+        let written = export_mjcf_from_result(&result, &out, None, None).unwrap();
+        (std::fs::read_to_string(&out).unwrap(), written, dir)
+    })
 }
 
 /// The moving joints with an actuator of their own: every joint that drives a DOF and mimics
@@ -61,9 +70,8 @@ fn actuated_joints(robot: &Robot) -> BTreeSet<String> {
 fn the_exported_wrap_has_a_body_per_link_an_actuator_per_dof_and_the_object_mass() {
     let result = validation("barrett_cylinder_wrap.result.json");
     let grasp = GraspFile::load(&result).unwrap();
-    let dir = tempfile::tempdir().unwrap();
-    let (text, written) = export(&result, dir.path());
-    let doc = roxmltree::Document::parse(&text).unwrap();
+    let (text, written, _) = exported_wrap();
+    let doc = roxmltree::Document::parse(text).unwrap();
     let elements = |tag: &'static str| doc.descendants().filter(move |n| n.has_tag_name(tag));
 
     let bodies: BTreeSet<&str> = elements("body")
@@ -114,13 +122,103 @@ fn the_exported_wrap_has_a_body_per_link_an_actuator_per_dof_and_the_object_mass
     assert_eq!(written.closing, vec![0.0, 1.0, 1.0, 1.0]);
 }
 
+/// The hand as a tree of bodies with the link hulls as meshes, the root welded, the object free.
+#[test]
+fn the_exported_wrap_has_the_hand_tree_and_a_free_object() {
+    let (text, written, dir) = exported_wrap();
+    let robot = &GraspFile::load(&validation("barrett_cylinder_wrap.result.json"))
+        .unwrap()
+        .robot;
+    // The three flexions close (raising them pushes the fingers into the cylinder); the spread
+    // does not.
+    assert_eq!(written.closing, vec![0.0, 1.0, 1.0, 1.0]);
+    assert!(written.object_parts >= 1);
+    let doc = roxmltree::Document::parse(text).unwrap();
+    let named = |tag: &str, name: &str| {
+        doc.descendants()
+            .find(|n| n.has_tag_name(tag) && n.attribute("name") == Some(name))
+    };
+    let mesh_file = |mesh: &str| {
+        let asset = named("mesh", mesh).unwrap_or_else(|| panic!("mesh asset {mesh}"));
+        dir.join(asset.attribute("file").unwrap())
+    };
+    let bodies = doc.descendants().filter(|n| n.has_tag_name("body")).count();
+    assert_eq!(
+        bodies,
+        robot.links.len() + 1,
+        "one body per link and the object"
+    );
+    for link in &robot.links {
+        let body = named("body", &link.name).unwrap_or_else(|| panic!("body {}", link.name));
+        let geom = body
+            .children()
+            .find(|n| n.has_tag_name("geom"))
+            .unwrap_or_else(|| panic!("{} has no geom", link.name));
+        let file = mesh_file(geom.attribute("mesh").unwrap());
+        let loaded = TriMesh::load(&file).unwrap();
+        let hull = &link.hull.as_ref().unwrap().mesh;
+        assert_eq!(
+            loaded.vertices.len(),
+            hull.vertices.len(),
+            "{}",
+            file.display()
+        );
+        // Moving joints are in the body of their child link, with their axis.
+        if let Some(j) = link.parent_joint {
+            let joint = &robot.joints[j];
+            let element = body.children().find(|n| n.has_tag_name("joint"));
+            assert_eq!(
+                element.is_some(),
+                joint.kind != grasp_viz::robot::JointKind::Fixed,
+                "{}",
+                joint.name
+            );
+        }
+    }
+    let palm = named("body", "palm").unwrap();
+    assert!(palm.parent().unwrap().has_tag_name("worldbody"));
+    assert!(
+        palm.children().all(|n| !n.has_tag_name("joint")),
+        "the root is welded"
+    );
+
+    let body = named("body", "object").unwrap();
+    assert!(body.children().any(|n| n.has_tag_name("freejoint")));
+    let parts = body
+        .children()
+        .filter(|n| n.has_tag_name("geom") && n.attribute("contype").is_none())
+        .count();
+    assert_eq!(parts, written.object_parts);
+    for m in &written.meshes {
+        assert!(m.is_file(), "{}", m.display());
+    }
+
+    let mimics = robot.joints.iter().filter(|j| j.mimics.is_some()).count();
+    let equalities = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("joint") && n.attribute("joint1").is_some());
+    assert_eq!(equalities.count(), mimics);
+    let actuators = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("position"))
+        .count();
+    assert_eq!(actuators, robot.dofs.len());
+    let key = named("key", "grasp").unwrap();
+    let qpos = key.attribute("qpos").unwrap().split_whitespace().count();
+    let moving = robot
+        .joints
+        .iter()
+        .filter(|j| j.kind != grasp_viz::robot::JointKind::Fixed)
+        .count();
+    assert_eq!(qpos, moving + 7);
+}
+
 #[test]
 fn every_tile_of_the_exported_cylinder_lies_inside_it_within_the_tolerance() {
     let result = validation("barrett_cylinder_wrap.result.json");
     let grasp = GraspFile::load(&result).unwrap();
-    let dir = tempfile::tempdir().unwrap();
-    let (text, written) = export(&result, dir.path());
-    let doc = roxmltree::Document::parse(&text).unwrap();
+    let (text, written, _) = exported_wrap();
+    let doc = roxmltree::Document::parse(text).unwrap();
     let tolerance = TileParams::default().tolerance;
     assert!(written.object_parts > 0);
     assert_eq!(written.object_uncovered, 0, "every triangle has a tile");

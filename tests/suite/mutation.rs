@@ -152,6 +152,7 @@ fn fuzz_urdf(name: &str, urdf: &Path, seed: u64) -> usize {
 }
 
 #[test]
+#[ignore = "slow tier: `cargo test --release -- --ignored` (CI runs it)"]
 fn mutated_urdfs_are_read_or_rejected_by_name() {
     let barrett = fuzz_urdf(
         "barrett urdf",
@@ -186,6 +187,7 @@ fn fuzz_mesh(name: &str, original: &[u8], extension: &str, seed: u64) -> usize {
 }
 
 #[test]
+#[ignore = "slow tier: `cargo test --release -- --ignored` (CI runs it)"]
 fn mutated_meshes_are_read_or_rejected_by_name() {
     let repo = common::repo();
     let obj = std::fs::read(repo.join("objects/torus.obj")).unwrap();

@@ -36,36 +36,50 @@ fn fingers(robot: &Robot, links: &[String]) -> std::collections::BTreeSet<usize>
         .collect()
 }
 
+/// Plans scene `name` at r = 1 cm for `iterations` SQP iterations and checks every iterate the
+/// observer sees (SQP iterations, then closing rounds) with the independent check.
+fn check_every_iterate(name: &str, iterations: usize) {
+    let setup = setup(name, 0.01, iterations);
+    let mut checked = 0;
+    let mut check = |it: &Iterate| {
+        let m = GraspMetrics::measure(&setup, &it.configuration, 1e-3);
+        assert_eq!(m.max_penetration, 0.0, "{name} iteration {}", it.iteration);
+        assert!(!m.self_collision, "{name} iteration {}", it.iteration);
+        assert!(
+            m.min_sample_distance > 0.0,
+            "{name} iteration {}",
+            it.iteration
+        );
+        checked += 1;
+    };
+    let report = plan(&setup, &AtomicBool::new(false), &mut check).unwrap();
+    // The observer sees every SQP iteration and then every closing round.
+    let rounds = report.closing.as_ref().map_or(0, |c| c.rounds);
+    assert_eq!(checked, report.iterations + rounds, "{name}");
+    assert!(report.iterations > 0, "{name}: no step was accepted");
+}
+
 #[test]
-fn every_accepted_iterate_is_collision_free_on_every_scene() {
-    for entry in std::fs::read_dir(common::repo().join("scenes")).unwrap() {
-        let name = entry.unwrap().file_name().into_string().unwrap();
-        if !name.ends_with(".toml") {
-            continue;
-        }
-        let setup = setup(&name, 0.01, 25);
-        let mut checked = 0;
-        let mut check = |it: &Iterate| {
-            let m = GraspMetrics::measure(&setup, &it.configuration, 1e-3);
-            assert_eq!(m.max_penetration, 0.0, "{name} iteration {}", it.iteration);
-            assert!(!m.self_collision, "{name} iteration {}", it.iteration);
-            assert!(
-                m.min_sample_distance > 0.0,
-                "{name} iteration {}",
-                it.iteration
-            );
-            checked += 1;
-        };
-        let report = plan(&setup, &AtomicBool::new(false), &mut check).unwrap();
-        // The observer sees every SQP iteration and then every closing round.
-        let rounds = report.closing.as_ref().map_or(0, |c| c.rounds);
-        assert_eq!(checked, report.iterations + rounds, "{name}");
-        assert!(report.iterations > 0, "{name}: no step was accepted");
+fn every_accepted_iterate_is_collision_free_on_a_barrett_and_a_shadow_scene() {
+    for name in ["barrett_hammer.toml", "shadow_wrench.toml"] {
+        check_every_iterate(name, 10);
     }
 }
 
-/// The README's default scene as it is (r = 5 mm): about 80 s of planning.
 #[test]
+#[ignore = "slow tier: `cargo test --release -- --ignored` (CI runs it)"]
+fn every_accepted_iterate_is_collision_free_on_every_scene() {
+    for entry in std::fs::read_dir(common::repo().join("scenes")).unwrap() {
+        let name = entry.unwrap().file_name().into_string().unwrap();
+        if name.ends_with(".toml") {
+            check_every_iterate(&name, 25);
+        }
+    }
+}
+
+/// The README's default scene as it is (r = 5 mm): about 20 s of planning.
+#[test]
+#[ignore = "slow tier: `cargo test --release -- --ignored` (CI runs it)"]
 fn the_default_scene_ends_in_a_touching_grasp() {
     let setup = setup("barrett_mug.toml", 0.005, 300);
     let report = plan(&setup, &AtomicBool::new(false), &mut |_| {}).unwrap();

@@ -2,7 +2,6 @@
 //! support table, and the direction sets.
 
 use std::f64::consts::PI;
-use std::time::Instant;
 
 use grasp_viz::wrench::{
     force_weight, optimal_force, scaled_wrench, support, support_table, WrenchDirections,
@@ -267,6 +266,14 @@ fn sphere_128_is_spread_and_deterministic() {
     assert!(angle > 44.0, "minimum pairwise angle {angle}°");
     let random = min_angle(&random_directions(128, 5));
     assert!(angle > 2.0 * random, "{angle}° vs random {random}°");
+    // No wrench is far from its nearest direction: the spread set covers the sphere better
+    // than random sets of the same size (estimated from 20 000 random probes).
+    let covering = covering_radius(set.as_slice(), 20_000, 7);
+    let random_covering = covering_radius(&random_directions(128, 5), 20_000, 7);
+    assert!(
+        covering < random_covering,
+        "covering radius {covering}° vs random {random_covering}°"
+    );
 
     let mean = set.iter().sum::<Vector6<f64>>() / 128.0;
     assert!(mean.norm() < 0.01, "mean direction {mean:?}");
@@ -299,47 +306,4 @@ fn force98_is_the_reference_set() {
     assert!(set
         .iter()
         .any(|w| (w.fixed_rows::<3>(0) - corner).norm() < 1e-15));
-}
-
-/// Prints the spread of `sphere(128)` against random points and the cost of a support table.
-/// Run with `cargo test --release wrench:: -- --ignored --nocapture`.
-#[test]
-#[ignore = "measurement report, no assertions"]
-fn report() {
-    let probes = 1_000_000;
-    let start = Instant::now();
-    let set = WrenchDirections::sphere(128);
-    println!("sphere(128) built in {:?}", start.elapsed());
-    println!(
-        "sphere(128): min angle {:.2}°, covering radius {:.2}° ({probes} probes)",
-        min_angle(set.as_slice()),
-        covering_radius(set.as_slice(), probes, 100),
-    );
-    for seed in 1..=5 {
-        let random = random_directions(128, seed);
-        println!(
-            "random 128 (seed {seed}): min angle {:.2}°, covering radius {:.2}°",
-            min_angle(&random),
-            covering_radius(&random, probes, 100),
-        );
-    }
-
-    let mut rng = ChaCha8Rng::seed_from_u64(6);
-    let points: Vec<Point3<f64>> = (0..10_000)
-        .map(|_| Point3::from(random_unit3(&mut rng).into_inner() * 0.15))
-        .collect();
-    let normals: Vec<_> = points
-        .iter()
-        .map(|p| Unit::new_normalize(p.coords))
-        .collect();
-    for _ in 0..3 {
-        let start = Instant::now();
-        let table = support_table(&set, &points, &normals, 0.1, 0.15);
-        println!(
-            "support_table {} x {}: {:?}",
-            table.direction_count(),
-            table.sample_count(),
-            start.elapsed()
-        );
-    }
 }
