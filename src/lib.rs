@@ -24,6 +24,7 @@ pub mod report;
 pub mod rng;
 pub mod robot;
 pub mod scene;
+pub mod selection;
 pub mod setup;
 pub mod sqp;
 pub mod summary;

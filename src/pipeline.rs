@@ -13,6 +13,7 @@ use crate::problem::{GraspProblem, ProblemError, QInf};
 use crate::report::{write_atomically, PlanReport};
 use crate::robot::RobotError;
 use crate::scene::{Scene, SceneError};
+use crate::selection::{Judge, Judgement};
 use crate::setup::{Setup, SetupError};
 
 /// Command-line values that win over the scene's, for tuning.
@@ -193,21 +194,24 @@ pub fn plan(
         scene: setup.scene.path.display().to_string(),
         source,
     })?;
+    let evaluation_params = EvaluationParams::from_scene(&setup.scene);
+    let evaluate = |cfg: &_| evaluate_grasp(&setup.robot, &setup.object, cfg, &evaluation_params);
+    let judge = |cfg: &_| {
+        evaluate(cfg)
+            .as_ref()
+            .map_or(Judgement::NOTHING, |e| e.judgement())
+    };
     let input = PlanInput {
         initial: &setup.initial,
         directions: &setup.directions,
         object_points: &setup.object_samples.points,
         object_normals: &setup.object_samples.normals,
+        judge: setup.scene.closing.keep_best.then_some(&judge as Judge),
     };
     let outcome = Planner::new(input, params.clone(), problem).run(stop, observer);
     let tolerance = setup.scene.solver.contact_tolerance;
     let metrics = GraspMetrics::measure(setup, &outcome.configuration, tolerance);
-    let evaluation = evaluate_grasp(
-        &setup.robot,
-        &setup.object,
-        &outcome.configuration,
-        &EvaluationParams::from_scene(&setup.scene),
-    );
+    let evaluation = evaluate(&outcome.configuration);
     Ok(PlanReport::new(setup, &outcome, &metrics, evaluation))
 }
 

@@ -14,6 +14,7 @@ use crate::continuation::{Continuation, Schedule};
 use crate::kernel::{Cell, Structure};
 use crate::kinematics::Configuration;
 use crate::problem::{BarrierSettings, GraspProblem, Objective, State};
+use crate::selection::{self, Candidate, Judge};
 use crate::sqp::{merit, min, Point, Progress, Sqp, SqpSettings, SqpState};
 use crate::wrench::{contact_forces, WrenchDirections};
 
@@ -146,6 +147,10 @@ pub struct Outcome {
     /// how many rounds.
     pub closing: Vec<DofClosing>,
     pub closing_rounds: usize,
+    /// Every stage end, closed and judged, when the plan had a judge ([`crate::selection`]),
+    /// and the one kept (the `configuration` above).
+    pub candidates: Vec<Candidate>,
+    pub chosen: Option<usize>,
     pub total_time: Duration,
     pub kernel_time: Duration,
 }
@@ -166,6 +171,9 @@ pub struct PlanInput<'a> {
     /// The object samples and their outward normals (planning frame).
     pub object_points: &'a [Point3<f64>],
     pub object_normals: &'a [nalgebra::Unit<Vector3<f64>>],
+    /// Ranks closed grasps; with one (and the closing stage on), the fingers are closed at the
+    /// end of every alpha stage and the best grasp is kept ([`crate::selection`]).
+    pub judge: Option<Judge<'a>>,
 }
 
 /// The planner for an objective (the paper's is [`crate::problem::QInf`]).
@@ -208,6 +216,8 @@ struct Run {
     /// Notable events since the last reported iterate; they go out with the next one.
     notes: Vec<String>,
     kernel_stages: Vec<KernelStage>,
+    /// The stage ends closed and judged so far.
+    candidates: Vec<Candidate>,
 }
 
 impl Run {
@@ -256,6 +266,7 @@ impl<'a, O: Objective> Planner<'a, O> {
             failures: 0,
             notes: Vec::new(),
             kernel_stages: Vec::new(),
+            candidates: Vec::new(),
         };
         run.stage_started(self.continuation.alpha(), self.problem.objective.method());
         let mut next_stage = false;
@@ -293,7 +304,10 @@ impl<'a, O: Objective> Planner<'a, O> {
             };
             match next {
                 Next::Continue => {}
-                Next::AdvanceAlpha => next_stage = true,
+                Next::AdvanceAlpha => {
+                    self.judge_stage_end(&state, &mut run);
+                    next_stage = true;
+                }
                 Next::Stop(status) => {
                     run.status = status;
                     break;
@@ -302,23 +316,38 @@ impl<'a, O: Objective> Planner<'a, O> {
         }
         let finished = matches!(run.status, Status::Converged | Status::MaxIterations);
         let (cfg, closing) = match self.params.closing {
-            Some(settings) if finished => self.close_fingers(&state, settings, &mut run, observer),
+            Some(settings) if finished => {
+                run.notes.push("closing the fingers".into());
+                let (cfg, closing) = self.close_fingers(
+                    &state.cfg,
+                    state.rho,
+                    settings,
+                    &mut run,
+                    Some(&mut *observer),
+                );
+                self.keep_best(cfg, closing, &state, &mut run, observer)
+            }
             _ => (state.cfg, Vec::new()),
         };
         let mut outcome = self.outcome(run.status, run.iteration, cfg, clock, q_inf_initial);
         outcome.closing_rounds = run.closing_rounds;
         outcome.closing = closing;
         outcome.kernel_stages = run.kernel_stages;
+        outcome.chosen = selection::best(&run.candidates);
+        outcome.candidates = run.candidates;
         outcome
     }
 
-    /// The closing stage from the SQP's last state; every round is reported as an iterate.
+    /// The closing stage from `from`. With an observer every round is reported as an iterate
+    /// (merit weight `rho`), and the separating planes follow the fingers; without, it runs
+    /// silently.
     fn close_fingers(
         &mut self,
-        state: &SqpState<State<O::State>>,
+        from: &Configuration,
+        rho: f64,
         settings: ClosingSettings,
         run: &mut Run,
-        observer: &mut dyn FnMut(&Iterate),
+        mut observer: Option<&mut dyn FnMut(&Iterate)>,
     ) -> (Configuration, Vec<DofClosing>) {
         use crate::sqp::Problem;
         let pairs = self.problem.self_collision_pairs();
@@ -328,18 +357,88 @@ impl<'a, O: Objective> Planner<'a, O> {
             &pairs,
             settings,
         );
-        run.notes.push("closing the fingers".into());
-        let (cfg, closing) = closer.close(&state.cfg, &mut |cfg: &Configuration| {
+        closer.close(from, &mut |cfg: &Configuration| {
+            let Some(observer) = observer.as_deref_mut() else {
+                return;
+            };
             // Collision-free by the closer's exact check; the planes follow the fingers.
             self.problem.refit_planes(cfg);
             if let Some(point) = self.problem.evaluate(cfg) {
                 run.closing_rounds += 1;
                 let q = min(&point.g).0;
-                let it = self.iterate(cfg, &point, q, state.rho, 1.0, run);
+                let it = self.iterate(cfg, &point, q, rho, 1.0, run);
                 observer(&it);
             }
+        })
+    }
+
+    /// With a judge and the closing stage on: closes the fingers from the stage's last
+    /// configuration (silently; the SQP goes on from the unclosed one) and records the grasp.
+    fn judge_stage_end(&mut self, state: &SqpState<State<O::State>>, run: &mut Run) {
+        let (Some(settings), Some(judge)) = (self.params.closing, self.input.judge) else {
+            return;
+        };
+        if run.iteration >= self.params.max_iterations {
+            return; // the run ends here: the final closing judges this configuration
+        }
+        let (configuration, closing) =
+            self.close_fingers(&state.cfg, state.rho, settings, run, None);
+        let judgement = judge(&configuration);
+        run.notes.push(format!(
+            "alpha {:.3e} m^2 ends; closed, it holds in {} of 6 directions (Q1 {:.3e})",
+            self.continuation.alpha(),
+            judgement.directions_held,
+            judgement.q1
+        ));
+        run.candidates.push(Candidate {
+            alpha: self.continuation.alpha(),
+            iteration: run.iteration,
+            judgement,
+            configuration,
+            closing,
         });
-        (cfg, closing)
+    }
+
+    /// With a judge: records the final closed grasp and returns the best of all stage ends
+    /// ([`selection::best`]); an earlier stage's grasp is reported as one more iterate.
+    fn keep_best(
+        &mut self,
+        cfg: Configuration,
+        closing: Vec<DofClosing>,
+        state: &SqpState<State<O::State>>,
+        run: &mut Run,
+        observer: &mut dyn FnMut(&Iterate),
+    ) -> (Configuration, Vec<DofClosing>) {
+        use crate::sqp::Problem;
+        let Some(judge) = self.input.judge else {
+            return (cfg, closing);
+        };
+        run.candidates.push(Candidate {
+            alpha: self.continuation.alpha(),
+            iteration: run.iteration,
+            judgement: judge(&cfg),
+            configuration: cfg,
+            closing,
+        });
+        let last = run.candidates.len() - 1;
+        let chosen = selection::best(&run.candidates).unwrap_or(last);
+        let kept = run.candidates[chosen].clone();
+        if chosen != last {
+            run.notes.push(format!(
+                "keeping the grasp of the stage at alpha {:.3e} m^2: it holds in {} of 6 \
+                 directions, the last stage's in {}",
+                kept.alpha,
+                kept.judgement.directions_held,
+                run.candidates[last].judgement.directions_held
+            ));
+            self.problem.refit_planes(&kept.configuration);
+            if let Some(point) = self.problem.evaluate(&kept.configuration) {
+                let q = min(&point.g).0;
+                let it = self.iterate(&kept.configuration, &point, q, state.rho, 1.0, run);
+                observer(&it);
+            }
+        }
+        (kept.configuration, kept.closing)
     }
 
     /// Counts and reports an accepted step.
@@ -498,6 +597,8 @@ impl<'a, O: Objective> Planner<'a, O> {
             kernel_stages: Vec::new(),
             closing: Vec::new(),
             closing_rounds: 0,
+            candidates: Vec::new(),
+            chosen: None,
             total_time: clock.elapsed(),
             kernel_time: self.problem.objective.kernel_time(),
         }

@@ -38,6 +38,9 @@ pub struct PlanReport {
     /// What the closing stage did ([`crate::closing`]); absent when it did not run.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub closing: Option<Closing>,
+    /// The stage ends the grasp was chosen from ([`crate::selection`]); absent without.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub selection: Option<Selection>,
     /// Does the grasp hold? The evaluation independent of the optimiser ([`crate::metrics`]).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub evaluation: Option<Evaluation>,
@@ -61,6 +64,46 @@ pub struct QInf {
     /// compare across alpha (the kernel integral of a plane grows as `pi alpha`).
     pub initial_over_pi_alpha: f64,
     pub final_over_pi_alpha: f64,
+}
+
+/// The grasp kept among the closed stage ends.
+#[derive(Serialize)]
+pub struct Selection {
+    /// Index into `candidates` of the grasp reported.
+    pub chosen: usize,
+    pub candidates: Vec<SelectionCandidate>,
+}
+
+#[derive(Serialize)]
+pub struct SelectionCandidate {
+    pub alpha_m2: f64,
+    /// Accepted SQP iterations at the end of the stage.
+    pub iteration: usize,
+    /// Gravity directions (of 6) the closed grasp holds against.
+    pub directions_held: usize,
+    /// The weight multiple carried in the weakest direction.
+    pub weakest_multiple: f64,
+    pub q1: f64,
+}
+
+impl Selection {
+    fn of(outcome: &Outcome) -> Option<Selection> {
+        let candidates = outcome
+            .candidates
+            .iter()
+            .map(|c| SelectionCandidate {
+                alpha_m2: c.alpha,
+                iteration: c.iteration,
+                directions_held: c.judgement.directions_held,
+                weakest_multiple: c.judgement.weakest_multiple,
+                q1: c.judgement.q1,
+            })
+            .collect();
+        Some(Selection {
+            chosen: outcome.chosen?,
+            candidates,
+        })
+    }
 }
 
 /// The closing stage: rounds, and per joint variable how it closed.
@@ -328,6 +371,7 @@ impl PlanReport {
                 ],
             },
             closing: Closing::of(&setup.robot, outcome),
+            selection: Selection::of(outcome),
             evaluation_error: evaluation.as_ref().err().map(ToString::to_string),
             evaluation: evaluation.ok(),
         }

@@ -149,6 +149,9 @@ pub struct ClosingSpec {
     pub step: f64,
     /// A finger stops within this distance of the object, m.
     pub contact_gap: f64,
+    /// Close the fingers at the end of every alpha stage too and keep the grasp the
+    /// evaluation judges best ([`crate::selection`]).
+    pub keep_best: bool,
 }
 
 /// Default closing step, rad.
@@ -260,6 +263,7 @@ struct ClosingFile {
     enabled: Option<bool>,
     step: Option<f64>,
     contact_gap: Option<f64>,
+    keep_best: Option<bool>,
 }
 
 #[derive(Deserialize, Default)]
@@ -739,6 +743,7 @@ impl Check<'_> {
                 c.contact_gap.unwrap_or(DEFAULT_CLOSING_GAP),
                 "m",
             )?,
+            keep_best: c.keep_best.unwrap_or(true),
         })
     }
 

@@ -23,6 +23,7 @@ use crate::kinematics::{link_poses, Configuration};
 use crate::mesh::NormalizedMesh;
 use crate::robot::Robot;
 use crate::scene::Scene;
+use crate::selection::Judgement;
 use contacts::{contact_set, Contact, ContactRule};
 use hold::{gravity_directions, torque_bounds, HoldProblem, GRAVITY};
 use mass::ObjectMass;
@@ -183,6 +184,22 @@ pub struct Evaluation {
     pub torque_length_m: f64,
     pub cone_edges: usize,
     pub hold_cap: f64,
+}
+
+impl Evaluation {
+    /// How the planner ranks this grasp among its stage ends ([`crate::selection`]).
+    pub fn judgement(&self) -> Judgement {
+        Judgement {
+            directions_held: self.hold.iter().filter(|h| h.holds).count(),
+            weakest_multiple: self
+                .hold
+                .iter()
+                .map(|h| h.weight_multiple)
+                .fold(f64::INFINITY, f64::min)
+                .min(self.hold_cap),
+            q1: self.q1,
+        }
+    }
 }
 
 /// Evaluates the grasp of `robot` at `cfg` on `object` (the normalised mesh, planning frame):

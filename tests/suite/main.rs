@@ -20,6 +20,7 @@ mod quality;
 mod robot_fixtures;
 mod robot_urdf;
 mod scene;
+mod selection;
 mod shadow;
 mod sqp;
 mod viz;

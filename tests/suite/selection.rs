@@ -1,0 +1,114 @@
+//! Which grasp a plan keeps: the stage ends closed and judged by the evaluation, the best kept.
+
+use crate::common;
+
+use std::sync::atomic::AtomicBool;
+
+use grasp_viz::pipeline::plan;
+use grasp_viz::scene::Scene;
+use grasp_viz::selection::{best, Candidate, Judgement};
+use grasp_viz::setup::Setup;
+
+fn judgement(directions_held: usize, weakest_multiple: f64, q1: f64) -> Judgement {
+    Judgement {
+        directions_held,
+        weakest_multiple,
+        q1,
+    }
+}
+
+fn candidates(judgements: &[Judgement]) -> Vec<Candidate> {
+    let setup_free = grasp_viz::kinematics::Configuration {
+        base: nalgebra::Isometry3::identity(),
+        q: Vec::new(),
+    };
+    judgements
+        .iter()
+        .enumerate()
+        .map(|(i, &judgement)| Candidate {
+            alpha: 1e-3 / (1 << i) as f64,
+            iteration: 10 * i,
+            judgement,
+            configuration: setup_free.clone(),
+            closing: Vec::new(),
+        })
+        .collect()
+}
+
+#[test]
+fn judgements_rank_by_directions_then_weakest_multiple_then_q1() {
+    let six = judgement(6, 2.0, 0.01);
+    assert!(six.better_than(&judgement(5, 900.0, 0.5)));
+    assert!(six.better_than(&judgement(6, 1.5, 0.5)));
+    assert!(six.better_than(&judgement(6, 2.0, 0.005)));
+    assert!(!six.better_than(&six));
+    assert!(!Judgement::NOTHING.better_than(&judgement(0, 0.0, 0.0)));
+    // A NaN never ranks above anything.
+    assert!(!judgement(6, f64::NAN, 1.0).better_than(&judgement(6, 1.0, 0.0)));
+}
+
+#[test]
+fn the_best_stage_end_is_kept_and_the_later_of_equals() {
+    assert_eq!(best(&[]), None);
+    let tied = judgement(6, 3.0, 0.1);
+    let list = candidates(&[judgement(3, 0.0, 0.0), tied, judgement(6, 1.0, 0.2), tied]);
+    assert_eq!(best(&list), Some(3));
+    let list = candidates(&[judgement(6, 9.0, 0.1), judgement(2, 0.0, 0.0)]);
+    assert_eq!(best(&list), Some(0));
+}
+
+/// A short plan of the default scene through several alpha stages: every stage end is judged,
+/// the result is the best of them, and its own evaluation agrees with the judgement it was
+/// kept for.
+#[test]
+fn a_plan_reports_the_best_judged_stage_end() {
+    let mut scene = Scene::load(&common::repo().join("scenes/barrett_mug.toml")).unwrap();
+    scene.sampling.radius = 0.01;
+    scene.solver.max_iterations = 24;
+    scene.kernel.alpha_stage_iterations = 8;
+    let setup = Setup::load(scene).unwrap();
+    let report = plan(&setup, &AtomicBool::new(false), &mut |_| {}).unwrap();
+    let selection = report.selection.as_ref().expect("a selection section");
+    assert!(selection.candidates.len() >= 3, "one candidate per stage");
+    let chosen = &selection.candidates[selection.chosen];
+    for c in &selection.candidates {
+        assert!(
+            c.directions_held < chosen.directions_held
+                || (c.directions_held == chosen.directions_held
+                    && c.weakest_multiple <= chosen.weakest_multiple),
+            "{} directions (weakest {}) at alpha {} beat the kept grasp",
+            c.directions_held,
+            c.weakest_multiple,
+            c.alpha_m2
+        );
+    }
+    let evaluation = report.evaluation.as_ref().unwrap();
+    let held = evaluation.hold.iter().filter(|h| h.holds).count();
+    assert_eq!(held, chosen.directions_held);
+    assert_eq!(evaluation.q1, chosen.q1);
+    assert_eq!(report.collision.max_penetration_m, 0.0);
+    assert!(!report.collision.self_collision);
+}
+
+#[test]
+fn keep_best_can_be_switched_off() {
+    let path = common::repo().join("scenes/barrett_mug.toml");
+    let text = std::fs::read_to_string(&path)
+        .unwrap()
+        .replace("\"../", &format!("\"{}/", common::repo().display()))
+        + "\n[closing]\nkeep_best = false\n";
+    let dir = tempfile::tempdir().unwrap();
+    let copy = dir.path().join("mug.toml");
+    std::fs::write(&copy, text).unwrap();
+    let mut scene = Scene::load(&copy).unwrap();
+    assert!(!scene.closing.keep_best);
+    scene.sampling.radius = 0.015;
+    scene.solver.max_iterations = 2;
+    let report = plan(
+        &Setup::load(scene).unwrap(),
+        &AtomicBool::new(false),
+        &mut |_| {},
+    )
+    .unwrap();
+    assert!(report.selection.is_none());
+}
