@@ -194,6 +194,22 @@ impl<'a> Closer<'a> {
         }
     }
 
+    /// Whether `cfg` is collision-free by the exact check: no hull meets the object and no
+    /// two links of the pairs meet (the check every state of a search starts with).
+    pub fn is_free(&self, cfg: &Configuration) -> bool {
+        let poses = link_poses(self.robot, cfg);
+        let touches_object = self.robot.links.iter().zip(&poses).any(|(link, pose)| {
+            link.hull
+                .as_ref()
+                .is_some_and(|h| self.object.distance(h, pose) == 0.0)
+        });
+        !touches_object
+            && !self
+                .pairs
+                .iter()
+                .any(|&(p, q)| self.hulls_intersect(&poses, p, q))
+    }
+
     fn hulls_intersect(&self, poses: &[Isometry3<f64>], p: usize, q: usize) -> bool {
         let links = &self.robot.links;
         match (&links[p].hull, &links[q].hull) {
@@ -219,7 +235,7 @@ impl<'a> Closer<'a> {
             .iter()
             .filter_map(|&l| {
                 let hull = self.robot.links[l].hull.as_ref()?;
-                Some(self.object.clearance(hull, &poses[l]).distance)
+                Some(self.object.distance(hull, &poses[l]))
             })
             .fold(f64::INFINITY, f64::min)
     }

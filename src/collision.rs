@@ -51,19 +51,31 @@ impl ObjectShape {
         self.shape.project_local_point_and_get_location(p, false).0
     }
 
-    /// The clearance of a hull placed at `pose`.
-    pub fn clearance(&self, hull: &ConvexHull, pose: &Isometry3<f64>) -> LinkClearance {
+    /// The distance (m) between a hull placed at `pose` and the object, 0 when they intersect:
+    /// [`clearance`](Self::clearance)`.distance` without the penetration depth, which costs a
+    /// projection of every object vertex.
+    pub fn distance(&self, hull: &ConvexHull, pose: &Isometry3<f64>) -> f64 {
         let distance = query::distance(&Isometry3::identity(), &self.shape, pose, &hull.polyhedron)
             .unwrap_or(0.0);
-        let world: Vec<Point3<f64>> = hull.mesh.vertices.iter().map(|v| pose * v).collect();
         // A hull wholly inside the object does not touch its surface: test containment too.
-        if distance > 0.0 && !self.project(&world[0]).is_inside {
+        if distance > 0.0 && !self.project(&(pose * hull.mesh.vertices[0])).is_inside {
+            distance
+        } else {
+            0.0
+        }
+    }
+
+    /// The clearance of a hull placed at `pose`.
+    pub fn clearance(&self, hull: &ConvexHull, pose: &Isometry3<f64>) -> LinkClearance {
+        let distance = self.distance(hull, pose);
+        if distance > 0.0 {
             return LinkClearance {
                 distance,
                 intersects: false,
                 penetration: 0.0,
             };
         }
+        let world: Vec<Point3<f64>> = hull.mesh.vertices.iter().map(|v| pose * v).collect();
         let mut penetration: f64 = 0.0;
         for v in &world {
             let proj = self.project(v);

@@ -4,16 +4,19 @@
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
+use crate::anneal::{self, PostureError};
 use crate::export::mjcf::ExportError;
 use crate::kernel::{self, Method};
+use crate::kinematics::{link_poses, Configuration};
 use crate::metrics::result_file::ResultFileError;
 use crate::metrics::{evaluate_grasp, EvaluationParams, GraspMetrics};
-use crate::planner::{Iterate, PlanInput, Planner};
-use crate::problem::{GraspProblem, ProblemError, QInf};
+use crate::planner::{Iterate, Outcome, PlanInput, Planner};
+use crate::problem::{Closeness, GraspProblem, Objective, ProblemError, QInf};
 use crate::report::{write_atomically, PlanReport};
 use crate::robot::RobotError;
-use crate::scene::{Scene, SceneError};
+use crate::scene::{PlanMethod, Scene, SceneError};
 use crate::setup::{Setup, SetupError};
+use crate::sqp::min;
 
 /// Command-line values that win over the scene's, for tuning.
 #[derive(clap::Args, Debug, Default, Clone, PartialEq)]
@@ -35,6 +38,9 @@ pub struct Overrides {
     /// `kernel.method`).
     #[arg(long = "kernel", value_name = "METHOD", value_parser = parse_method)]
     pub kernel: Option<Method>,
+    /// The planner: ipcc, closeness or anneal (overrides `method`).
+    #[arg(long = "method", value_name = "NAME")]
+    pub method: Option<PlanMethod>,
 }
 
 /// A `--kernel` (or `--methods`) value: a method name, or an error listing the methods.
@@ -83,6 +89,9 @@ impl Overrides {
         if let Some(method) = self.kernel {
             scene.kernel.method = method;
         }
+        if let Some(method) = self.method {
+            scene.method = method;
+        }
         Ok(())
     }
 }
@@ -110,6 +119,8 @@ pub enum Error {
     Sweep(#[from] crate::sweep::SweepError),
     #[error(transparent)]
     Bench(#[from] Box<crate::bench::BenchError>),
+    #[error(transparent)]
+    Posture(#[from] PostureError),
     #[error("scene {scene}: {source}; open the hand or change `robot.joints`")]
     Problem {
         scene: String,
@@ -160,27 +171,70 @@ pub fn load(path: &Path, overrides: &Overrides) -> Result<Setup, Error> {
     Ok(Setup::load(scene)?)
 }
 
-/// Plans `setup` and measures the result; `observer` sees every accepted iterate and `stop`
-/// ends the run at the end of an iteration.
+/// Plans `setup` by its method (`method`) and measures the result; `observer` sees every
+/// accepted iterate and `stop` ends the run at the end of an iteration.
 pub fn plan(
     setup: &Setup,
     stop: &AtomicBool,
     observer: &mut dyn FnMut(&Iterate),
 ) -> Result<PlanReport, Error> {
-    let params = &setup.params;
+    let outcome = match setup.scene.method {
+        PlanMethod::Ipcc => plan_sqp(setup, q_inf_objective(setup), stop, observer)?,
+        PlanMethod::Closeness => {
+            let objective = Closeness::new(
+                &setup.robot,
+                &setup.object_shape,
+                &setup.hand_samples,
+                &setup.object_samples.points,
+                setup.scene.sampling.radius,
+                setup.scene.wrench.torque_length,
+            );
+            let mut outcome = plan_sqp(setup, objective, stop, observer)?;
+            measure_q_inf(setup, &mut outcome);
+            outcome
+        }
+        PlanMethod::Anneal => {
+            let mut outcome = anneal::run(setup, stop, observer)?;
+            measure_q_inf(setup, &mut outcome);
+            outcome
+        }
+    };
+    let tolerance = setup.scene.solver.contact_tolerance;
+    let metrics = GraspMetrics::measure(setup, &outcome.configuration, tolerance);
+    let evaluation = evaluate_grasp(
+        &setup.robot,
+        &setup.object,
+        &outcome.configuration,
+        &EvaluationParams::from_scene(&setup.scene),
+    );
+    Ok(PlanReport::new(setup, &outcome, &metrics, evaluation))
+}
+
+/// The paper's objective for `setup`, at the scene's initial alpha.
+fn q_inf_objective(setup: &Setup) -> QInf<'_> {
     let kernel = &setup.scene.kernel;
     let evaluator = kernel::build(
         kernel.method,
         &setup.object_samples.points,
-        params.continuation.alpha,
+        setup.params.continuation.alpha,
         kernel.tolerance,
     );
-    let objective = QInf::new(
+    QInf::new(
         evaluator,
         &setup.hand_samples,
         &setup.support,
         setup.object_samples.area_per_sample(),
-    );
+    )
+}
+
+/// The SQP through the continuation, then the closing stage, on `objective`.
+fn plan_sqp<O: Objective>(
+    setup: &Setup,
+    objective: O,
+    stop: &AtomicBool,
+    observer: &mut dyn FnMut(&Iterate),
+) -> Result<Outcome, Error> {
+    let params = &setup.params;
     let problem = GraspProblem::new(
         &setup.robot,
         &setup.object_shape,
@@ -199,16 +253,23 @@ pub fn plan(
         object_points: &setup.object_samples.points,
         object_normals: &setup.object_samples.normals,
     };
-    let outcome = Planner::new(input, params.clone(), problem).run(stop, observer);
-    let tolerance = setup.scene.solver.contact_tolerance;
-    let metrics = GraspMetrics::measure(setup, &outcome.configuration, tolerance);
-    let evaluation = evaluate_grasp(
-        &setup.robot,
-        &setup.object,
-        &outcome.configuration,
-        &EvaluationParams::from_scene(&setup.scene),
-    );
-    Ok(PlanReport::new(setup, &outcome, &metrics, evaluation))
+    Ok(Planner::new(input, params.clone(), problem).run(stop, observer))
+}
+
+/// The Q_inf fields of an outcome whose objective was not Q_inf, measured at its initial and
+/// final configurations as IPCC's are (the scene's alpha, and the outcome's last alpha): the
+/// paper compares the methods "in terms of the Q_inf metric for fairness".
+fn measure_q_inf(setup: &Setup, outcome: &mut Outcome) {
+    let mut objective = q_inf_objective(setup);
+    let mut at = |cfg: &Configuration, alpha: f64| {
+        objective.set_alpha(alpha);
+        let (g, _) = objective.evaluate(&link_poses(&setup.robot, cfg));
+        min(&g).0 * objective.scale()
+    };
+    let alpha = setup.params.continuation.alpha;
+    outcome.q_inf_initial = at(&outcome.initial, alpha);
+    outcome.q_inf_final = at(&outcome.configuration, alpha);
+    outcome.q_inf_final_alpha = at(&outcome.configuration, outcome.alpha_final);
 }
 
 /// The folder, relative to the working directory, that results and recordings go to when no

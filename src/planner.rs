@@ -83,7 +83,8 @@ pub struct Iterate {
     pub configuration: Configuration,
     /// World pose of every link.
     pub link_poses: Vec<Isometry3<f64>>,
-    /// `Q_inf = min_d G_d` in the paper's units, and the binding direction `d`.
+    /// `Q_inf = min_d G_d` in the paper's units, and the binding direction `d` (`NaN` for the
+    /// annealing, which does not compute it per state: [`crate::anneal`]).
     pub q_inf: f64,
     pub binding_direction: usize,
     pub merit: f64,
@@ -117,9 +118,14 @@ impl Iterate {
             Some(d) => format!("closest {:.3} mm", d * 1e3),
             None => "nothing within the barrier's reach".to_string(),
         };
+        let q_inf = if self.q_inf.is_nan() {
+            "not computed".to_string()
+        } else {
+            format!("{:.4e}", self.q_inf)
+        };
         format!(
-            "iteration {:>5}: Q_inf {:.4e}, merit {:+.6e}, step {:.3}, alpha {:.2e} m^2, {closest}",
-            self.iteration, self.q_inf, self.merit, self.step, self.alpha
+            "iteration {:>5}: Q_inf {q_inf}, merit {:+.6e}, step {:.3}, alpha {:.2e} m^2, {closest}",
+            self.iteration, self.merit, self.step, self.alpha
         )
     }
 }

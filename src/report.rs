@@ -18,6 +18,8 @@ use crate::setup::Setup;
 #[derive(Serialize)]
 pub struct PlanReport {
     pub scene: SceneFile,
+    /// The planner (`ipcc`, `closeness` or `anneal`; the scene's `method`).
+    pub method: String,
     pub status: String,
     /// Why the plan failed, when it did.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -277,6 +279,7 @@ impl PlanReport {
                 name: scene.name.clone(),
                 path: scene.path.display().to_string(),
             },
+            method: scene.method.name().to_string(),
             status: outcome.status.name().to_string(),
             failure: match &outcome.status {
                 crate::planner::Status::Failed(why) => Some(why.clone()),

@@ -50,8 +50,94 @@ pub struct Scene {
     pub solver: Solver,
     pub evaluation: EvaluationSpec,
     pub closing: ClosingSpec,
-    /// Seed of every random choice (Poisson-disk sampling): same scene and seed, same result.
+    /// Which planner makes the grasp (`method`).
+    pub method: PlanMethod,
+    /// The annealing's budget and steps (`[anneal]`, used by `method = "anneal"`).
+    pub anneal: AnnealSpec,
+    /// Seed of every random choice (Poisson-disk sampling, the annealing's moves): same scene
+    /// and seed, same result.
     pub seed: u64,
+}
+
+/// The planner of a run: the paper's IPCC or one of the two baselines of its comparison
+/// (Sec. VI, "Comparisons", Table III).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum PlanMethod {
+    /// The paper's method: the SQP on Q_inf ([`crate::problem::QInf`]).
+    #[default]
+    Ipcc,
+    /// The same SQP with the closeness energy in place of Q_inf
+    /// ([`crate::problem::Closeness`]).
+    Closeness,
+    /// GraspIt!'s approach: simulated annealing on Q1 over eigengrasps and the base pose
+    /// ([`crate::anneal`]).
+    Anneal,
+}
+
+impl PlanMethod {
+    /// Every method, in the order of the documentation.
+    pub const ALL: [PlanMethod; 3] = [PlanMethod::Ipcc, PlanMethod::Closeness, PlanMethod::Anneal];
+
+    /// The name in scene files, on the command line and in result files.
+    pub fn name(self) -> &'static str {
+        match self {
+            PlanMethod::Ipcc => "ipcc",
+            PlanMethod::Closeness => "closeness",
+            PlanMethod::Anneal => "anneal",
+        }
+    }
+}
+
+impl std::fmt::Display for PlanMethod {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for PlanMethod {
+    type Err = String;
+
+    /// A method by name, or an error listing the valid names.
+    fn from_str(name: &str) -> Result<PlanMethod, String> {
+        PlanMethod::ALL
+            .into_iter()
+            .find(|m| m.name() == name)
+            .ok_or_else(|| {
+                let names: Vec<&str> = PlanMethod::ALL.iter().map(|m| m.name()).collect();
+                format!("unknown method `{name}`: use one of {}", names.join(", "))
+            })
+    }
+}
+
+/// The simulated annealing of `method = "anneal"` ([`crate::anneal`]): a fixed budget of
+/// states with a geometric temperature schedule `T_k = initial_temperature * cooling^k`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AnnealSpec {
+    /// States tried (the budget; every state is closed onto the object and judged by Q1).
+    pub states: usize,
+    /// Temperature of the first state, in units of the annealing energy.
+    pub initial_temperature: f64,
+    /// Factor of the temperature per state, in (0, 1).
+    pub cooling: f64,
+    /// Standard deviation of a move of the base translation (m), of the base rotation (rad)
+    /// and of each posture amplitude (rad or m) at the initial temperature; moves shrink with
+    /// `sqrt(T / initial_temperature)`.
+    pub step_translation: f64,
+    pub step_rotation: f64,
+    pub step_posture: f64,
+}
+
+impl Default for AnnealSpec {
+    fn default() -> Self {
+        AnnealSpec {
+            states: 80,
+            initial_temperature: 0.1,
+            cooling: 0.94,
+            step_translation: 0.01,
+            step_rotation: 0.1,
+            step_posture: 0.2,
+        }
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -250,8 +336,22 @@ struct SceneFile {
     evaluation: EvaluationFile,
     #[serde(default)]
     closing: ClosingFile,
+    method: Option<String>,
+    #[serde(default)]
+    anneal: AnnealFile,
     #[serde(default)]
     seed: u64,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct AnnealFile {
+    states: Option<usize>,
+    initial_temperature: Option<f64>,
+    cooling: Option<f64>,
+    step_translation: Option<f64>,
+    step_rotation: Option<f64>,
+    step_posture: Option<f64>,
 }
 
 #[derive(Deserialize, Default)]
@@ -376,6 +476,8 @@ impl Scene {
             solver: check.solver(file.solver)?,
             evaluation: check.evaluation(file.evaluation)?,
             closing: check.closing(file.closing)?,
+            method: check.method(file.method)?,
+            anneal: check.anneal(file.anneal)?,
             object,
             seed: file.seed,
         })
@@ -726,6 +828,53 @@ impl Check<'_> {
 }
 
 impl Check<'_> {
+    fn method(&self, name: Option<String>) -> Result<PlanMethod, SceneError> {
+        match name {
+            None => Ok(PlanMethod::default()),
+            Some(name) => name
+                .parse()
+                .map_err(|e: String| self.fail("method", format!("= \"{name}\": {e}"))),
+        }
+    }
+
+    fn anneal(&self, a: AnnealFile) -> Result<AnnealSpec, SceneError> {
+        let d = AnnealSpec::default();
+        let states = a.states.unwrap_or(d.states);
+        if states == 0 {
+            return Err(self.fail(
+                "anneal.states",
+                format!(
+                    "= 0: the annealing needs at least 1 state (default {})",
+                    d.states
+                ),
+            ));
+        }
+        Ok(AnnealSpec {
+            states,
+            initial_temperature: self.positive(
+                "anneal.initial_temperature",
+                a.initial_temperature.unwrap_or(d.initial_temperature),
+                "",
+            )?,
+            cooling: self.open_unit("anneal.cooling", a.cooling.unwrap_or(d.cooling))?,
+            step_translation: self.positive(
+                "anneal.step_translation",
+                a.step_translation.unwrap_or(d.step_translation),
+                "m",
+            )?,
+            step_rotation: self.positive(
+                "anneal.step_rotation",
+                a.step_rotation.unwrap_or(d.step_rotation),
+                "rad",
+            )?,
+            step_posture: self.positive(
+                "anneal.step_posture",
+                a.step_posture.unwrap_or(d.step_posture),
+                "rad or m",
+            )?,
+        })
+    }
+
     fn closing(&self, c: ClosingFile) -> Result<ClosingSpec, SceneError> {
         Ok(ClosingSpec {
             enabled: c.enabled.unwrap_or(true),

@@ -1,17 +1,20 @@
 //! The NLP of Eq. 9 at a configuration: an [`Objective`] (the functions `G_d` whose minimum is
-//! maximised), the collision barriers `L = L_o + L_r` (Eq. 7 and Sec. IV-A) and the exact-mesh
-//! check, assembled as a [`Problem`] for the SQP driver.
+//! maximised: the paper's [`QInf`], or the [`Closeness`] energy of its comparison), the
+//! collision barriers `L = L_o + L_r` (Eq. 7 and Sec. IV-A) and the exact-mesh check,
+//! assembled as a [`Problem`] for the SQP driver.
 //!
 //! Every configuration the problem accepts is collision-free: a sample or a hull vertex touching
 //! the object, two separated links meeting, or the exact object mesh crossing a link hull make
 //! the configuration infeasible, and the line search never accepts an infeasible one.
 
+mod closeness;
 mod q_inf;
 
 use std::time::Duration;
 
 use nalgebra::{DMatrix, Isometry3, Point3};
 
+pub use closeness::{proximity, Closeness, ClosenessState};
 pub use q_inf::{QInf, QInfState};
 
 use crate::barrier::{
