@@ -11,6 +11,7 @@ use thiserror::Error;
 
 use crate::pipeline::{self, Overrides};
 use crate::report::write_atomically;
+use crate::scene::PlanMethod;
 use crate::summary::{ErrorRecord, SummaryRow, ERROR_SUFFIX, RESULT_SUFFIX};
 use crate::viz;
 
@@ -94,6 +95,39 @@ impl Job {
             name: scene_name(scene),
             overrides: overrides.clone(),
         }
+    }
+}
+
+/// The jobs of `scenes` for each of `methods`: with several methods a run per scene and
+/// method, named `<scene>.<method>` so their files do not collide; with one, or none (each
+/// scene's own `method`), a run per scene under the scene's name, as always, so an earlier
+/// batch's results are found again.
+pub fn jobs(scenes: &[PathBuf], overrides: &Overrides, methods: &[PlanMethod]) -> Vec<Job> {
+    match methods {
+        [] => scenes.iter().map(|s| Job::of_scene(s, overrides)).collect(),
+        [method] => {
+            let overrides = Overrides {
+                method: Some(*method),
+                ..overrides.clone()
+            };
+            scenes
+                .iter()
+                .map(|s| Job::of_scene(s, &overrides))
+                .collect()
+        }
+        _ => scenes
+            .iter()
+            .flat_map(|scene| {
+                methods.iter().map(move |&method| Job {
+                    scene: scene.clone(),
+                    name: format!("{}.{method}", scene_name(scene)),
+                    overrides: Overrides {
+                        method: Some(method),
+                        ..overrides.clone()
+                    },
+                })
+            })
+            .collect(),
     }
 }
 

@@ -19,7 +19,7 @@ use crate::pipeline::{self, exit, Error, Overrides};
 use crate::planner::Iterate;
 use crate::report::{write_atomically, PlanReport};
 use crate::robot::{Drive, Robot};
-use crate::scene::{Scene, DEFAULT_RADIUS};
+use crate::scene::{PlanMethod, Scene, DEFAULT_RADIUS};
 use crate::setup::Setup;
 use crate::summary::{self, SummaryRow};
 use crate::sweep::{self, Grid};
@@ -130,6 +130,16 @@ pub enum Command {
         /// `env/N`, K is read from SLURM_ARRAY_TASK_ID or JOB_COMPLETION_INDEX.
         #[arg(long, value_name = "K/N")]
         shard: Option<String>,
+        /// Plan every scene with each of these planners, comma-separated
+        /// (`--methods ipcc,closeness,anneal`): runs named `<scene>.<method>`. With one, the
+        /// same as `--method`.
+        #[arg(
+            long,
+            value_delimiter = ',',
+            value_name = "M,..",
+            conflicts_with = "method"
+        )]
+        methods: Vec<PlanMethod>,
         #[command(flatten)]
         overrides: Overrides,
     },
@@ -166,6 +176,9 @@ pub enum Command {
         /// Random seed (overrides `seed`).
         #[arg(long)]
         seed: Option<u64>,
+        /// The planner: ipcc, closeness or anneal (overrides `method`).
+        #[arg(long, value_name = "NAME")]
+        method: Option<PlanMethod>,
     },
     /// Merge the results in one or more folders (e.g. a batch's shards) into one summary.
     Summarize {
@@ -335,6 +348,7 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
             out,
             runs,
             shard,
+            methods,
             overrides,
         } => {
             let options = runs.options(out);
@@ -342,10 +356,7 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
                 Some(text) => Shard::parse(&text, |v| std::env::var(v).ok())?.select(&scenes),
                 None => scenes,
             };
-            let jobs: Vec<Job> = scenes
-                .iter()
-                .map(|s| Job::of_scene(s, &overrides))
-                .collect();
+            let jobs = batch::jobs(&scenes, &overrides, &methods);
             let rows = run_batch(&jobs, &options)?;
             Ok(batch_exit_code(&rows, jobs.len()))
         }
@@ -357,11 +368,13 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
             runs: flags,
             max_iterations,
             seed,
+            method,
         } => {
             let grid = Grid::new(&alpha, &radius)?;
             let base = Overrides {
                 max_iterations,
                 seed,
+                method,
                 ..Overrides::default()
             };
             let runs = grid.jobs(&scene, &base);

@@ -16,6 +16,8 @@ pub struct SummaryRow {
     pub object: String,
     /// The URDF's robot name.
     pub hand: String,
+    /// The planner (`ipcc`, `closeness`, `anneal`; empty for a scene that could not be planned).
+    pub method: String,
     /// `converged`, `max_iterations`, `interrupted`, `failed`, or `error` when the scene could
     /// not be planned at all.
     pub status: String,
@@ -48,6 +50,9 @@ pub struct Figures {
 #[derive(Deserialize)]
 struct ResultFile {
     scene: NameOnly,
+    /// Absent in result files written before the baselines: those are IPCC's.
+    #[serde(default = "ipcc")]
+    method: String,
     status: String,
     failure: Option<String>,
     iterations: usize,
@@ -59,6 +64,10 @@ struct ResultFile {
     robot: NameOnly,
     object: ResultObject,
     evaluation: Option<ResultEvaluation>,
+}
+
+fn ipcc() -> String {
+    crate::scene::PlanMethod::Ipcc.name().to_string()
 }
 
 #[derive(Deserialize)]
@@ -173,6 +182,7 @@ impl SummaryRow {
             scene: r.scene.name,
             object: file_stem(&r.object.mesh),
             hand: r.robot.name,
+            method: r.method,
             status: r.status,
             figures: Some(Figures {
                 q_inf: r.q_inf.final_,
@@ -205,6 +215,7 @@ impl SummaryRow {
             scene,
             object: String::new(),
             hand: String::new(),
+            method: String::new(),
             status: "error".into(),
             figures: None,
             error: Some(one_line(&error)),
@@ -272,7 +283,8 @@ pub fn summarize(folders: &[PathBuf]) -> Result<Vec<SummaryRow>, SummaryError> {
 }
 
 /// Column names of [`to_csv`].
-pub const CSV_COLUMNS: &str = "scene,object,hand,status,q_inf,q1,hold_directions,iterations,\
+pub const CSV_COLUMNS: &str =
+    "scene,object,hand,method,status,q_inf,q1,hold_directions,iterations,\
                                time_s,radius_m,alpha_m2,min_gap_mm,penetration_mm,\
                                self_collision,error";
 
@@ -285,6 +297,7 @@ pub fn to_csv(rows: &[SummaryRow]) -> String {
             r.scene.clone(),
             r.object.clone(),
             r.hand.clone(),
+            r.method.clone(),
             r.status.clone(),
             f.map_or(String::new(), |f| format!("{:e}", f.q_inf)),
             f.and_then(|f| f.q1)
@@ -321,17 +334,18 @@ fn csv_field(s: &str) -> String {
 /// The rows as a markdown table, with a line of totals.
 pub fn to_markdown(rows: &[SummaryRow]) -> String {
     let mut out = String::from(
-        "| scene | object | hand | status | Q_inf | Q1 | holds (of 6) | iterations | time (s) \
-         | min gap (mm) | penetration (mm) | self-collision |\n\
-         |---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| scene | object | hand | method | status | Q_inf | Q1 | holds (of 6) | iterations \
+         | time (s) | min gap (mm) | penetration (mm) | self-collision |\n\
+         |---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for r in rows {
         let line = match &r.figures {
             Some(f) => format!(
-                "| {} | {} | {} | {} | {:.3e} | {} | {} | {} | {:.1} | {:.3} | {:.3} | {} |\n",
+                "| {} | {} | {} | {} | {} | {:.3e} | {} | {} | {} | {:.1} | {:.3} | {:.3} | {} |\n",
                 r.scene,
                 r.object,
                 r.hand,
+                r.method,
                 r.status,
                 f.q_inf,
                 f.q1.map_or("–".into(), |q| format!("{q:.3}")),
@@ -343,7 +357,7 @@ pub fn to_markdown(rows: &[SummaryRow]) -> String {
                 if f.self_collision { "yes" } else { "no" }
             ),
             None => format!(
-                "| {} | | | error: {} | | | | | | | | |\n",
+                "| {} | | | | error: {} | | | | | | | | |\n",
                 r.scene,
                 r.error.as_deref().unwrap_or("").replace('|', "\\|")
             ),

@@ -5,6 +5,7 @@
 mod common;
 
 mod barrier;
+mod baselines;
 mod batch;
 mod bundled;
 mod closing;
