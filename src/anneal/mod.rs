@@ -5,8 +5,8 @@
 //! A state is a pre-grasp: a base pose and posture amplitudes. It is judged as GraspIt!'s
 //! auto-grasp quality energy judges it: the posture is applied, a pre-grasp that penetrates
 //! the object or collides with itself (the exact checks of [`Closer::is_free`]) is rejected,
-//! the fingers close onto the object ([`Closer`], the closing stage of every plan), and the
-//! closed grasp gets the energy
+//! the fingers close onto the object ([`Closer`], the closing stage of every plan, at a step of
+//! at least [`SEARCH_CLOSING_STEP`]), and the closed grasp gets the energy
 //!
 //! `E = dbar / L - QUALITY_WEIGHT * Q1`,
 //!
@@ -16,7 +16,8 @@
 //! after closing, over `L = wrench.torque_length`. The guide term `dbar / L` plays the part of
 //! GraspIt!'s virtual-contact distance term (its `GuidedAutoGraspQualityEnergy`): without it
 //! the energy would be flat at `Q1 = 0`, which is most of the space, and the search a random
-//! walk. `Q1` of a good grasp (0.05 to 0.5) outweighs the guide's variations (0.01 to 0.1).
+//! walk. `Q1` of a good grasp (0.05 to 0.5, times [`QUALITY_WEIGHT`]) outweighs the guide's
+//! variations between good states (0.01 to 0.1).
 //!
 //! The schedule is fixed ([`crate::scene::AnnealSpec`]): `states` states (the start, then one
 //! proposal per step), temperature `T_k = initial_temperature * cooling^k`; a proposal moves
