@@ -110,7 +110,9 @@ impl std::str::FromStr for PlanMethod {
 }
 
 /// The simulated annealing of `method = "anneal"` ([`crate::anneal`]): a fixed budget of
-/// states with a geometric temperature schedule `T_k = initial_temperature * cooling^k`.
+/// states with a geometric temperature schedule `T_k = initial_temperature * cooling^k`. The
+/// default budget, 40 states, takes about 25 s on the default scene (a state costs 0.5 to 1 s,
+/// mostly the closing's exact distance queries); 0.89^40: the temperature falls about 100-fold.
 #[derive(Clone, Debug, PartialEq)]
 pub struct AnnealSpec {
     /// States tried (the budget; every state is closed onto the object and judged by Q1).
@@ -130,9 +132,9 @@ pub struct AnnealSpec {
 impl Default for AnnealSpec {
     fn default() -> Self {
         AnnealSpec {
-            states: 80,
+            states: 40,
             initial_temperature: 0.1,
-            cooling: 0.94,
+            cooling: 0.89,
             step_translation: 0.01,
             step_rotation: 0.1,
             step_posture: 0.2,

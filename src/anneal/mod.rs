@@ -6,7 +6,8 @@
 //! auto-grasp quality energy judges it: the posture is applied, a pre-grasp that penetrates
 //! the object or collides with itself (the exact checks of [`Closer::is_free`]) is rejected,
 //! the fingers close onto the object ([`Closer`], the closing stage of every plan, at a step of
-//! at least [`SEARCH_CLOSING_STEP`]), and the closed grasp gets the energy
+//! at least [`SEARCH_CLOSING_STEP`]; also when `closing.enabled` is false, since closing is part
+//! of what a state is), and the closed grasp gets the energy
 //!
 //! `E = dbar / L - QUALITY_WEIGHT * Q1`,
 //!
