@@ -182,11 +182,16 @@ impl Logger {
         for (name, v) in METRICS.iter().zip(values) {
             rec.log(format!("metrics/{name}"), &rerun::Scalars::single(v))?;
         }
-        rec.log("log", &rerun::TextLog::new(it.summary()))?;
+        // Iterations at DEBUG, so that the viewer's level filter can leave only the events
+        // (alpha stages, closing, the grasp kept) at INFO.
+        rec.log(
+            "log",
+            &rerun::TextLog::new(it.summary()).with_level(rerun::TextLogLevel::DEBUG),
+        )?;
         for note in &it.notes {
             rec.log(
                 "log",
-                &rerun::TextLog::new(note.clone()).with_level(rerun::TextLogLevel::WARN),
+                &rerun::TextLog::new(note.clone()).with_level(rerun::TextLogLevel::INFO),
             )?;
         }
         Ok(())
@@ -227,7 +232,8 @@ impl Logger {
         }
         self.rec.log(
             "log",
-            &rerun::TextLog::new(summary.lines().next().unwrap_or("done").to_string()),
+            &rerun::TextLog::new(summary.lines().next().unwrap_or("done").to_string())
+                .with_level(rerun::TextLogLevel::INFO),
         )
     }
 
