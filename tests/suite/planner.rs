@@ -53,9 +53,18 @@ fn check_every_iterate(name: &str, iterations: usize) {
         checked += 1;
     };
     let report = plan(&setup, &AtomicBool::new(false), &mut check).unwrap();
-    // The observer sees every SQP iteration and then every closing round.
+    // The observer sees every SQP iteration, then every closing round, then the grasp of an
+    // earlier stage when that one is kept.
     let rounds = report.closing.as_ref().map_or(0, |c| c.rounds);
-    assert_eq!(checked, report.iterations + rounds, "{name}");
+    let kept_earlier = report
+        .selection
+        .as_ref()
+        .is_some_and(|s| s.chosen + 1 < s.candidates.len());
+    assert_eq!(
+        checked,
+        report.iterations + rounds + usize::from(kept_earlier),
+        "{name}"
+    );
     assert!(report.iterations > 0, "{name}: no step was accepted");
 }
 
