@@ -430,12 +430,16 @@ impl<'a, O: Objective> Planner<'a, O> {
         let chosen = selection::best(&run.candidates).unwrap_or(last);
         let kept = run.candidates[chosen].clone();
         if chosen != last {
+            let final_stage = &run.candidates[last].judgement;
             run.notes.push(format!(
                 "keeping the grasp of the stage at alpha {:.3e} m^2: it holds in {} of 6 \
-                 directions, the last stage's in {}",
+                 directions, {:.0} times its weight in the weakest; the last stage's in {}, \
+                 {:.0} times",
                 kept.alpha,
                 kept.judgement.directions_held,
-                run.candidates[last].judgement.directions_held
+                kept.judgement.weakest_multiple,
+                final_stage.directions_held,
+                final_stage.weakest_multiple
             ));
             self.problem.refit_planes(&kept.configuration);
             if let Some(point) = self.problem.evaluate(&kept.configuration) {
