@@ -18,7 +18,7 @@ fn judgement(directions_held: usize, weakest_multiple: f64, q1: f64) -> Judgemen
 }
 
 fn candidates(judgements: &[Judgement]) -> Vec<Candidate> {
-    let setup_free = grasp_viz::kinematics::Configuration {
+    let pose = grasp_viz::kinematics::Configuration {
         base: nalgebra::Isometry3::identity(),
         q: Vec::new(),
     };
@@ -29,7 +29,7 @@ fn candidates(judgements: &[Judgement]) -> Vec<Candidate> {
             alpha: 1e-3 / (1 << i) as f64,
             iteration: 10 * i,
             judgement,
-            configuration: setup_free.clone(),
+            configuration: pose.clone(),
             closing: Vec::new(),
         })
         .collect()
