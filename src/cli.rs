@@ -802,6 +802,17 @@ fn describe_evaluation(e: &Evaluation) -> String {
     );
     let _ = writeln!(
         out,
+        "fingers touching: {} of {}{}",
+        e.fingers_in_contact.len(),
+        e.fingers,
+        if e.fingers_in_contact.is_empty() {
+            String::new()
+        } else {
+            format!(" ({})", e.fingers_in_contact.join(", "))
+        }
+    );
+    let _ = writeln!(
+        out,
         "Q1 {:.4e} (force closure: {}), friction {}, mass {:.3} kg",
         e.q1, e.force_closure, e.friction, e.mass_kg
     );

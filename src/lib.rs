@@ -5,6 +5,7 @@
 //! Data flows one way: [`scene`] -> [`robot`] + [`mesh`] samples ([`setup`]) -> planner.
 
 pub mod anneal;
+pub mod approach;
 pub mod barrier;
 pub mod batch;
 pub mod bench;

@@ -3,14 +3,16 @@
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
+use std::time::Duration;
 
 use crate::anneal::{self, PostureError};
+use crate::approach::{self, Attempt};
 use crate::export::mjcf::ExportError;
 use crate::kernel::{self, Method};
 use crate::kinematics::{link_poses, Configuration};
 use crate::metrics::result_file::ResultFileError;
 use crate::metrics::{evaluate_grasp, EvaluationParams, GraspMetrics};
-use crate::planner::{Iterate, Outcome, PlanInput, Planner};
+use crate::planner::{Iterate, Outcome, PlanInput, Planner, Status};
 use crate::problem::{Closeness, GraspProblem, Objective, ProblemError, QInf};
 use crate::report::{write_atomically, PlanReport};
 use crate::robot::RobotError;
@@ -180,16 +182,18 @@ pub fn plan(
     observer: &mut dyn FnMut(&Iterate),
 ) -> Result<PlanReport, Error> {
     let outcome = match setup.scene.method {
-        PlanMethod::Ipcc => plan_sqp(setup, q_inf_objective(setup), stop, observer)?,
+        PlanMethod::Ipcc => plan_sqp(setup, || q_inf_objective(setup), stop, observer)?,
         PlanMethod::Closeness => {
-            let objective = Closeness::new(
-                &setup.robot,
-                &setup.object_shape,
-                &setup.hand_samples,
-                &setup.object_samples.points,
-                setup.scene.sampling.radius,
-                setup.scene.wrench.torque_length,
-            );
+            let objective = || {
+                Closeness::new(
+                    &setup.robot,
+                    &setup.object_shape,
+                    &setup.hand_samples,
+                    &setup.object_samples.points,
+                    setup.scene.sampling.radius,
+                    setup.scene.wrench.torque_length,
+                )
+            };
             let mut outcome = plan_sqp(setup, objective, stop, observer)?;
             measure_q_inf(setup, &mut outcome);
             outcome
@@ -228,10 +232,115 @@ fn q_inf_objective(setup: &Setup) -> QInf<'_> {
     )
 }
 
-/// The SQP through the continuation, then the closing stage, on `objective`.
+/// The SQP through the continuation, then the closing stage, on the objective `objective`
+/// makes; from each approach of the scene's search ([`crate::approach`]) in turn until a grasp
+/// is enough ([`Judgement::is_enough`]: it holds in all six directions and envelops the
+/// object), keeping the best judged. An interrupted approach ends the search, and the result
+/// is marked interrupted.
 fn plan_sqp<O: Objective>(
     setup: &Setup,
+    objective: impl Fn() -> O,
+    stop: &AtomicBool,
+    observer: &mut dyn FnMut(&Iterate),
+) -> Result<Outcome, Error> {
+    let evaluation_params = EvaluationParams::from_scene(&setup.scene);
+    let evaluate = |cfg: &_| evaluate_grasp(&setup.robot, &setup.object, cfg, &evaluation_params);
+    let judge = |cfg: &_| {
+        evaluate(cfg)
+            .as_ref()
+            .map_or(Judgement::NOTHING, |e| e.judgement())
+    };
+    let count = setup.scene.search.approaches;
+    if count <= 1 {
+        return plan_from(setup, &setup.initial, objective(), &judge, stop, observer);
+    }
+    let approaches = approach::approaches(
+        &setup.robot,
+        &setup.object_shape,
+        setup.scene.object.size,
+        &setup.initial,
+        count,
+    );
+    let mut attempts: Vec<Attempt> = Vec::new();
+    let mut best: Option<(usize, Outcome)> = None;
+    let mut interrupted = false;
+    let (mut reported, mut iterations, mut total_time, mut kernel_time) =
+        (0, 0, Duration::ZERO, Duration::ZERO);
+    for (k, approach) in approaches.iter().enumerate() {
+        let mut opening = best.as_ref().map(|&(b, _)| {
+            let j = &attempts[b].judgement;
+            format!(
+                "approach {} of {} ({}): the best grasp so far holds in {} of 6 directions on {} \
+                 of {} fingers",
+                k + 1,
+                approaches.len(),
+                approach.label,
+                j.directions_held,
+                j.fingers_touching,
+                j.fingers
+            )
+        });
+        // The viewer's timeline runs on through the approaches.
+        let offset = reported;
+        let mut numbered = |it: &Iterate| {
+            let mut it = it.clone();
+            it.iteration += offset;
+            if let Some(note) = opening.take() {
+                it.notes.insert(0, note);
+            }
+            reported = it.iteration;
+            observer(&it);
+        };
+        let outcome = plan_from(
+            setup,
+            &approach.initial,
+            objective(),
+            &judge,
+            stop,
+            &mut numbered,
+        )?;
+        let judgement = match outcome.chosen {
+            Some(c) => outcome.candidates[c].judgement,
+            None => judge(&outcome.configuration),
+        };
+        iterations += outcome.iterations;
+        total_time += outcome.total_time;
+        kernel_time += outcome.kernel_time;
+        attempts.push(Attempt {
+            label: approach.label,
+            initial: approach.initial.clone(),
+            iterations: outcome.iterations,
+            judgement,
+        });
+        interrupted = outcome.status == Status::Interrupted;
+        if best
+            .as_ref()
+            .is_none_or(|&(b, _)| judgement.better_than(&attempts[b].judgement))
+        {
+            best = Some((k, outcome));
+        }
+        if interrupted || judgement.is_enough() {
+            break;
+        }
+    }
+    let (chosen, mut outcome) = best.expect("the scene's own pose is always the first approach");
+    if interrupted {
+        outcome.status = Status::Interrupted;
+    }
+    outcome.chosen_approach = Some(chosen);
+    outcome.approaches = attempts;
+    outcome.iterations = iterations;
+    outcome.total_time = total_time;
+    outcome.kernel_time = kernel_time;
+    Ok(outcome)
+}
+
+/// One plan from `initial`: the SQP through the continuation, then the closing stage.
+fn plan_from<O: Objective>(
+    setup: &Setup,
+    initial: &Configuration,
     objective: O,
+    judge: Judge,
     stop: &AtomicBool,
     observer: &mut dyn FnMut(&Iterate),
 ) -> Result<Outcome, Error> {
@@ -242,25 +351,18 @@ fn plan_sqp<O: Objective>(
         &setup.barrier_points,
         objective,
         params.barrier,
-        &setup.initial,
+        initial,
     )
     .map_err(|source| Error::Problem {
         scene: setup.scene.path.display().to_string(),
         source,
     })?;
-    let evaluation_params = EvaluationParams::from_scene(&setup.scene);
-    let evaluate = |cfg: &_| evaluate_grasp(&setup.robot, &setup.object, cfg, &evaluation_params);
-    let judge = |cfg: &_| {
-        evaluate(cfg)
-            .as_ref()
-            .map_or(Judgement::NOTHING, |e| e.judgement())
-    };
     let input = PlanInput {
-        initial: &setup.initial,
+        initial,
         directions: &setup.directions,
         object_points: &setup.object_samples.points,
         object_normals: &setup.object_samples.normals,
-        judge: setup.scene.closing.keep_best.then_some(&judge as Judge),
+        judge: setup.scene.closing.keep_best.then_some(judge),
     };
     Ok(Planner::new(input, params.clone(), problem).run(stop, observer))
 }

@@ -8,6 +8,7 @@ use std::time::{Duration, Instant};
 
 use nalgebra::{Isometry3, Point3, Vector3};
 
+use crate::approach::Attempt;
 use crate::barrier::LinkPair;
 use crate::closing::{Closer, ClosingSettings, DofClosing};
 use crate::continuation::{Continuation, Schedule};
@@ -157,6 +158,10 @@ pub struct Outcome {
     /// and the one kept (the `configuration` above).
     pub candidates: Vec<Candidate>,
     pub chosen: Option<usize>,
+    /// Every approach of a multi-start search ([`crate::approach`]) and the one whose grasp is
+    /// reported; empty for a single start.
+    pub approaches: Vec<Attempt>,
+    pub chosen_approach: Option<usize>,
     pub total_time: Duration,
     pub kernel_time: Duration,
 }
@@ -391,9 +396,12 @@ impl<'a, O: Objective> Planner<'a, O> {
             self.close_fingers(&state.cfg, state.rho, settings, run, None);
         let judgement = judge(&configuration);
         run.notes.push(format!(
-            "alpha {:.3e} m^2 ends; closed, it holds in {} of 6 directions (Q1 {:.3e})",
+            "alpha {:.3e} m^2 ends; closed, it holds in {} of 6 directions on {} of {} fingers \
+             (Q1 {:.3e})",
             self.continuation.alpha(),
             judgement.directions_held,
+            judgement.fingers_touching,
+            judgement.fingers,
             judgement.q1
         ));
         run.candidates.push(Candidate {
@@ -609,6 +617,8 @@ impl<'a, O: Objective> Planner<'a, O> {
             closing_rounds: 0,
             candidates: Vec::new(),
             chosen: None,
+            approaches: Vec::new(),
+            chosen_approach: None,
             total_time: clock.elapsed(),
             kernel_time: self.problem.objective.kernel_time(),
         }

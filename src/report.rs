@@ -43,6 +43,9 @@ pub struct PlanReport {
     /// The stage ends the grasp was chosen from ([`crate::selection`]); absent without.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub selection: Option<Selection>,
+    /// The approaches planned from ([`crate::approach`]); absent for a single start.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub search: Option<Search>,
     /// Does the grasp hold? The evaluation independent of the optimiser ([`crate::metrics`]).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub evaluation: Option<Evaluation>,
@@ -104,6 +107,49 @@ impl Selection {
         Some(Selection {
             chosen: outcome.chosen?,
             candidates,
+        })
+    }
+}
+
+/// The multi-start search: every approach planned, and the one whose grasp is reported (its
+/// initial pose is the one `q_inf.initial` is measured at).
+#[derive(Serialize)]
+pub struct Search {
+    /// Index into `approaches` of the grasp reported.
+    pub chosen: usize,
+    pub approaches: Vec<SearchApproach>,
+}
+
+#[derive(Serialize)]
+pub struct SearchApproach {
+    /// How the scene's pose was turned to make this approach.
+    pub approach: String,
+    /// The initial base pose (planning frame, m), as `base` below.
+    pub initial_base: Base,
+    pub iterations: usize,
+    /// Gravity directions (of 6) the grasp kept from this approach holds against.
+    pub directions_held: usize,
+    pub weakest_multiple: f64,
+    pub q1: f64,
+}
+
+impl Search {
+    fn of(outcome: &Outcome) -> Option<Search> {
+        let approaches = outcome
+            .approaches
+            .iter()
+            .map(|a| SearchApproach {
+                approach: a.label.to_string(),
+                initial_base: Base::of(&a.initial.base),
+                iterations: a.iterations,
+                directions_held: a.judgement.directions_held,
+                weakest_multiple: a.judgement.weakest_multiple,
+                q1: a.judgement.q1,
+            })
+            .collect();
+        Some(Search {
+            chosen: outcome.chosen_approach?,
+            approaches,
         })
     }
 }
@@ -173,6 +219,16 @@ pub struct Contact {
 pub struct Base {
     pub translation_m: [f64; 3],
     pub rotation_xyzw: [f64; 4],
+}
+
+impl Base {
+    fn of(pose: &nalgebra::Isometry3<f64>) -> Base {
+        let (t, r) = (pose.translation.vector, pose.rotation.coords);
+        Base {
+            translation_m: [t.x, t.y, t.z],
+            rotation_xyzw: [r.x, r.y, r.z, r.w],
+        }
+    }
 }
 
 #[derive(Serialize)]
@@ -315,8 +371,6 @@ impl PlanReport {
     ) -> PlanReport {
         let scene = &setup.scene;
         let cfg = &outcome.configuration;
-        let t = cfg.base.translation.vector;
-        let r = cfg.base.rotation.coords; // (x, y, z, w)
         PlanReport {
             scene: SceneFile {
                 name: scene.name.clone(),
@@ -348,10 +402,7 @@ impl PlanReport {
                 links: metrics.contact_links.clone(),
                 min_gap_m: metrics.min_gap,
             },
-            base: Base {
-                translation_m: [t.x, t.y, t.z],
-                rotation_xyzw: [r.x, r.y, r.z, r.w],
-            },
+            base: Base::of(&cfg.base),
             joints: joint_values(&setup.robot, &cfg.q),
             samples: Samples {
                 object: setup.object_samples.len(),
@@ -375,6 +426,7 @@ impl PlanReport {
             },
             closing: Closing::of(&setup.robot, outcome),
             selection: Selection::of(outcome),
+            search: Search::of(outcome),
             evaluation_error: evaluation.as_ref().err().map(ToString::to_string),
             evaluation: evaluation.ok(),
         }

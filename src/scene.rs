@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 use serde::Deserialize;
 
+use crate::approach::MAX_APPROACHES;
 use crate::kernel::{check_tolerance, Method, DEFAULT_TOLERANCE};
 
 /// Kernel width alpha of `K(d) = exp(-d^2 / alpha)`, m^2 (paper, Sec. VI).
@@ -50,6 +51,8 @@ pub struct Scene {
     pub solver: Solver,
     pub evaluation: EvaluationSpec,
     pub closing: ClosingSpec,
+    /// The multi-start search over approach directions (`[search]`, [`crate::approach`]).
+    pub search: SearchSpec,
     /// Which planner makes the grasp (`method`).
     pub method: PlanMethod,
     /// The annealing's budget and steps (`[anneal]`, used by `method = "anneal"`).
@@ -242,6 +245,17 @@ pub struct ClosingSpec {
     pub keep_best: bool,
 }
 
+/// The multi-start search of the SQP planners ([`crate::approach`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SearchSpec {
+    /// How many approaches to plan from at most, the scene's pose first; the next is tried only
+    /// while no grasp so far holds in all six directions. 1: the scene's pose only.
+    pub approaches: usize,
+}
+
+/// Default number of approaches.
+pub const DEFAULT_APPROACHES: usize = 4;
+
 /// Default closing step, rad.
 pub const DEFAULT_CLOSING_STEP: f64 = 0.02;
 /// Default closing contact gap, m.
@@ -341,6 +355,8 @@ struct SceneFile {
     evaluation: EvaluationFile,
     #[serde(default)]
     closing: ClosingFile,
+    #[serde(default)]
+    search: SearchFile,
     method: Option<String>,
     #[serde(default)]
     anneal: AnnealFile,
@@ -357,6 +373,12 @@ struct AnnealFile {
     step_translation: Option<f64>,
     step_rotation: Option<f64>,
     step_posture: Option<f64>,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct SearchFile {
+    approaches: Option<usize>,
 }
 
 #[derive(Deserialize, Default)]
@@ -482,6 +504,7 @@ impl Scene {
             solver: check.solver(file.solver)?,
             evaluation: check.evaluation(file.evaluation)?,
             closing: check.closing(file.closing)?,
+            search: check.search(file.search)?,
             method: check.method(file.method)?,
             anneal: check.anneal(file.anneal)?,
             object,
@@ -896,6 +919,20 @@ impl Check<'_> {
             )?,
             keep_best: c.keep_best.unwrap_or(true),
         })
+    }
+
+    fn search(&self, s: SearchFile) -> Result<SearchSpec, SceneError> {
+        let approaches = s.approaches.unwrap_or(DEFAULT_APPROACHES);
+        if !(1..=MAX_APPROACHES).contains(&approaches) {
+            return Err(self.fail(
+                "search.approaches",
+                format!(
+                    "= {approaches}: give a whole number from 1 (the scene's pose only) to \
+                     {MAX_APPROACHES}"
+                ),
+            ));
+        }
+        Ok(SearchSpec { approaches })
     }
 
     fn evaluation(&self, e: EvaluationFile) -> Result<EvaluationSpec, SceneError> {

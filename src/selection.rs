@@ -7,17 +7,22 @@
 //! scenes the last stage is not always the best). So the planner closes the fingers at the end
 //! of every stage and keeps the grasp its [`Judge`] ranks highest, the last stage on a tie. The
 //! judge is the project's evaluation of a grasp ([`crate::metrics::evaluate_grasp`]: the static
-//! hold test, then Q1); the planner core only sees its ranking.
+//! hold test, whether the hand envelops the object, then the weight margin and Q1); the planner
+//! core only sees its ranking. The multi-start search ([`crate::approach`]) ranks its
+//! approaches' grasps the same way.
 
 use crate::closing::DofClosing;
 use crate::kinematics::Configuration;
 
 /// How well a closed grasp holds the object, as a judge ranks it: first the number of gravity
-/// directions it holds against, then the weight multiple it carries in its weakest direction,
-/// then the Ferrari-Canny Q1.
+/// directions it holds against, then whether it [envelops](Judgement::envelops) the object,
+/// then the weight multiple it carries in its weakest direction, then the Ferrari-Canny Q1.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Judgement {
     pub directions_held: usize,
+    /// Fingers with a link in contact, and the hand's fingers ([`crate::robot::Fingers`]).
+    pub fingers_touching: usize,
+    pub fingers: usize,
     /// The smallest weight multiple over the gravity directions (0: drops the object).
     pub weakest_multiple: f64,
     pub q1: f64,
@@ -27,17 +32,33 @@ impl Judgement {
     /// The judgement of a grasp that cannot be evaluated: it holds nothing.
     pub const NOTHING: Judgement = Judgement {
         directions_held: 0,
+        fingers_touching: 0,
+        fingers: 0,
         weakest_multiple: 0.0,
         q1: 0.0,
     };
 
+    /// A power grasp wraps the hand round the object: every finger but at most one touches it
+    /// (two of the Barrett's three; four of the Shadow's five). Of two grasps that hold alike,
+    /// the enveloping one is kept even when the other carries more weight in its weakest
+    /// direction: a grasp on fewer fingers rests on fewer contacts and loses the object sooner
+    /// when a contact slips (in a physics simulation as on a real hand).
+    pub fn envelops(&self) -> bool {
+        self.fingers > 0 && self.fingers_touching + 1 >= self.fingers
+    }
+
+    /// Whether the search for a grasp can stop here: it holds in all six directions and
+    /// envelops the object.
+    pub fn is_enough(&self) -> bool {
+        self.directions_held == 6 && self.envelops()
+    }
+
     /// Whether `self` ranks strictly above `other`.
     pub fn better_than(&self, other: &Judgement) -> bool {
-        let key = |j: &Judgement| (j.directions_held, j.weakest_multiple, j.q1);
-        let (a, b) = (key(self), key(other));
-        match a.0.cmp(&b.0) {
-            std::cmp::Ordering::Equal => (a.1, a.2)
-                .partial_cmp(&(b.1, b.2))
+        let key = |j: &Judgement| (j.directions_held, j.envelops());
+        match key(self).cmp(&key(other)) {
+            std::cmp::Ordering::Equal => (self.weakest_multiple, self.q1)
+                .partial_cmp(&(other.weakest_multiple, other.q1))
                 .is_some_and(|o| o.is_gt()),
             order => order.is_gt(),
         }

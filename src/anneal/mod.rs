@@ -317,6 +317,9 @@ fn outcome(
         // The search keeps its best state itself; there are no stage ends to choose from.
         candidates: Vec::new(),
         chosen: None,
+        // The annealing is a global search of its own.
+        approaches: Vec::new(),
+        chosen_approach: None,
         total_time,
         kernel_time: Duration::ZERO,
     }

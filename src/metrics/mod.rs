@@ -21,7 +21,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::kinematics::{link_poses, Configuration};
 use crate::mesh::NormalizedMesh;
-use crate::robot::Robot;
+use crate::robot::{Fingers, Robot};
 use crate::scene::Scene;
 use crate::selection::Judgement;
 use contacts::{contact_set, Contact, ContactRule};
@@ -162,6 +162,10 @@ pub struct Evaluation {
     pub contacts: Vec<ContactPoint>,
     /// Links with at least one contact, in link order.
     pub links_in_contact: Vec<String>,
+    /// Fingers with a link in contact ([`crate::robot::Fingers`]: each named by its first link
+    /// below the palm), and how many fingers the hand has.
+    pub fingers_in_contact: Vec<String>,
+    pub fingers: usize,
     /// The side of the patch cells that merged touching surface into contacts, m
     /// ([`contacts`]: 5 mm, larger when the set would exceed 48 contacts).
     pub contact_cell_m: f64,
@@ -191,6 +195,8 @@ impl Evaluation {
     pub fn judgement(&self) -> Judgement {
         Judgement {
             directions_held: self.hold.iter().filter(|h| h.holds).count(),
+            fingers_touching: self.fingers_in_contact.len(),
+            fingers: self.fingers,
             weakest_multiple: self
                 .hold
                 .iter()
@@ -248,9 +254,12 @@ pub fn evaluate_grasp(
         })
         .collect();
 
+    let fingers = Fingers::of(robot);
     Ok(Evaluation {
         contacts: contacts.iter().map(|c| contact_point(robot, c)).collect(),
         links_in_contact: links_in_contact(robot, &contacts),
+        fingers_in_contact: fingers.touching(contacts.iter().map(|c| c.link)),
+        fingers: fingers.names.len(),
         contact_cell_m: set.cell_size,
         q1,
         force_closure: q1 > 0.0,

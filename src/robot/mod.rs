@@ -4,6 +4,7 @@
 //! Built from a URDF ([`Robot::load`]); the world poses of the links and their derivatives live
 //! in [`crate::kinematics`].
 
+mod fingers;
 mod hull;
 pub mod pairs;
 mod shape;
@@ -13,6 +14,7 @@ use std::path::PathBuf;
 
 use nalgebra::{Isometry3, Unit, Vector3};
 
+pub use fingers::Fingers;
 pub use hull::{ConvexHull, HullError};
 pub use shape::{Geometry, Shape};
 

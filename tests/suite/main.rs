@@ -4,6 +4,7 @@
 
 mod common;
 
+mod approach;
 mod barrier;
 mod baselines;
 mod batch;

@@ -85,6 +85,7 @@ fn defaults_and_paths() {
     assert_eq!(scene.wrench.count, 128);
     assert_eq!(scene.wrench.torque_length, 0.15);
     assert_eq!(scene.solver.max_iterations, 1000);
+    assert_eq!(scene.search.approaches, 4);
     assert_eq!(scene.seed, 0);
     assert_eq!(scene.robot.base_pose.translation.vector.z, -0.3);
 }
@@ -158,6 +159,10 @@ fn negative_and_out_of_range_values_are_rejected() {
     for bad in ["-1e-6", "nan", "0.5"] {
         let msg = error_of(&format!("{GOOD}\n[kernel]\ntolerance = {bad}\n"));
         assert_mentions(&msg, &["kernel.tolerance", "outside", "1e-6"]);
+    }
+    for bad in ["0", "10"] {
+        let msg = error_of(&format!("{GOOD}\n[search]\napproaches = {bad}\n"));
+        assert_mentions(&msg, &["search.approaches", "from 1", "to 9"]);
     }
     let msg = error_of(&format!("{GOOD}\n[kernel]\nmethod = \"fast\"\n"));
     assert_mentions(

@@ -9,11 +9,22 @@ use grasp_viz::scene::Scene;
 use grasp_viz::selection::{best, Candidate, Judgement};
 use grasp_viz::setup::Setup;
 
+/// A judgement of a grasp on all three of three fingers.
 fn judgement(directions_held: usize, weakest_multiple: f64, q1: f64) -> Judgement {
     Judgement {
         directions_held,
+        fingers_touching: 3,
+        fingers: 3,
         weakest_multiple,
         q1,
+    }
+}
+
+fn on_fingers(fingers_touching: usize, fingers: usize, judgement: Judgement) -> Judgement {
+    Judgement {
+        fingers_touching,
+        fingers,
+        ..judgement
     }
 }
 
@@ -45,6 +56,35 @@ fn judgements_rank_by_directions_then_weakest_multiple_then_q1() {
     assert!(!Judgement::NOTHING.better_than(&judgement(0, 0.0, 0.0)));
     // A NaN never ranks above anything.
     assert!(!judgement(6, f64::NAN, 1.0).better_than(&judgement(6, 1.0, 0.0)));
+}
+
+/// Every finger but one must touch for a grasp to envelop the object; of grasps that hold
+/// alike, the enveloping one ranks first whatever its weight margin.
+#[test]
+fn enveloping_grasps_rank_above_weightier_ones_that_hold_alike() {
+    let strong = judgement(6, 900.0, 0.5);
+    let weak = judgement(6, 2.0, 0.01);
+    assert!(on_fingers(4, 5, weak).envelops());
+    assert!(!on_fingers(3, 5, strong).envelops());
+    assert!(on_fingers(2, 3, weak).envelops());
+    assert!(!on_fingers(1, 3, weak).envelops());
+    assert!(
+        !on_fingers(0, 0, weak).envelops(),
+        "a hand without fingers envelops nothing"
+    );
+    assert!(on_fingers(4, 5, weak).better_than(&on_fingers(3, 5, strong)));
+    assert!(on_fingers(5, 5, strong).better_than(&on_fingers(4, 5, weak)));
+    // Holding comes first.
+    assert!(
+        on_fingers(2, 5, judgement(6, 2.0, 0.01)).better_than(&on_fingers(
+            5,
+            5,
+            judgement(5, 900.0, 0.5)
+        ))
+    );
+    assert!(on_fingers(4, 5, weak).is_enough());
+    assert!(!on_fingers(4, 5, judgement(5, 900.0, 0.5)).is_enough());
+    assert!(!on_fingers(3, 5, strong).is_enough());
 }
 
 #[test]

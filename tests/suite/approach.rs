@@ -1,0 +1,185 @@
+//! The multi-start search: the hand's fingers read from its tree, the approaches made from the
+//! scene's pose, and a plan that tries them in turn.
+
+use crate::common;
+
+use std::sync::atomic::AtomicBool;
+
+use grasp_viz::approach::{approaches, MAX_APPROACHES};
+use grasp_viz::kinematics::link_poses;
+use grasp_viz::pipeline::plan;
+use grasp_viz::robot::{Fingers, Robot};
+use grasp_viz::scene::Scene;
+use grasp_viz::setup::Setup;
+
+fn fingers_of(path: &std::path::Path) -> (Robot, Fingers) {
+    let robot = Robot::load(path).unwrap_or_else(|e| panic!("{e}"));
+    let fingers = Fingers::of(&robot);
+    (robot, fingers)
+}
+
+fn finger_of<'a>(robot: &Robot, fingers: &'a Fingers, link: &str) -> Option<&'a str> {
+    let l = robot
+        .link_index(link)
+        .unwrap_or_else(|| panic!("no link {link}"));
+    fingers.of_link[l].map(|f| fingers.names[f].as_str())
+}
+
+#[test]
+fn the_shipped_hands_have_their_fingers() {
+    let (barrett, fingers) = fingers_of(&common::repo().join("robots/barrett/barrett.urdf"));
+    assert_eq!(fingers.names, ["knuckle_1", "knuckle_2", "knuckle_3"]);
+    assert_eq!(finger_of(&barrett, &fingers, "palm"), None);
+    // knuckle_3 is bolted to the palm; the finger starts with it but it does not move.
+    assert_eq!(finger_of(&barrett, &fingers, "knuckle_3"), None);
+    assert_eq!(finger_of(&barrett, &fingers, "distal_3"), Some("knuckle_3"));
+    assert_eq!(
+        finger_of(&barrett, &fingers, "knuckle_1"),
+        Some("knuckle_1")
+    );
+
+    for file in ["shadow_hand_right.urdf", "shadow_hand_right_coupled.urdf"] {
+        let (shadow, fingers) = fingers_of(&common::repo().join("robots/shadow").join(file));
+        assert_eq!(
+            fingers.names,
+            [
+                "ffknuckle",
+                "mfknuckle",
+                "rfknuckle",
+                "lfmetacarpal",
+                "thbase"
+            ],
+            "{file}"
+        );
+        assert_eq!(finger_of(&shadow, &fingers, "palm"), None);
+        assert_eq!(
+            finger_of(&shadow, &fingers, "lfdistal"),
+            Some("lfmetacarpal")
+        );
+        assert_eq!(finger_of(&shadow, &fingers, "thtip"), Some("thbase"));
+        let touching = fingers.touching(
+            ["palm", "ffdistal", "ffmiddle", "thhub"]
+                .iter()
+                .map(|l| shadow.link_index(l).unwrap()),
+        );
+        assert_eq!(touching, ["ffknuckle", "thbase"]);
+    }
+}
+
+/// Below a wrist, the palm is where the fingers branch, not the forearm; links fixed to the
+/// palm (the fixture's `imu`, `ee_link`) belong to no finger.
+#[test]
+fn the_fixture_hands_have_their_fingers() {
+    if let Some(path) = common::fixture("shadow_hand_dexurdf/shadow_hand_right.urdf") {
+        let (shadow, fingers) = fingers_of(&path);
+        assert_eq!(fingers.names.len(), 5, "{:?}", fingers.names);
+        for link in ["forearm", "wrist", "palm", "imu"] {
+            assert_eq!(finger_of(&shadow, &fingers, link), None, "{link}");
+        }
+        assert_eq!(finger_of(&shadow, &fingers, "mfdistal"), Some("mfknuckle"));
+    }
+    if let Some(path) = common::fixture("barrett_bh282_robotnik/bh282.urdf") {
+        let (_, fingers) = fingers_of(&path);
+        assert_eq!(fingers.names.len(), 3, "{:?}", fingers.names);
+    }
+}
+
+fn load_setup(scene: &str, radius: f64) -> Setup {
+    let mut scene = Scene::load(&common::repo().join("scenes").join(scene)).unwrap();
+    scene.sampling.radius = radius;
+    Setup::load(scene).unwrap()
+}
+
+/// Every approach starts collision-free with the scene pose's clearance (to the placement's
+/// 2%), the joints of the scene, the first being the scene's pose itself.
+#[test]
+fn approaches_start_clear_at_the_scenes_gap() {
+    for scene in [
+        "barrett_mug.toml",
+        "shadow_banana.toml",
+        "barrett_torus.toml",
+    ] {
+        let setup = load_setup(scene, 0.01);
+        let list = approaches(
+            &setup.robot,
+            &setup.object_shape,
+            setup.scene.object.size,
+            &setup.initial,
+            MAX_APPROACHES,
+        );
+        assert!(
+            list.len() >= MAX_APPROACHES - 1,
+            "{scene}: {} approaches",
+            list.len()
+        );
+        assert_eq!(list[0].initial, setup.initial);
+        let gap = setup.initial_clearance.0;
+        for a in &list {
+            let clearance = setup
+                .object_shape
+                .hand_clearance(&setup.robot, &link_poses(&setup.robot, &a.initial));
+            assert!(
+                clearance.iter().flatten().all(|c| !c.intersects),
+                "{scene}: {}",
+                a.label
+            );
+            let closest = clearance
+                .iter()
+                .flatten()
+                .map(|c| c.distance)
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                closest >= gap * (1.0 - 1e-9) && closest <= gap * 1.03 + 1e-4,
+                "{scene}, {}: closest link {closest} m, the scene's {gap} m",
+                a.label
+            );
+            assert_eq!(a.initial.q, setup.initial.q);
+        }
+        let distinct = list.iter().filter(|a| a.initial.base != setup.initial.base);
+        assert_eq!(distinct.count(), list.len() - 1, "{scene}");
+        let two = approaches(
+            &setup.robot,
+            &setup.object_shape,
+            setup.scene.object.size,
+            &setup.initial,
+            2,
+        );
+        assert_eq!(two[..], list[..2]);
+    }
+}
+
+/// Short plans with open fingers (no closing stage) hold nothing, so the search tries every
+/// approach; it reports each, keeps the best judged, and numbers the iterates on through the
+/// approaches.
+#[test]
+fn the_search_plans_each_approach_and_keeps_the_best() {
+    let mut setup = load_setup("barrett_torus.toml", 0.012);
+    setup.scene.search.approaches = 3;
+    setup.params.max_iterations = 6;
+    setup.params.closing = None;
+    let mut numbers = Vec::new();
+    let report = plan(&setup, &AtomicBool::new(false), &mut |it| {
+        numbers.push(it.iteration)
+    })
+    .unwrap();
+    let search = report.search.as_ref().expect("a search section");
+    assert_eq!(search.approaches.len(), 3);
+    assert_eq!(search.approaches[0].approach, "the scene's pose");
+    let total: usize = search.approaches.iter().map(|a| a.iterations).sum();
+    assert_eq!(report.iterations, total);
+    assert!(numbers.windows(2).all(|w| w[1] == w[0] + 1), "{numbers:?}");
+    let chosen = &search.approaches[search.chosen];
+    let evaluation = report.evaluation.as_ref().unwrap();
+    assert_eq!(
+        evaluation.hold.iter().filter(|h| h.holds).count(),
+        chosen.directions_held
+    );
+    for a in &search.approaches {
+        assert!(a.directions_held <= chosen.directions_held);
+    }
+
+    setup.scene.search.approaches = 1;
+    let single = plan(&setup, &AtomicBool::new(false), &mut |_| {}).unwrap();
+    assert!(single.search.is_none());
+    assert_eq!(single.iterations, search.approaches[0].iterations);
+}
