@@ -8,7 +8,7 @@ use std::sync::atomic::AtomicBool;
 use grasp_viz::metrics::GraspMetrics;
 use grasp_viz::pipeline::plan;
 use grasp_viz::planner::Iterate;
-use grasp_viz::robot::Robot;
+use grasp_viz::robot::Fingers;
 use grasp_viz::scene::Scene;
 use grasp_viz::setup::Setup;
 
@@ -17,23 +17,6 @@ fn setup(scene: &str, radius: f64, iterations: usize) -> Setup {
     scene.sampling.radius = radius;
     scene.solver.max_iterations = iterations;
     Setup::load(scene).unwrap_or_else(|e| panic!("{e}"))
-}
-
-/// The fingers a set of links belongs to: the child of the root on each link's path.
-fn fingers(robot: &Robot, links: &[String]) -> std::collections::BTreeSet<usize> {
-    links
-        .iter()
-        .filter_map(|name| {
-            let mut l = robot.link_index(name)?;
-            loop {
-                let parent = robot.joints[robot.links[l].parent_joint?].parent;
-                if parent == 0 {
-                    return Some(l);
-                }
-                l = parent;
-            }
-        })
-        .collect()
 }
 
 /// Plans scene `name` at r = 1 cm for `iterations` SQP iterations and checks every iterate the
@@ -108,10 +91,9 @@ fn the_default_scene_ends_in_a_touching_grasp() {
     );
     let links = &report.contact.links;
     assert!(links.len() >= 3, "links in contact: {links:?}");
-    assert!(
-        fingers(&setup.robot, links).len() >= 2,
-        "links in contact: {links:?}"
-    );
+    let touching =
+        Fingers::of(&setup.robot).touching(links.iter().filter_map(|l| setup.robot.link_index(l)));
+    assert!(touching.len() >= 2, "links in contact: {links:?}");
     assert_eq!(report.collision.max_penetration_m, 0.0);
     assert!(!report.collision.self_collision);
 }
