@@ -6,7 +6,7 @@
 //! off a thin or curved part and holds nothing. A user would turn the hand and try again; the
 //! planner does the same. Approach `k` rotates the scene's initial pose about the object's
 //! centre (the planning frame's origin, where [`crate::mesh::normalize`] puts the centroid) by
-//! the `k`-th rotation of [`rotations`], then slides the hand along the line from the object's
+//! the `k`-th rotation of the list below, then slides the hand along the line from the object's
 //! centre through the hand's centre until its closest link is as far from the object as in the
 //! scene's own pose. The joints keep the scene's values.
 
@@ -31,16 +31,17 @@ pub struct Approach {
 enum Axis {
     /// The approach axis `a`: from the object's centre to the hand's centre.
     Approach,
-    /// The object's principal axis (of its bounding box: x, y or z of the planning frame) most
-    /// nearly perpendicular to `a`, made perpendicular to it.
+    /// The planning frame's axis (x, y or z: the object file's axes) least aligned with `a`,
+    /// made perpendicular to it.
     Side,
     /// `a x side`.
     Third,
 }
 
 /// The rotations of the approaches in the order they are tried: the scene's pose, the hand
-/// rolled about its approach axis (fingers wrapping the other way round the object), the
-/// opposite side, then the four sides in between.
+/// rolled a quarter turn about its approach axis (fingers wrapping the other way round the
+/// object), the opposite side, the other quarter roll, the half roll, then the four sides in
+/// between.
 const ROTATIONS: [(&str, Axis, f64); 9] = [
     ("the scene's pose", Axis::Approach, 0.0),
     (
