@@ -86,6 +86,8 @@ pub struct SelectionCandidate {
     pub iteration: usize,
     /// Gravity directions (of 6) the closed grasp holds against.
     pub directions_held: usize,
+    /// Fingers touching the object ([`crate::robot::Fingers`]).
+    pub fingers_touching: usize,
     /// The weight multiple carried in the weakest direction.
     pub weakest_multiple: f64,
     pub q1: f64,
@@ -100,6 +102,7 @@ impl Selection {
                 alpha_m2: c.alpha,
                 iteration: c.iteration,
                 directions_held: c.judgement.directions_held,
+                fingers_touching: c.judgement.fingers_touching,
                 weakest_multiple: c.judgement.weakest_multiple,
                 q1: c.judgement.q1,
             })
@@ -129,6 +132,8 @@ pub struct SearchApproach {
     pub iterations: usize,
     /// Gravity directions (of 6) the grasp kept from this approach holds against.
     pub directions_held: usize,
+    /// Fingers touching the object ([`crate::robot::Fingers`]).
+    pub fingers_touching: usize,
     pub weakest_multiple: f64,
     pub q1: f64,
 }
@@ -143,6 +148,7 @@ impl Search {
                 initial_base: Base::of(&a.initial.base),
                 iterations: a.iterations,
                 directions_held: a.judgement.directions_held,
+                fingers_touching: a.judgement.fingers_touching,
                 weakest_multiple: a.judgement.weakest_multiple,
                 q1: a.judgement.q1,
             })

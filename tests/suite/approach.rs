@@ -174,6 +174,7 @@ fn the_search_plans_each_approach_and_keeps_the_best() {
         evaluation.hold.iter().filter(|h| h.holds).count(),
         chosen.directions_held
     );
+    assert_eq!(evaluation.fingers_in_contact.len(), chosen.fingers_touching);
     for a in &search.approaches {
         assert!(a.directions_held <= chosen.directions_held);
     }

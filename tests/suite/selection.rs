@@ -110,21 +110,28 @@ fn a_plan_reports_the_best_judged_stage_end() {
     let report = plan(&setup, &AtomicBool::new(false), &mut |_| {}).unwrap();
     let selection = report.selection.as_ref().expect("a selection section");
     assert!(selection.candidates.len() >= 3, "one candidate per stage");
+    let evaluation = report.evaluation.as_ref().unwrap();
+    let judged = |c: &grasp_viz::report::SelectionCandidate| Judgement {
+        directions_held: c.directions_held,
+        fingers_touching: c.fingers_touching,
+        fingers: evaluation.fingers,
+        weakest_multiple: c.weakest_multiple,
+        q1: c.q1,
+    };
     let chosen = &selection.candidates[selection.chosen];
     for c in &selection.candidates {
         assert!(
-            c.directions_held < chosen.directions_held
-                || (c.directions_held == chosen.directions_held
-                    && c.weakest_multiple <= chosen.weakest_multiple),
-            "{} directions (weakest {}) at alpha {} beat the kept grasp",
+            !judged(c).better_than(&judged(chosen)),
+            "{} directions on {} fingers (weakest {}) at alpha {} beat the kept grasp",
             c.directions_held,
+            c.fingers_touching,
             c.weakest_multiple,
             c.alpha_m2
         );
     }
-    let evaluation = report.evaluation.as_ref().unwrap();
     let held = evaluation.hold.iter().filter(|h| h.holds).count();
     assert_eq!(held, chosen.directions_held);
+    assert_eq!(evaluation.fingers_in_contact.len(), chosen.fingers_touching);
     assert_eq!(evaluation.q1, chosen.q1);
     assert_eq!(report.collision.max_penetration_m, 0.0);
     assert!(!report.collision.self_collision);
