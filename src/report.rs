@@ -13,6 +13,7 @@ use crate::metrics::{Evaluation, EvaluationError, GraspMetrics};
 use crate::planner::Outcome;
 use crate::robot::Robot;
 use crate::scene::Scene;
+use crate::selection::Judgement;
 use crate::setup::Setup;
 
 #[derive(Serialize)]
@@ -84,13 +85,32 @@ pub struct SelectionCandidate {
     pub alpha_m2: f64,
     /// Accepted SQP iterations at the end of the stage.
     pub iteration: usize,
-    /// Gravity directions (of 6) the closed grasp holds against.
+    /// How the closed grasp was judged.
+    #[serde(flatten)]
+    pub judgement: Judged,
+}
+
+/// A grasp's judgement ([`Judgement`]) as the result file lists it.
+#[derive(Serialize)]
+pub struct Judged {
+    /// Gravity directions (of 6) the grasp holds against.
     pub directions_held: usize,
     /// Fingers touching the object ([`crate::robot::Fingers`]).
     pub fingers_touching: usize,
     /// The weight multiple carried in the weakest direction.
     pub weakest_multiple: f64,
     pub q1: f64,
+}
+
+impl From<&Judgement> for Judged {
+    fn from(j: &Judgement) -> Judged {
+        Judged {
+            directions_held: j.directions_held,
+            fingers_touching: j.fingers_touching,
+            weakest_multiple: j.weakest_multiple,
+            q1: j.q1,
+        }
+    }
 }
 
 impl Selection {
@@ -101,10 +121,7 @@ impl Selection {
             .map(|c| SelectionCandidate {
                 alpha_m2: c.alpha,
                 iteration: c.iteration,
-                directions_held: c.judgement.directions_held,
-                fingers_touching: c.judgement.fingers_touching,
-                weakest_multiple: c.judgement.weakest_multiple,
-                q1: c.judgement.q1,
+                judgement: Judged::from(&c.judgement),
             })
             .collect();
         Some(Selection {
@@ -130,12 +147,9 @@ pub struct SearchApproach {
     /// The initial base pose (planning frame, m), as `base` below.
     pub initial_base: Base,
     pub iterations: usize,
-    /// Gravity directions (of 6) the grasp kept from this approach holds against.
-    pub directions_held: usize,
-    /// Fingers touching the object ([`crate::robot::Fingers`]).
-    pub fingers_touching: usize,
-    pub weakest_multiple: f64,
-    pub q1: f64,
+    /// How the grasp kept from this approach was judged.
+    #[serde(flatten)]
+    pub judgement: Judged,
 }
 
 impl Search {
@@ -147,10 +161,7 @@ impl Search {
                 approach: a.label.to_string(),
                 initial_base: Base::of(&a.initial.base),
                 iterations: a.iterations,
-                directions_held: a.judgement.directions_held,
-                fingers_touching: a.judgement.fingers_touching,
-                weakest_multiple: a.judgement.weakest_multiple,
-                q1: a.judgement.q1,
+                judgement: Judged::from(&a.judgement),
             })
             .collect();
         Some(Search {

@@ -172,11 +172,14 @@ fn the_search_plans_each_approach_and_keeps_the_best() {
     let evaluation = report.evaluation.as_ref().unwrap();
     assert_eq!(
         evaluation.hold.iter().filter(|h| h.holds).count(),
-        chosen.directions_held
+        chosen.judgement.directions_held
     );
-    assert_eq!(evaluation.fingers_in_contact.len(), chosen.fingers_touching);
+    assert_eq!(
+        evaluation.fingers_in_contact.len(),
+        chosen.judgement.fingers_touching
+    );
     for a in &search.approaches {
-        assert!(a.directions_held <= chosen.directions_held);
+        assert!(a.judgement.directions_held <= chosen.judgement.directions_held);
     }
 
     setup.scene.search.approaches = 1;

@@ -112,27 +112,30 @@ fn a_plan_reports_the_best_judged_stage_end() {
     assert!(selection.candidates.len() >= 3, "one candidate per stage");
     let evaluation = report.evaluation.as_ref().unwrap();
     let judged = |c: &grasp_viz::report::SelectionCandidate| Judgement {
-        directions_held: c.directions_held,
-        fingers_touching: c.fingers_touching,
+        directions_held: c.judgement.directions_held,
+        fingers_touching: c.judgement.fingers_touching,
         fingers: evaluation.fingers,
-        weakest_multiple: c.weakest_multiple,
-        q1: c.q1,
+        weakest_multiple: c.judgement.weakest_multiple,
+        q1: c.judgement.q1,
     };
     let chosen = &selection.candidates[selection.chosen];
     for c in &selection.candidates {
         assert!(
             !judged(c).better_than(&judged(chosen)),
             "{} directions on {} fingers (weakest {}) at alpha {} beat the kept grasp",
-            c.directions_held,
-            c.fingers_touching,
-            c.weakest_multiple,
+            c.judgement.directions_held,
+            c.judgement.fingers_touching,
+            c.judgement.weakest_multiple,
             c.alpha_m2
         );
     }
     let held = evaluation.hold.iter().filter(|h| h.holds).count();
-    assert_eq!(held, chosen.directions_held);
-    assert_eq!(evaluation.fingers_in_contact.len(), chosen.fingers_touching);
-    assert_eq!(evaluation.q1, chosen.q1);
+    assert_eq!(held, chosen.judgement.directions_held);
+    assert_eq!(
+        evaluation.fingers_in_contact.len(),
+        chosen.judgement.fingers_touching
+    );
+    assert_eq!(evaluation.q1, chosen.judgement.q1);
     assert_eq!(report.collision.max_penetration_m, 0.0);
     assert!(!report.collision.self_collision);
 }
