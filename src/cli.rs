@@ -816,6 +816,11 @@ fn describe_evaluation(e: &Evaluation) -> String {
         "Q1 {:.4e} (force closure: {}), friction {}, mass {:.3} kg",
         e.q1, e.force_closure, e.friction, e.mass_kg
     );
+    let _ = writeln!(
+        out,
+        "Q1 without friction {:.4e} (form closure: {})",
+        e.q1_frictionless, e.form_closure
+    );
     for h in &e.hold {
         let _ = writeln!(
             out,

@@ -95,6 +95,8 @@ pub struct SelectionCandidate {
 pub struct Judged {
     /// Gravity directions (of 6) the grasp holds against.
     pub directions_held: usize,
+    /// The contacts hold the object without friction.
+    pub form_closure: bool,
     /// Fingers touching the object ([`crate::robot::Fingers`]).
     pub fingers_touching: usize,
     /// The weight multiple carried in the weakest direction.
@@ -106,6 +108,7 @@ impl From<&Judgement> for Judged {
     fn from(j: &Judgement) -> Judged {
         Judged {
             directions_held: j.directions_held,
+            form_closure: j.form_closure,
             fingers_touching: j.fingers_touching,
             weakest_multiple: j.weakest_multiple,
             q1: j.q1,

@@ -249,7 +249,8 @@ pub struct ClosingSpec {
 #[derive(Clone, Debug, PartialEq)]
 pub struct SearchSpec {
     /// How many approaches to plan from at most, the scene's pose first; the next is tried only
-    /// while no grasp so far holds in all six directions. 1: the scene's pose only.
+    /// while no grasp so far is enough ([`crate::selection::Judgement::is_enough`]). 1: the
+    /// scene's pose only.
     pub approaches: usize,
 }
 

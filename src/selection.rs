@@ -15,11 +15,15 @@ use crate::closing::DofClosing;
 use crate::kinematics::Configuration;
 
 /// How well a closed grasp holds the object, as a judge ranks it: first the number of gravity
-/// directions it holds against, then whether it [envelops](Judgement::envelops) the object,
-/// then the weight multiple it carries in its weakest direction, then the Ferrari-Canny Q1.
+/// directions it holds against, then whether it is in form closure, then whether it
+/// [envelops](Judgement::envelops) the object, then the weight multiple it carries in its
+/// weakest direction, then the Ferrari-Canny Q1.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Judgement {
     pub directions_held: usize,
+    /// The contacts hold the object without friction
+    /// ([`crate::metrics::Evaluation::form_closure`]).
+    pub form_closure: bool,
     /// Fingers with a link in contact, and the hand's fingers ([`crate::robot::Fingers`]).
     pub fingers_touching: usize,
     pub fingers: usize,
@@ -32,6 +36,7 @@ impl Judgement {
     /// The judgement of a grasp that cannot be evaluated: it holds nothing.
     pub const NOTHING: Judgement = Judgement {
         directions_held: 0,
+        form_closure: false,
         fingers_touching: 0,
         fingers: 0,
         weakest_multiple: 0.0,
@@ -47,15 +52,15 @@ impl Judgement {
         self.fingers > 0 && self.fingers_touching + 1 >= self.fingers
     }
 
-    /// Whether the search for a grasp can stop here: it holds in all six directions and
-    /// envelops the object.
+    /// Whether the search for a grasp can stop here: it holds in all six directions, in form
+    /// closure, and envelops the object.
     pub fn is_enough(&self) -> bool {
-        self.directions_held == 6 && self.envelops()
+        self.directions_held == 6 && self.form_closure && self.envelops()
     }
 
     /// Whether `self` ranks strictly above `other`.
     pub fn better_than(&self, other: &Judgement) -> bool {
-        let key = |j: &Judgement| (j.directions_held, j.envelops());
+        let key = |j: &Judgement| (j.directions_held, j.form_closure, j.envelops());
         match key(self).cmp(&key(other)) {
             std::cmp::Ordering::Equal => (self.weakest_multiple, self.q1)
                 .partial_cmp(&(other.weakest_multiple, other.q1))

@@ -35,6 +35,9 @@ pub struct Figures {
     pub q1: Option<f64>,
     /// Gravity directions (of six) in which the grasp holds its weight.
     pub hold_directions: Option<usize>,
+    /// Whether the contacts hold the object without friction (`None`: not evaluated, or a
+    /// result file older than the form-closure test).
+    pub form_closure: Option<bool>,
     pub iterations: usize,
     pub time_s: f64,
     /// The run's Poisson-disk radius (m) and initial kernel width (m^2).
@@ -112,6 +115,7 @@ struct ResultObject {
 struct ResultEvaluation {
     q1: f64,
     hold: Vec<ResultHold>,
+    form_closure: Option<bool>,
 }
 
 #[derive(Deserialize)]
@@ -191,6 +195,7 @@ impl SummaryRow {
                     .evaluation
                     .as_ref()
                     .map(|e| e.hold.iter().filter(|h| h.holds).count()),
+                form_closure: r.evaluation.as_ref().and_then(|e| e.form_closure),
                 iterations: r.iterations,
                 time_s: r.timing.total_s,
                 radius_m: r.parameters.radius_m,
@@ -284,7 +289,7 @@ pub fn summarize(folders: &[PathBuf]) -> Result<Vec<SummaryRow>, SummaryError> {
 
 /// Column names of [`to_csv`].
 pub const CSV_COLUMNS: &str =
-    "scene,object,hand,method,status,q_inf,q1,hold_directions,iterations,\
+    "scene,object,hand,method,status,q_inf,q1,hold_directions,form_closure,iterations,\
                                time_s,radius_m,alpha_m2,min_gap_mm,penetration_mm,\
                                self_collision,error";
 
@@ -304,6 +309,8 @@ pub fn to_csv(rows: &[SummaryRow]) -> String {
                 .map_or(String::new(), |q| format!("{q:e}")),
             f.and_then(|f| f.hold_directions)
                 .map_or(String::new(), |n| n.to_string()),
+            f.and_then(|f| f.form_closure)
+                .map_or(String::new(), |c| c.to_string()),
             f.map_or(String::new(), |f| f.iterations.to_string()),
             f.map_or(String::new(), |f| format!("{:.3}", f.time_s)),
             f.map_or(String::new(), |f| format!("{:e}", f.radius_m)),
@@ -334,14 +341,14 @@ fn csv_field(s: &str) -> String {
 /// The rows as a markdown table, with a line of totals.
 pub fn to_markdown(rows: &[SummaryRow]) -> String {
     let mut out = String::from(
-        "| scene | object | hand | method | status | Q_inf | Q1 | holds (of 6) | iterations \
-         | time (s) | min gap (mm) | penetration (mm) | self-collision |\n\
-         |---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| scene | object | hand | method | status | Q_inf | Q1 | holds (of 6) | form closure \
+         | iterations | time (s) | min gap (mm) | penetration (mm) | self-collision |\n\
+         |---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for r in rows {
         let line = match &r.figures {
             Some(f) => format!(
-                "| {} | {} | {} | {} | {} | {:.3e} | {} | {} | {} | {:.1} | {:.3} | {:.3} | {} |\n",
+                "| {} | {} | {} | {} | {} | {:.3e} | {} | {} | {} | {} | {:.1} | {:.3} | {:.3} | {} |\n",
                 r.scene,
                 r.object,
                 r.hand,
@@ -350,6 +357,8 @@ pub fn to_markdown(rows: &[SummaryRow]) -> String {
                 f.q_inf,
                 f.q1.map_or("–".into(), |q| format!("{q:.3}")),
                 f.hold_directions.map_or("–".into(), |n| n.to_string()),
+                f.form_closure
+                    .map_or("–", |c| if c { "yes" } else { "no" }),
                 f.iterations,
                 f.time_s,
                 f.min_gap_m * 1e3,
@@ -357,7 +366,7 @@ pub fn to_markdown(rows: &[SummaryRow]) -> String {
                 if f.self_collision { "yes" } else { "no" }
             ),
             None => format!(
-                "| {} | | | | error: {} | | | | | | | | |\n",
+                "| {} | | | | error: {} | | | | | | | | | |\n",
                 r.scene,
                 r.error.as_deref().unwrap_or("").replace('|', "\\|")
             ),
@@ -369,17 +378,22 @@ pub fn to_markdown(rows: &[SummaryRow]) -> String {
         .iter()
         .filter(|f| f.hold_directions == Some(6))
         .count();
+    let caging = planned
+        .iter()
+        .filter(|f| f.form_closure == Some(true))
+        .count();
     let free = planned
         .iter()
         .filter(|f| f.max_penetration_m == 0.0 && !f.self_collision)
         .count();
     let time: f64 = planned.iter().map(|f| f.time_s).sum();
     out.push_str(&format!(
-        "\n{} scenes: {} planned, {} hold in all six directions, {} collision-free; \
-         planning time {:.1} s in all.\n",
+        "\n{} scenes: {} planned, {} hold in all six directions, {} in form closure, {} \
+         collision-free; planning time {:.1} s in all.\n",
         rows.len(),
         planned.len(),
         holding,
+        caging,
         free,
         time
     ));

@@ -5,7 +5,8 @@
 //! - [`evaluate_grasp`]: does the grasp hold the object? The contact set on the mesh
 //!   ([`contacts`]), the Ferrari-Canny epsilon metric Q1 ([`q1`]) and the static hold test under
 //!   gravity along the six axis directions with exact friction cones and the URDF's effort
-//!   limits ([`hold`]). "A grasp is worth what it holds."
+//!   limits ([`hold`]), and form closure: whether the contacts hold the object without
+//!   friction. "A grasp is worth what it holds."
 //! - [`result_file`]: the same from a result file, written by the planner or by hand.
 
 mod clearance;
@@ -173,6 +174,15 @@ pub struct Evaluation {
     pub q1: f64,
     /// `q1 > 0`: the contacts resist every wrench.
     pub force_closure: bool,
+    /// Q1 without friction (μ = 0: one wrench per contact, along its normal).
+    pub q1_frictionless: f64,
+    /// `q1_frictionless > 0` (first-order form closure): the contact normals alone resist every
+    /// wrench, so the object cannot move at all, not even infinitesimally, without pushing into
+    /// the hand. Such a grasp does not rely on friction or on forces that happen to balance; it
+    /// cages the object, which keeps it in the hand while the fingers squeeze and their forces
+    /// build up unevenly (in MuJoCo every form-closed grasp of the bundled scenes held; most of
+    /// those that hold only by friction lose the object during the squeeze).
+    pub form_closure: bool,
     /// The hold test per gravity direction ([`hold`]).
     pub hold: Vec<HoldMargin>,
     /// The grasp carries its weight in all six directions.
@@ -195,6 +205,7 @@ impl Evaluation {
     pub fn judgement(&self) -> Judgement {
         Judgement {
             directions_held: self.hold.iter().filter(|h| h.holds).count(),
+            form_closure: self.form_closure,
             fingers_touching: self.fingers_in_contact.len(),
             fingers: self.fingers,
             weakest_multiple: self
@@ -232,6 +243,14 @@ pub fn evaluate_grasp(
         params.torque_length,
     )
     .map_err(EvaluationError::Q1)?;
+    let q1_frictionless = q1::q1(
+        &contacts,
+        &mass.centre,
+        0.0,
+        params.cone_edges,
+        params.torque_length,
+    )
+    .map_err(EvaluationError::Q1)?;
 
     let mass_kg = params.density * mass.volume;
     let bounds = torque_bounds(robot, cfg, &contacts);
@@ -263,6 +282,8 @@ pub fn evaluate_grasp(
         contact_cell_m: set.cell_size,
         q1,
         force_closure: q1 > 0.0,
+        q1_frictionless,
+        form_closure: q1_frictionless > 0.0,
         holds: hold.iter().all(|h| h.holds),
         hold,
         mass_kg,

@@ -142,7 +142,10 @@ fn deterministic_and_free(setup: &Setup) -> PlanReport {
 
 #[test]
 fn a_short_closeness_plan_is_collision_free_and_deterministic() {
-    let setup = default_scene(PlanMethod::Closeness, |s| s.solver.max_iterations = 4);
+    let setup = default_scene(PlanMethod::Closeness, |s| {
+        s.solver.max_iterations = 4;
+        s.search.approaches = 1;
+    });
     let report = deterministic_and_free(&setup);
     assert_eq!(report.iterations, 4);
     assert!(report.closing.is_some(), "the closing stage runs");

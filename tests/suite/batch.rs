@@ -9,6 +9,7 @@ use std::sync::atomic::AtomicBool;
 
 use grasp_viz::batch::{self, BatchError, BatchOptions, Job, SceneRun, Shard};
 use grasp_viz::pipeline::Overrides;
+use grasp_viz::scene::DEFAULT_APPROACHES;
 use grasp_viz::summary::{self, SummaryRow};
 
 /// Copies of bundled scenes with absolute paths, and a corrupt one, in `dir`.
@@ -88,8 +89,13 @@ fn a_batch_resumes_and_reports_a_corrupt_scene_while_the_rest_finish() {
     for row in [first[0].row(), first[2].row()] {
         assert!(row.succeeded(), "{row:?}");
         let f = row.figures.as_ref().unwrap();
-        assert_eq!(f.iterations, 3);
-        assert!(f.hold_directions.is_some());
+        // 3 iterations (the override) from each approach the search plans.
+        assert!(
+            f.iterations >= 3 && f.iterations <= 3 * DEFAULT_APPROACHES,
+            "{}",
+            f.iterations
+        );
+        assert!(f.hold_directions.is_some() && f.form_closure.is_some());
     }
 
     // The second run plans only what failed.

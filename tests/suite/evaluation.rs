@@ -314,6 +314,12 @@ fn the_barrett_wrapped_round_a_cylinder_holds_it() {
     }
     assert!(e.force_closure && e.q1 > 0.0, "{}", summary(&e));
     assert!(e.holds, "{}", summary(&e));
+    // It holds by friction only: every normal is radial or on the one end cap it touches.
+    assert!(
+        !e.form_closure && e.q1_frictionless == 0.0,
+        "{}",
+        summary(&e)
+    );
     // m = ρ V = 500 π r² l (the 96-gon's area is 0.07 % below the circle's).
     let volume = std::f64::consts::PI * RADIUS * RADIUS * 0.16;
     assert!(
@@ -339,6 +345,7 @@ fn the_barrett_wrapped_round_a_cylinder_holds_it() {
     let e = evaluate_grasp(&robot, &object, &cfg, &frictionless).unwrap();
     eprintln!("frictionless: {}", summary(&e));
     assert!(!e.holds && e.hold[0].weight_multiple < 1e-6 && e.q1 == 0.0);
+    assert_eq!(e.q1_frictionless, e.q1);
 }
 
 #[test]
@@ -352,7 +359,7 @@ fn an_open_hand_beside_the_object_holds_nothing() {
     let e = evaluate_grasp(&robot, &object, &cfg, &barrett_params()).unwrap();
     assert!(e.contacts.is_empty() && e.links_in_contact.is_empty());
     assert_eq!(e.q1, 0.0);
-    assert!(!e.force_closure && !e.holds);
+    assert!(!e.force_closure && !e.form_closure && !e.holds);
     assert!(e.hold.iter().all(|h| h.weight_multiple == 0.0 && !h.holds));
 }
 

@@ -9,7 +9,7 @@ use grasp_viz::metrics::GraspMetrics;
 use grasp_viz::pipeline::plan;
 use grasp_viz::planner::Iterate;
 use grasp_viz::robot::Fingers;
-use grasp_viz::scene::Scene;
+use grasp_viz::scene::{Scene, DEFAULT_APPROACHES};
 use grasp_viz::setup::Setup;
 
 fn setup(scene: &str, radius: f64, iterations: usize) -> Setup {
@@ -202,10 +202,17 @@ fn plan_writes_a_complete_result_file() {
         "/object/mesh",
         "/object/scale",
         "/object/translation_m",
+        "/evaluation/form_closure",
+        "/evaluation/q1_frictionless",
     ] {
         assert!(v.pointer(path).is_some(), "result lacks {path}: {v}");
     }
-    assert_eq!(v["iterations"], 3);
+    // 3 iterations (the flag) from each approach the search plans.
+    let iterations = v["iterations"].as_u64().unwrap() as usize;
+    assert!(
+        (3..=3 * DEFAULT_APPROACHES).contains(&iterations),
+        "{iterations}"
+    );
     assert_eq!(v["parameters"]["radius_m"], 0.012);
     // Nothing but the result is left in the folder (the temporary file was renamed).
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);

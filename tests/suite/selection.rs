@@ -9,10 +9,11 @@ use grasp_viz::scene::Scene;
 use grasp_viz::selection::{best, Candidate, Judgement};
 use grasp_viz::setup::Setup;
 
-/// A judgement of a grasp on all three of three fingers.
+/// A judgement of a grasp in form closure on all three of three fingers.
 fn judgement(directions_held: usize, weakest_multiple: f64, q1: f64) -> Judgement {
     Judgement {
         directions_held,
+        form_closure: true,
         fingers_touching: 3,
         fingers: 3,
         weakest_multiple,
@@ -87,6 +88,28 @@ fn enveloping_grasps_rank_above_weightier_ones_that_hold_alike() {
     assert!(!on_fingers(3, 5, strong).is_enough());
 }
 
+fn by_friction_only(judgement: Judgement) -> Judgement {
+    Judgement {
+        form_closure: false,
+        ..judgement
+    }
+}
+
+/// Of grasps that hold alike, the one in form closure ranks first whatever its fingers and
+/// margins; the search goes on past a grasp that holds only by friction.
+#[test]
+fn form_closure_ranks_above_envelopment_and_margins() {
+    let caged = on_fingers(3, 5, judgement(6, 2.0, 0.01));
+    let gripped = judgement(6, 900.0, 0.5);
+    assert!(caged.better_than(&by_friction_only(gripped)));
+    assert!(!by_friction_only(gripped).better_than(&caged));
+    // Holding comes first.
+    assert!(by_friction_only(gripped).better_than(&judgement(5, 900.0, 0.5)));
+    assert!(gripped.is_enough());
+    assert!(!by_friction_only(gripped).is_enough());
+    assert!(!caged.is_enough(), "form closure alone does not envelop");
+}
+
 #[test]
 fn the_best_stage_end_is_kept_and_the_later_of_equals() {
     assert_eq!(best(&[]), None);
@@ -113,6 +136,7 @@ fn a_plan_reports_the_best_judged_stage_end() {
     let evaluation = report.evaluation.as_ref().unwrap();
     let judged = |c: &grasp_viz::report::SelectionCandidate| Judgement {
         directions_held: c.judgement.directions_held,
+        form_closure: c.judgement.form_closure,
         fingers_touching: c.judgement.fingers_touching,
         fingers: evaluation.fingers,
         weakest_multiple: c.judgement.weakest_multiple,
@@ -131,6 +155,7 @@ fn a_plan_reports_the_best_judged_stage_end() {
     }
     let held = evaluation.hold.iter().filter(|h| h.holds).count();
     assert_eq!(held, chosen.judgement.directions_held);
+    assert_eq!(evaluation.form_closure, chosen.judgement.form_closure);
     assert_eq!(
         evaluation.fingers_in_contact.len(),
         chosen.judgement.fingers_touching
