@@ -70,8 +70,12 @@ use crate::robot::{Drive, JointKind, Robot};
 const LINK_DENSITY: f64 = 1000.0;
 
 /// A DOF counts as closing when at least this share of its contact-point motion points into
-/// the object.
-const CLOSING_SHARE: f64 = 0.5;
+/// the object. Low, so that the squeeze presses every joint whose contacts go into the object
+/// on balance, as a position-controlled hand squeezed past its grasp does: at one half, a
+/// finger whose contacts also slide along the surface was left unsqueezed, and the test then
+/// judged a hand that did not press (on `barrett_hammer` and `shadow_gear` no link touched the
+/// object after the squeeze).
+const CLOSING_SHARE: f64 = 0.1;
 
 /// What the exported scene needs besides the grasp.
 #[derive(Clone, Copy, Debug, PartialEq)]
