@@ -22,7 +22,10 @@ fn setup(scene: &str, radius: f64, iterations: usize) -> Setup {
 /// Plans scene `name` at r = 1 cm for `iterations` SQP iterations and checks every iterate the
 /// observer sees (SQP iterations, then closing rounds) with the independent check.
 fn check_every_iterate(name: &str, iterations: usize) {
-    let setup = setup(name, 0.01, iterations);
+    let mut setup = setup(name, 0.01, iterations);
+    // The scene's pose and one turned approach (the search goes on while no grasp is in form
+    // closure, which at 1 cm and a few iterations is nearly always).
+    setup.scene.search.approaches = 2;
     let mut checked = 0;
     let mut check = |it: &Iterate| {
         let m = GraspMetrics::measure(&setup, &it.configuration, 1e-3);
