@@ -271,13 +271,18 @@ fn plan_sqp<O: Objective>(
             let j = &attempts[b].judgement;
             format!(
                 "approach {} of {} ({}): the best grasp so far holds in {} of 6 directions on {} \
-                 of {} fingers",
+                 of {} fingers, {}",
                 k + 1,
                 approaches.len(),
                 approach.label,
                 j.directions_held,
                 j.fingers_touching,
-                j.fingers
+                j.fingers,
+                if j.form_closure {
+                    "in form closure"
+                } else {
+                    "by friction only"
+                }
             )
         });
         // The viewer's timeline runs on through the approaches.
