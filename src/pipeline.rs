@@ -235,8 +235,8 @@ fn q_inf_objective(setup: &Setup) -> QInf<'_> {
 /// The SQP through the continuation, then the closing stage, on the objective `objective`
 /// makes; from each approach of the scene's search ([`crate::approach`]) in turn until a grasp
 /// is enough ([`Judgement::is_enough`]: it holds in all six directions, in form closure, and
-/// envelops the object), keeping the best judged. An interrupted approach ends the search, and the result
-/// is marked interrupted.
+/// envelops the object), keeping the best judged. An interrupted approach ends the search, and
+/// the result is marked interrupted.
 fn plan_sqp<O: Objective>(
     setup: &Setup,
     objective: impl Fn() -> O,

@@ -5,10 +5,10 @@
 //! Each plan is [`pipeline::plan`] with the scene's settings, the method and at most
 //! `max_iterations` SQP iterations, from the scene's pose alone (`search.approaches = 1`: the
 //! methods are compared on one and the same SQP path, and the iterates of a later approach
-//! would come after a closing stage and an evaluation). The mean iteration time is the wall time from the first
-//! accepted iterate to the last SQP one over the iterations between them: the one-time start
-//! (the evaluator's build, the first evaluation) is left out, the rebuilds of later alpha
-//! stages (and `auto`'s pick there) are in.
+//! would come after a closing stage and an evaluation). The mean iteration time is the wall
+//! time from the first accepted iterate to the last SQP one over the iterations between them:
+//! the one-time start (the evaluator's build, the first evaluation) is left out, the rebuilds
+//! of later alpha stages (and `auto`'s pick there) are in.
 
 use std::fmt::Write as _;
 use std::sync::atomic::AtomicBool;

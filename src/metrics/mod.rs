@@ -180,8 +180,8 @@ pub struct Evaluation {
     /// wrench, so the object cannot move at all, not even infinitesimally, without pushing into
     /// the hand. Such a grasp does not rely on friction or on forces that happen to balance; it
     /// cages the object, which keeps it in the hand while the fingers squeeze and their forces
-    /// build up unevenly (in MuJoCo every form-closed grasp of the bundled scenes held; most of
-    /// those that hold only by friction lose the object during the squeeze).
+    /// build up unevenly (in MuJoCo, 10 of the 11 form-closed grasps of the bundled scenes held
+    /// in all six directions, 2 of the 9 that hold only by friction did).
     pub form_closure: bool,
     /// The hold test per gravity direction ([`hold`]).
     pub hold: Vec<HoldMargin>,
