@@ -171,8 +171,8 @@ impl<'a> Closer<'a> {
         (full, at_limit.then_some(Stop::Limit))
     }
 
-    /// The distance (m) between the object and the links moved by `k` at `cfg`, or why `cfg`
-    /// is blocked: a link comes closer to the object than half the contact gap (`Contact`), or
+    /// The distance (m) between the object and the links moved by `k` at `cfg` (infinite beyond
+    /// twice the contact gap, see [`distance`](Self::distance)), or why `cfg` is blocked: a link comes closer to the object than half the contact gap (`Contact`), or
     /// intersects another link (`SelfContact`). Keeping that small distance leaves every stop
     /// strictly collision-free for the planner's barriers too.
     fn check(&self, cfg: &Configuration, k: usize) -> Result<f64, Stop> {
@@ -199,9 +199,11 @@ impl<'a> Closer<'a> {
     pub fn is_free(&self, cfg: &Configuration) -> bool {
         let poses = link_poses(self.robot, cfg);
         let touches_object = self.robot.links.iter().zip(&poses).any(|(link, pose)| {
-            link.hull
-                .as_ref()
-                .is_some_and(|h| self.object.distance(h, pose) == 0.0)
+            link.hull.as_ref().is_some_and(|h| {
+                self.object
+                    .distance_within(h, pose, f64::MIN_POSITIVE)
+                    .is_some()
+            })
         });
         !touches_object
             && !self
@@ -229,13 +231,16 @@ impl<'a> Closer<'a> {
         self.distance(&link_poses(self.robot, cfg), k) <= self.settings.contact_gap
     }
 
-    /// The smallest distance between the object and the links moved by `k`, m.
+    /// The smallest distance between the object and the links moved by `k`, m, when it is
+    /// within twice the contact gap; infinite when it is farther (the stage only compares it
+    /// with the gap).
     fn distance(&self, poses: &[Isometry3<f64>], k: usize) -> f64 {
+        let reach = 2.0 * self.settings.contact_gap;
         self.moved[k]
             .iter()
             .filter_map(|&l| {
                 let hull = self.robot.links[l].hull.as_ref()?;
-                Some(self.object.distance(hull, &poses[l]))
+                self.object.distance_within(hull, &poses[l], reach)
             })
             .fold(f64::INFINITY, f64::min)
     }

@@ -5,9 +5,15 @@
 //! of the exact mesh, not just of its samples"). It is also how a scene whose initial pose is
 //! already in collision is caught.
 
-use nalgebra::{Isometry3, Point3};
+use nalgebra::{Isometry3, Point3, Unit, Vector3};
+use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
+use parry3d_f64::math::DEFAULT_EPSILON;
+use parry3d_f64::partitioning::BvhNode;
+use parry3d_f64::query::gjk::{self, CSOPoint, GJKResult, VoronoiSimplex};
 use parry3d_f64::query::{self, PointProjection, PointQuery, PointQueryWithLocation};
-use parry3d_f64::shape::{TriMesh as ParryTriMesh, TriMeshFlags};
+use parry3d_f64::shape::{
+    ConvexPolyhedron, Shape, TriMesh as ParryTriMesh, TriMeshFlags, Triangle,
+};
 
 use crate::mesh::{MeshError, TriMesh, IN_MEMORY};
 use crate::robot::{ConvexHull, Robot};
@@ -55,13 +61,60 @@ impl ObjectShape {
     /// [`clearance`](Self::clearance)`.distance` without the penetration depth, which costs a
     /// projection of every object vertex.
     pub fn distance(&self, hull: &ConvexHull, pose: &Isometry3<f64>) -> f64 {
-        let distance = query::distance(&Isometry3::identity(), &self.shape, pose, &hull.polyhedron)
-            .unwrap_or(0.0);
-        // A hull wholly inside the object does not touch its surface: test containment too.
-        if distance > 0.0 && !self.project(&(pose * hull.mesh.vertices[0])).is_inside {
-            distance
-        } else {
-            0.0
+        self.distance_within(hull, pose, f64::INFINITY)
+            .unwrap_or(f64::INFINITY)
+    }
+
+    /// The distance (m) between a hull placed at `pose` and the object when it is less than
+    /// `reach` (0 when they intersect), `None` when it is not.
+    ///
+    /// The distance is the smallest over the mesh's triangles of the GJK distance between
+    /// triangle and hull (what parry's mesh-to-shape distance computes, to the last bit), found
+    /// at a fraction of its cost: the search visits only the triangles whose bounding boxes come
+    /// within the best distance so far of the hull's (starting from `reach`), skips a triangle
+    /// whose box in the hull's frame is that far from the hull's own box, and stops a GJK run as
+    /// soon as it proves the triangle no nearer than the best. The barriers and the closing stage
+    /// only ask whether a link is within a millimetre or two, and most triangles near a link are
+    /// farther than that.
+    pub fn distance_within(
+        &self,
+        hull: &ConvexHull,
+        pose: &Isometry3<f64>,
+        reach: f64,
+    ) -> Option<f64> {
+        let hull_box = hull.polyhedron.compute_aabb(pose);
+        let (centre, half) = (hull_box.center().coords, hull_box.half_extents());
+        let hull_local_box = hull.polyhedron.compute_local_aabb();
+        let to_hull = pose.inverse();
+        let nearest = self.shape.bvh().find_best(
+            reach,
+            // The distance between a node's box and the hull's box bounds the distance between
+            // anything inside them.
+            |node: &BvhNode, _| {
+                Aabb::new(node.mins() - centre - half, node.maxs() - centre + half)
+                    .distance_to_origin()
+            },
+            |triangle, best| {
+                let triangle = self.shape.triangle(triangle);
+                // The hull's own box is tight where the box in the object's frame is not (a
+                // finger link lies slanted): the distance between it and the triangle's box in
+                // the hull's frame bounds the distance from below, and costs no GJK run.
+                let corners = [triangle.a, triangle.b, triangle.c].map(|v| to_hull * v);
+                (box_gap(&Aabb::from_points(corners), &hull_local_box) < best)
+                    .then(|| distance_below(&triangle, pose, &hull.polyhedron, best))
+                    .flatten()
+            },
+        );
+        // A hull wholly inside the object meets no triangle: test containment too (only a hull
+        // whose box lies inside the object's box can be inside).
+        let inside = || {
+            self.shape.local_aabb().contains(&hull_box)
+                && self.project(&(pose * hull.mesh.vertices[0])).is_inside
+        };
+        match nearest {
+            Some((_, distance)) if distance > 0.0 && !inside() => Some(distance),
+            Some(_) => Some(0.0),
+            None => inside().then_some(0.0),
         }
     }
 
@@ -132,4 +185,39 @@ impl ObjectShape {
             .map(|(link, pose)| link.hull.as_ref().map(|h| self.clearance(h, pose)))
             .collect()
     }
+}
+
+/// The distance between a triangle (planning frame) and a hull placed at `pose` when it is
+/// below `bound`, `None` when it is not: the GJK run of `query::distance`, stopped as soon as
+/// it proves the distance at least `bound` (most of the triangles near a hull).
+fn distance_below(
+    triangle: &Triangle,
+    pose: &Isometry3<f64>,
+    hull: &ConvexPolyhedron,
+    bound: f64,
+) -> Option<f64> {
+    // The start `query::distance` takes, so that the figures agree to the last bit.
+    let start =
+        Unit::try_new(-pose.translation.vector, DEFAULT_EPSILON).unwrap_or(Vector3::x_axis());
+    let mut simplex = VoronoiSimplex::new();
+    simplex.reset(CSOPoint::from_shapes(pose, triangle, hull, &start));
+    match gjk::closest_points(pose, triangle, hull, bound, true, &mut simplex) {
+        GJKResult::Intersection => Some(0.0),
+        GJKResult::ClosestPoints(a, b, _) => {
+            Some(nalgebra::distance(&a, &b)).filter(|&d| d < bound)
+        }
+        // GJK also gives up this way after 100 iterations, which `query::distance` reads as
+        // touching: ask it.
+        GJKResult::NoIntersection(direction) if direction == Vector3::x_axis() => {
+            Some(query::distance(&Isometry3::identity(), triangle, pose, hull).unwrap_or(0.0))
+        }
+        GJKResult::NoIntersection(_) | GJKResult::Proximity(_) => None,
+    }
+}
+
+/// The distance between two boxes (0 when they overlap), m.
+fn box_gap(a: &Aabb, b: &Aabb) -> f64 {
+    let below = b.mins - a.maxs;
+    let above = a.mins - b.maxs;
+    below.sup(&above).sup(&nalgebra::Vector3::zeros()).norm()
 }

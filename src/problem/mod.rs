@@ -169,17 +169,22 @@ impl<'a, O: Objective> GraspProblem<'a, O> {
         if samples.infeasible {
             return None;
         }
-        let clearance = self.object_shape.hand_clearance(robot, poses);
-        if clearance.iter().flatten().any(|c| c.intersects) {
-            return None;
-        }
         // The exact check first: it tells which hulls are within the barrier's reach, and only
         // their vertices need projecting onto the mesh.
         let d0 = self.settings.object_d0;
-        let near: Vec<bool> = clearance
+        let distances: Vec<Option<f64>> = robot
+            .links
             .iter()
-            .map(|c| c.is_some_and(|c| c.distance < d0))
+            .zip(poses)
+            .map(|(link, pose)| {
+                let hull = link.hull.as_ref()?;
+                self.object_shape.distance_within(hull, pose, d0)
+            })
             .collect();
+        if distances.contains(&Some(0.0)) {
+            return None;
+        }
+        let near: Vec<bool> = distances.iter().map(Option::is_some).collect();
         let vertices =
             hull_vertex_barrier(self.object_shape, robot, poses, jacobians, &near, d0, 1.0);
         if vertices.infeasible {

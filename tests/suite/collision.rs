@@ -58,3 +58,69 @@ fn an_initial_pose_in_collision_is_an_error() {
         assert!(err.contains(part), "message lacks `{part}`: {err}");
     }
 }
+
+/// `distance_within` (and `distance`, built on it) against parry's own mesh-to-hull distance on
+/// a real object and a real finger link, at random poses near the surface: the same figure to
+/// 1e-12 m (two triangles sharing the closest vertex may give figures an ulp apart, and the two
+/// searches need not visit the same one) below the reach, `None` beyond it, 0 for a crossing.
+#[test]
+fn the_bounded_distance_is_parrys_distance() {
+    use parry3d_f64::shape::{TriMesh as ParryTriMesh, TriMeshFlags};
+    let loaded = TriMesh::load(&common::repo().join("objects/wine_glass.obj")).unwrap();
+    let mesh = grasp_viz::mesh::normalize(&loaded, 0.16).unwrap().mesh;
+    let object = ObjectShape::new(&mesh).unwrap();
+    let flags = TriMeshFlags::MERGE_DUPLICATE_VERTICES
+        | TriMeshFlags::DELETE_DEGENERATE_TRIANGLES
+        | TriMeshFlags::ORIENTED;
+    let reference =
+        ParryTriMesh::with_flags(mesh.vertices.clone(), mesh.triangles.clone(), flags).unwrap();
+    let robot = grasp_viz::robot::Robot::load(&common::repo().join("robots/barrett/barrett.urdf"))
+        .unwrap();
+    let link = robot.links.iter().find(|l| l.name == "distal_1").unwrap();
+    let hull = link.hull.as_ref().unwrap();
+
+    let mut rng = common::TestRng::new(7);
+    let (mut crossing, mut near, mut far) = (0, 0, 0);
+    for _ in 0..400 {
+        let anchor = mesh.vertices[(rng.range(0.0, 1.0) * mesh.vertices.len() as f64) as usize];
+        let offset = nalgebra::Vector3::new(
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+        ) * rng.range(0.0, 0.04);
+        let rotation = nalgebra::UnitQuaternion::from_scaled_axis(nalgebra::Vector3::new(
+            rng.range(-3.0, 3.0),
+            rng.range(-3.0, 3.0),
+            rng.range(-3.0, 3.0),
+        ));
+        let pose = Isometry3::from_parts((anchor + offset).coords.into(), rotation);
+        let parry = parry3d_f64::query::distance(
+            &Isometry3::identity(),
+            &reference,
+            &pose,
+            &hull.polyhedron,
+        )
+        .unwrap();
+        let inside = object.project(&(pose * hull.mesh.vertices[0])).is_inside;
+        let expected = if parry > 0.0 && !inside { parry } else { 0.0 };
+        const TOLERANCE: f64 = 1e-12;
+        let distance = object.distance(hull, &pose);
+        assert!((distance - expected).abs() <= TOLERANCE, "{distance} vs {expected}");
+        assert_eq!(distance == 0.0, expected == 0.0);
+        for reach in [1e-3, 5e-3, 2e-2] {
+            if (expected - reach).abs() <= TOLERANCE {
+                continue;
+            }
+            match object.distance_within(hull, &pose, reach) {
+                Some(d) => assert!(expected < reach && (d - expected).abs() <= TOLERANCE),
+                None => assert!(expected >= reach, "{expected} within {reach}"),
+            }
+        }
+        match expected {
+            0.0 => crossing += 1,
+            d if d < 5e-3 => near += 1,
+            _ => far += 1,
+        }
+    }
+    assert!(crossing > 20 && near > 20 && far > 20, "{crossing} {near} {far}");
+}
