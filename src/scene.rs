@@ -254,8 +254,8 @@ pub struct SearchSpec {
     pub approaches: usize,
 }
 
-/// Default number of approaches.
-pub const DEFAULT_APPROACHES: usize = 4;
+/// Default number of approaches: all of them (the search stops at the first grasp that is enough).
+pub const DEFAULT_APPROACHES: usize = MAX_APPROACHES;
 
 /// Default closing step, rad.
 pub const DEFAULT_CLOSING_STEP: f64 = 0.02;

@@ -74,8 +74,8 @@ fn the_bounded_distance_is_parrys_distance() {
         | TriMeshFlags::ORIENTED;
     let reference =
         ParryTriMesh::with_flags(mesh.vertices.clone(), mesh.triangles.clone(), flags).unwrap();
-    let robot = grasp_viz::robot::Robot::load(&common::repo().join("robots/barrett/barrett.urdf"))
-        .unwrap();
+    let robot =
+        grasp_viz::robot::Robot::load(&common::repo().join("robots/barrett/barrett.urdf")).unwrap();
     let link = robot.links.iter().find(|l| l.name == "distal_1").unwrap();
     let hull = link.hull.as_ref().unwrap();
 
@@ -105,7 +105,10 @@ fn the_bounded_distance_is_parrys_distance() {
         let expected = if parry > 0.0 && !inside { parry } else { 0.0 };
         const TOLERANCE: f64 = 1e-12;
         let distance = object.distance(hull, &pose);
-        assert!((distance - expected).abs() <= TOLERANCE, "{distance} vs {expected}");
+        assert!(
+            (distance - expected).abs() <= TOLERANCE,
+            "{distance} vs {expected}"
+        );
         assert_eq!(distance == 0.0, expected == 0.0);
         for reach in [1e-3, 5e-3, 2e-2] {
             if (expected - reach).abs() <= TOLERANCE {
@@ -122,5 +125,8 @@ fn the_bounded_distance_is_parrys_distance() {
             _ => far += 1,
         }
     }
-    assert!(crossing > 20 && near > 20 && far > 20, "{crossing} {near} {far}");
+    assert!(
+        crossing > 20 && near > 20 && far > 20,
+        "{crossing} {near} {far}"
+    );
 }

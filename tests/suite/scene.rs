@@ -85,7 +85,7 @@ fn defaults_and_paths() {
     assert_eq!(scene.wrench.count, 128);
     assert_eq!(scene.wrench.torque_length, 0.15);
     assert_eq!(scene.solver.max_iterations, 1000);
-    assert_eq!(scene.search.approaches, 4);
+    assert_eq!(scene.search.approaches, 9);
     assert_eq!(scene.seed, 0);
     assert_eq!(scene.robot.base_pose.translation.vector.z, -0.3);
 }
