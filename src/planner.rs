@@ -441,13 +441,15 @@ impl<'a, O: Objective> Planner<'a, O> {
             let final_stage = &run.candidates[last].judgement;
             run.notes.push(format!(
                 "keeping the grasp of the stage at alpha {:.3e} m^2: it holds in {} of 6 \
-                 directions, {:.0} times its weight in the weakest; the last stage's in {}, \
-                 {:.0} times",
+                 directions, {:.0} times its weight in the weakest, Q1 {:.3}; the last \
+                 stage's in {}, {:.0} times, Q1 {:.3}",
                 kept.alpha,
                 kept.judgement.directions_held,
                 kept.judgement.weakest_multiple,
+                kept.judgement.q1,
                 final_stage.directions_held,
-                final_stage.weakest_multiple
+                final_stage.weakest_multiple,
+                final_stage.q1
             ));
             self.problem.refit_planes(&kept.configuration);
             if let Some(point) = self.problem.evaluate(&kept.configuration) {

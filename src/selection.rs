@@ -17,7 +17,7 @@ use crate::kinematics::Configuration;
 /// How well a closed grasp holds the object, as a judge ranks it: first the number of gravity
 /// directions it holds against, then whether it is in form closure, then whether it
 /// [envelops](Judgement::envelops) the object, then the weight multiple it carries in its
-/// weakest direction, then the Ferrari-Canny Q1.
+/// weakest direction (up to [`AMPLE_MULTIPLE`]), then the Ferrari-Canny Q1.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Judgement {
     pub directions_held: usize,
@@ -58,17 +58,40 @@ impl Judgement {
         self.directions_held == 6 && self.form_closure && self.envelops()
     }
 
-    /// Whether `self` ranks strictly above `other`.
+    /// Whether `self` ranks strictly above `other`. Weight multiples count up to
+    /// [`AMPLE_MULTIPLE`]; multiples within [`MULTIPLE_TIE`] of each other are a tie, which Q1
+    /// decides.
     pub fn better_than(&self, other: &Judgement) -> bool {
         let key = |j: &Judgement| (j.directions_held, j.form_closure, j.envelops());
         match key(self).cmp(&key(other)) {
-            std::cmp::Ordering::Equal => (self.weakest_multiple, self.q1)
-                .partial_cmp(&(other.weakest_multiple, other.q1))
-                .is_some_and(|o| o.is_gt()),
+            std::cmp::Ordering::Equal => {
+                // `clamp` keeps a NaN a NaN, which then ranks above nothing.
+                let counted = |j: &Judgement| j.weakest_multiple.clamp(0.0, AMPLE_MULTIPLE);
+                let (mine, theirs) = (counted(self), counted(other));
+                if (mine - theirs).abs() <= MULTIPLE_TIE * mine.abs().max(theirs.abs()) {
+                    self.q1 > other.q1
+                } else {
+                    mine > theirs
+                }
+            }
             order => order.is_gt(),
         }
     }
 }
+
+/// The weight multiple (in the weakest gravity direction) beyond which more does not rank a
+/// grasp higher. A grasp that carries ten times the object's weight in every direction has
+/// margin for the accelerations of a moving hand many times over; between two such grasps,
+/// the one that resists every disturbing wrench better (Q1) is the better grasp. Below it a
+/// larger multiple is a real margin and ranks first.
+pub const AMPLE_MULTIPLE: f64 = 10.0;
+
+/// The relative difference below which two weight multiples rank alike. The hold test's conic
+/// solver resolves a multiple to about 1e-8 of itself, and many grasps carry the test's cap
+/// (1000 times the weight) in every direction: compared exactly, the solver's last digits
+/// would choose between them rather than Q1. A thousandth of the weight is no difference a
+/// hand could tell.
+pub const MULTIPLE_TIE: f64 = 1e-3;
 
 /// Judges the grasp at a closed configuration.
 pub type Judge<'a> = &'a dyn Fn(&Configuration) -> Judgement;

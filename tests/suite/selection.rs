@@ -6,7 +6,7 @@ use std::sync::atomic::AtomicBool;
 
 use grasp_viz::pipeline::plan;
 use grasp_viz::scene::Scene;
-use grasp_viz::selection::{best, Candidate, Judgement};
+use grasp_viz::selection::{best, Candidate, Judgement, AMPLE_MULTIPLE, MULTIPLE_TIE};
 use grasp_viz::setup::Setup;
 
 /// A judgement of a grasp in form closure on all three of three fingers.
@@ -48,13 +48,24 @@ fn candidates(judgements: &[Judgement]) -> Vec<Candidate> {
 }
 
 #[test]
-fn judgements_rank_by_directions_then_weakest_multiple_then_q1() {
+fn judgements_rank_by_directions_then_an_ample_weakest_multiple_then_q1() {
     let six = judgement(6, 2.0, 0.01);
     assert!(six.better_than(&judgement(5, 900.0, 0.5)));
     assert!(six.better_than(&judgement(6, 1.5, 0.5)));
     assert!(six.better_than(&judgement(6, 2.0, 0.005)));
     assert!(!six.better_than(&six));
     assert!(!Judgement::NOTHING.better_than(&judgement(0, 0.0, 0.0)));
+    // Beyond an ample multiple, Q1 decides.
+    let ample = AMPLE_MULTIPLE;
+    assert!(judgement(6, ample, 0.3).better_than(&judgement(6, 50.0 * ample, 0.2)));
+    assert!(judgement(6, 0.9 * ample, 0.1).better_than(&judgement(6, 0.8 * ample, 0.3)));
+    // Multiples apart by solver noise (here at the hold test's cap) tie, and Q1 decides.
+    let capped = judgement(6, 999.999_999_973_6, 0.21);
+    assert!(judgement(6, 999.999_999_973_1, 0.22).better_than(&capped));
+    assert!(!capped.better_than(&judgement(6, 999.999_999_973_1, 0.22)));
+    let a_hair_more = 2.0 * (1.0 + 0.5 * MULTIPLE_TIE);
+    assert!(judgement(6, 2.0, 0.1).better_than(&judgement(6, a_hair_more, 0.0)));
+    assert!(judgement(6, 2.1, 0.0).better_than(&judgement(6, 2.0, 0.1)));
     // A NaN never ranks above anything.
     assert!(!judgement(6, f64::NAN, 1.0).better_than(&judgement(6, 1.0, 0.0)));
 }
