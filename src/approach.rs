@@ -159,21 +159,6 @@ fn clearance(robot: &Robot, object: &ObjectShape, cfg: &Configuration) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-/// Whether every link hull at `cfg` is at least `gap` (m) from the object: `clearance(cfg) >=
-/// gap`, asked of the bounded distance, which neither finishes a far link's search nor measures
-/// the depth of a link inside the object.
-fn clear_by(robot: &Robot, object: &ObjectShape, cfg: &Configuration, gap: f64) -> bool {
-    robot
-        .links
-        .iter()
-        .zip(&link_poses(robot, cfg))
-        .all(|(link, pose)| {
-            link.hull
-                .as_ref()
-                .is_none_or(|hull| object.distance_within(hull, pose, gap).is_none())
-        })
-}
-
 /// `cfg`, whose hand centre is at `centre`, slid along the line from the object's centre through
 /// it until its clearance is `gap` to within 2% (a bisection on the slide between a clearance
 /// below `gap` and one at least `gap`; the result is always at least `gap` away), or `None` when
@@ -190,7 +175,9 @@ fn place(
         base: Translation3::from(centre.normalize() * t) * cfg.base,
         q: cfg.q.clone(),
     };
-    let clear_at = |t: f64| clear_by(robot, object, &slid(t), gap);
+    // Whether every link is at least `gap` away: the bounded query, which neither finishes a
+    // far link's search nor measures the depth of a link inside the object.
+    let clear_at = |t: f64| !object.hand_within(robot, &link_poses(robot, &slid(t)), gap);
     // Bracket the slide: `near` too close (or in collision), `far` at least `gap` away. Inward
     // the hand moves in tenths of the object's size and never past the object's centre, so it
     // cannot jump through the object.

@@ -172,8 +172,9 @@ impl<'a> Closer<'a> {
     }
 
     /// The distance (m) between the object and the links moved by `k` at `cfg` (infinite beyond
-    /// twice the contact gap, see [`distance`](Self::distance)), or why `cfg` is blocked: a link comes closer to the object than half the contact gap (`Contact`), or
-    /// intersects another link (`SelfContact`). Keeping that small distance leaves every stop
+    /// twice the contact gap, see [`distance`](Self::distance)), or why `cfg` is blocked: a
+    /// link comes closer to the object than half the contact gap (`Contact`), or intersects
+    /// another link (`SelfContact`). Keeping that small distance leaves every stop
     /// strictly collision-free for the planner's barriers too.
     fn check(&self, cfg: &Configuration, k: usize) -> Result<f64, Stop> {
         let poses = link_poses(self.robot, cfg);
@@ -198,14 +199,9 @@ impl<'a> Closer<'a> {
     /// two links of the pairs meet (the check every state of a search starts with).
     pub fn is_free(&self, cfg: &Configuration) -> bool {
         let poses = link_poses(self.robot, cfg);
-        let touches_object = self.robot.links.iter().zip(&poses).any(|(link, pose)| {
-            link.hull.as_ref().is_some_and(|h| {
-                self.object
-                    .distance_within(h, pose, f64::MIN_POSITIVE)
-                    .is_some()
-            })
-        });
-        !touches_object
+        !self
+            .object
+            .hand_within(self.robot, &poses, f64::MIN_POSITIVE)
             && !self
                 .pairs
                 .iter()

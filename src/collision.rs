@@ -185,6 +185,17 @@ impl ObjectShape {
             .map(|(link, pose)| link.hull.as_ref().map(|h| self.clearance(h, pose)))
             .collect()
     }
+
+    /// Whether some link hull at `poses` (indexed like `robot.links`) comes within `reach` (m)
+    /// of the object, touching or inside it included: the bounded question of
+    /// [`distance_within`](Self::distance_within), asked of the whole hand.
+    pub fn hand_within(&self, robot: &Robot, poses: &[Isometry3<f64>], reach: f64) -> bool {
+        robot.links.iter().zip(poses).any(|(link, pose)| {
+            link.hull
+                .as_ref()
+                .is_some_and(|hull| self.distance_within(hull, pose, reach).is_some())
+        })
+    }
 }
 
 /// The distance between a triangle (planning frame) and a hull placed at `pose` when it is

@@ -68,7 +68,7 @@ impl Judgement {
                 // `clamp` keeps a NaN a NaN, which then ranks above nothing.
                 let counted = |j: &Judgement| j.weakest_multiple.clamp(0.0, AMPLE_MULTIPLE);
                 let (mine, theirs) = (counted(self), counted(other));
-                if (mine - theirs).abs() <= MULTIPLE_TIE * mine.abs().max(theirs.abs()) {
+                if (mine - theirs).abs() <= MULTIPLE_TIE * mine.max(theirs) {
                     self.q1 > other.q1
                 } else {
                     mine > theirs

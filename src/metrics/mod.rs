@@ -180,8 +180,8 @@ pub struct Evaluation {
     /// wrench, so the object cannot move at all, not even infinitesimally, without pushing into
     /// the hand. Such a grasp does not rely on friction or on forces that happen to balance; it
     /// cages the object, which keeps it in the hand while the fingers squeeze and their forces
-    /// build up unevenly (in MuJoCo, 10 of the 11 form-closed grasps of the bundled scenes held
-    /// in all six directions, 2 of the 9 that hold only by friction did).
+    /// build up unevenly (in MuJoCo, 14 of the 17 form-closed grasps of the bundled scenes held
+    /// in all six directions, 1 of the 3 that hold only by friction did; README, *Benchmark*).
     pub form_closure: bool,
     /// The hold test per gravity direction ([`hold`]).
     pub hold: Vec<HoldMargin>,
