@@ -13,7 +13,7 @@ use nalgebra::Isometry3;
 
 use crate::collision::ObjectShape;
 use crate::kinematics::{link_poses, Configuration};
-use crate::robot::{Drive, Robot};
+use crate::robot::{Drive, JointKind, Robot};
 
 /// How the fingers close.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -45,6 +45,20 @@ pub struct DofClosing {
     /// How far it moved (rad or m, in the closing direction).
     pub travel: f64,
     pub stop: Stop,
+    /// The variable it waited for, when it curls after its parallel neighbour (see
+    /// [`Closer::close`]).
+    pub after: Option<usize>,
+}
+
+/// Where a joint variable is in the closing stage.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum State {
+    /// It closes but waits for its parallel neighbour to stop.
+    Waiting,
+    /// It closes and starts at the next round.
+    Ready,
+    Moving,
+    Done,
 }
 
 /// The fingers of a robot and how to test a configuration.
@@ -61,6 +75,9 @@ pub struct Closer<'a> {
 /// A joint variable moves its links at least this share of their speed toward the object to
 /// count as closing.
 const CLOSING_SHARE: f64 = 0.3;
+/// Two joint axes at most about 10 degrees apart count as parallel: the flexion joints of one
+/// planar finger.
+const PARALLEL_COS: f64 = 0.985;
 /// Bisection steps when a step would collide: the stop lands within `step / 2^n` of contact.
 const BISECTIONS: usize = 8;
 /// Rounds at most: every active variable moves one step per round.
@@ -84,49 +101,101 @@ impl<'a> Closer<'a> {
 
     /// Closes the fingers from `cfg`; `observer` sees the configuration after every round in
     /// which something moved. Returns the closed configuration and what each variable did.
+    ///
+    /// A variable closes when moving it brings its links toward the object (judged at `cfg`,
+    /// see [`closing_direction`](Self::closing_direction)). A revolute variable judged otherwise
+    /// whose nearest revolute neighbour up the chain turns about a parallel axis and closes is a
+    /// further flexion of the same finger (a middle or distal joint whose links, at the open
+    /// pose, lie past the object's edge): it curls the same way once that neighbour has stopped,
+    /// so a finger wraps from its base outward, as a squeezing hand does.
     pub fn close(
         &self,
         cfg: &Configuration,
         observer: &mut dyn FnMut(&Configuration),
     ) -> (Configuration, Vec<DofClosing>) {
         let mut cfg = cfg.clone();
-        let mut report: Vec<DofClosing> = (0..self.robot.dofs.len())
-            .map(|k| {
-                let direction = self.closing_direction(&cfg, k);
-                DofClosing {
-                    direction,
-                    travel: 0.0,
-                    stop: if direction == 0.0 {
-                        Stop::NotClosing
-                    } else if self.touches(&cfg, k) {
-                        Stop::Contact
-                    } else {
-                        Stop::Limit // provisional: replaced while it moves
-                    },
-                }
+        let own: Vec<f64> = (0..self.robot.dofs.len())
+            .map(|k| self.closing_direction(&cfg, k))
+            .collect();
+        let neighbour = parallel_neighbours(self.robot, &link_poses(self.robot, &cfg));
+        let mut report: Vec<DofClosing> = Vec::with_capacity(own.len());
+        for k in 0..own.len() {
+            let (direction, after) = Self::resolve(k, &own, &neighbour);
+            report.push(DofClosing {
+                direction,
+                travel: 0.0,
+                // Provisional for a moving variable: replaced when it stops.
+                stop: if direction == 0.0 {
+                    Stop::NotClosing
+                } else {
+                    Stop::Limit
+                },
+                after,
+            });
+        }
+        let mut state: Vec<State> = report
+            .iter()
+            .map(|r| match (r.direction, r.after) {
+                (0.0, _) => State::Done,
+                (_, Some(_)) => State::Waiting,
+                (_, None) => State::Ready,
             })
             .collect();
-        let mut active: Vec<bool> = report
-            .iter()
-            .map(|r| r.direction != 0.0 && r.stop != Stop::Contact)
-            .collect();
         for _ in 0..MAX_ROUNDS {
-            if !active.iter().any(|&a| a) {
+            // Start the variables that are ready (a chain of them in one round when the
+            // neighbours' stops are already in place); one that already touches is done.
+            let mut changed = true;
+            while changed {
+                changed = false;
+                for k in 0..state.len() {
+                    let ready = match (state[k], report[k].after) {
+                        (State::Ready, _) => true,
+                        (State::Waiting, Some(a)) => state[a] == State::Done,
+                        _ => false,
+                    };
+                    if ready {
+                        changed = true;
+                        state[k] = if self.touches(&cfg, k) {
+                            report[k].stop = Stop::Contact;
+                            State::Done
+                        } else {
+                            State::Moving
+                        };
+                    }
+                }
+            }
+            if !state.contains(&State::Moving) {
                 break;
             }
-            for k in 0..active.len() {
-                if active[k] {
+            for k in 0..state.len() {
+                if state[k] == State::Moving {
                     let (moved, stop) = self.advance(&mut cfg, k, report[k].direction);
                     report[k].travel += moved;
                     if let Some(stop) = stop {
                         report[k].stop = stop;
-                        active[k] = false;
+                        state[k] = State::Done;
                     }
                 }
             }
             observer(&cfg);
         }
         (cfg, report)
+    }
+
+    /// The closing direction of variable `k` and the variable it waits for: its own direction
+    /// when it has one, else its parallel neighbour's (turned by their axes' relative sense)
+    /// once that one is resolved to close.
+    fn resolve(k: usize, own: &[f64], neighbour: &[Option<(usize, f64)>]) -> (f64, Option<usize>) {
+        if own[k] != 0.0 {
+            return (own[k], None);
+        }
+        match neighbour[k] {
+            Some((a, sense)) => match Self::resolve(a, own, neighbour) {
+                (0.0, _) => (0.0, None),
+                (direction, _) => (sense * direction, Some(a)),
+            },
+            None => (0.0, None),
+        }
     }
 
     /// Moves variable `k` one step in `direction` (shorter when it would come closer than half
@@ -297,4 +366,41 @@ fn moved_links(robot: &Robot) -> Vec<Vec<usize>> {
         }
     }
     moved
+}
+
+/// Per joint variable, its parallel neighbour: the nearest revolute joint variable up its chain
+/// when that one turns about a parallel axis at `poses` (the next flexion joint toward the palm
+/// in a planar finger), with +1 when increasing both turns the same way, -1 when opposite.
+fn parallel_neighbours(robot: &Robot, poses: &[Isometry3<f64>]) -> Vec<Option<(usize, f64)>> {
+    // A joint's axis in the world: the child frame turns about it, so it is fixed in that frame.
+    let world_axis = |j: usize| poses[robot.joints[j].child].rotation * robot.joints[j].axis;
+    robot
+        .dofs
+        .iter()
+        .enumerate()
+        .map(|(k, dof)| {
+            let joint = &robot.joints[dof.joint];
+            if joint.kind != JointKind::Revolute {
+                return None;
+            }
+            let mut up = robot.links[joint.parent].parent_joint;
+            while let Some(j) = up {
+                let above = &robot.joints[j];
+                if let (
+                    JointKind::Revolute,
+                    Drive::Dof {
+                        dof: a, multiplier, ..
+                    },
+                ) = (above.kind, above.drive)
+                {
+                    if a != k {
+                        let cos = world_axis(dof.joint).dot(&world_axis(j)) * multiplier.signum();
+                        return (cos.abs() >= PARALLEL_COS).then_some((a, cos.signum()));
+                    }
+                }
+                up = robot.links[above.parent].parent_joint;
+            }
+            None
+        })
+        .collect()
 }

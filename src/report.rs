@@ -190,6 +190,10 @@ pub struct ClosingJoint {
     pub travel: f64,
     /// `not_closing`, `contact`, `self_contact` or `limit`.
     pub stop: String,
+    /// The joint it waited for: a further flexion of a finger curls once its parallel
+    /// neighbour toward the palm has stopped.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub after: Option<String>,
 }
 
 impl Closing {
@@ -212,6 +216,7 @@ impl Closing {
                     Stop::Limit => "limit",
                 }
                 .to_string(),
+                after: c.after.map(|a| robot.dofs[a].name.clone()),
             })
             .collect();
         Some(Closing {

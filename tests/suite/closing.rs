@@ -90,3 +90,47 @@ fn shadow_fingers_close_without_collision() {
         "{stops:?}"
     );
 }
+
+#[test]
+fn further_flexions_curl_after_their_parallel_neighbour_has_stopped() {
+    // On the gear the middle and distal links start past the rim: moving J2 at the open pose
+    // moves them sideways to the object, so J2 curls only as the proximal joint's follower.
+    let setup = setup("scenes/shadow_gear.toml");
+    close_and_check(&setup);
+    let settings = ClosingSettings {
+        step: 0.02,
+        contact_gap: 2e-4,
+    };
+    let pairs = meeting_pairs(&setup.robot, MEETING_MARGIN);
+    let closer = Closer::new(&setup.robot, &setup.object_shape, &pairs, settings);
+    let mut visited = vec![setup.initial.clone()];
+    let (closed, report) = closer.close(&setup.initial, &mut |cfg| visited.push(cfg.clone()));
+    let index = |name: &str| {
+        setup
+            .robot
+            .dofs
+            .iter()
+            .position(|d| d.name == name)
+            .unwrap()
+    };
+    for finger in ["FF", "MF", "RF", "LF"] {
+        let (j3, j2) = (index(&format!("{finger}J3")), index(&format!("{finger}J2")));
+        assert_eq!(report[j2].after, Some(j3), "{finger}J2: {:?}", report[j2]);
+        assert_eq!(report[j2].direction, report[j3].direction, "{finger}");
+        assert!(report[j2].travel > 0.0, "{finger}J2 did not curl");
+    }
+    // A follower moves only once its neighbour is at its final value.
+    for (k, r) in report.iter().enumerate() {
+        let Some(a) = r.after else { continue };
+        for cfg in &visited {
+            if cfg.q[k] != setup.initial.q[k] {
+                assert_eq!(cfg.q[a], closed.q[a], "{} moved before {} stopped", k, a);
+            }
+        }
+    }
+    // The spread joints have no parallel neighbour and stay where they were.
+    for finger in ["FF", "MF", "LF"] {
+        let j4 = index(&format!("{finger}J4"));
+        assert_eq!(report[j4].after, None);
+    }
+}
