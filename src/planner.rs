@@ -4,6 +4,7 @@
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
+use std::thread::{Scope, ScopedJoinHandle};
 use std::time::{Duration, Instant};
 
 use nalgebra::{Isometry3, Point3, Vector3};
@@ -232,6 +233,21 @@ struct Run {
 }
 
 impl Run {
+    /// Records a judged stage end, with a note for the log.
+    fn record_stage_end(&mut self, candidate: Candidate) {
+        let judgement = &candidate.judgement;
+        self.notes.push(format!(
+            "alpha {:.3e} m^2 ends; closed, it holds in {} of 6 directions on {} of {} fingers \
+             (Q1 {:.3e})",
+            candidate.alpha,
+            judgement.directions_held,
+            judgement.fingers_touching,
+            judgement.fingers,
+            judgement.q1
+        ));
+        self.candidates.push(candidate);
+    }
+
     /// Records the stage that starts at `alpha` with the evaluator `method`, for the log and
     /// the result file.
     fn stage_started(&mut self, alpha: f64, method: String) {
@@ -280,62 +296,13 @@ impl<'a, O: Objective> Planner<'a, O> {
             candidates: Vec::new(),
         };
         run.stage_started(self.continuation.alpha(), self.problem.objective.method());
-        let mut next_stage = false;
-        while run.iteration < self.params.max_iterations {
-            if std::mem::take(&mut next_stage) && !self.next_stage(&mut state, &mut run) {
-                break;
-            }
-            let next = match self.sqp.iterate(&mut self.problem, &mut state) {
-                Err(e) => Next::Stop(Status::Failed(e.to_string())),
-                Ok(Progress::Stalled { .. }) if stop.load(Ordering::Relaxed) => {
-                    Next::Stop(Status::Interrupted)
-                }
-                Ok(Progress::Stalled { converged }) => {
-                    run.failures += 1;
-                    if converged || run.failures >= 2 {
-                        self.stage_done()
-                    } else {
-                        run.notes.push("line search failed: Hessian reset".into());
-                        self.sqp.reset_hessian(&mut state);
-                        Next::Continue
-                    }
-                }
-                Ok(Progress::Accepted { step }) => {
-                    self.accepted(&state, step, &mut run, observer);
-                    if stop.load(Ordering::Relaxed) {
-                        Next::Stop(Status::Interrupted)
-                    } else if self.stalled(&mut run) {
-                        self.stage_done()
-                    } else if self.continuation.stage_exhausted() {
-                        Next::AdvanceAlpha
-                    } else {
-                        Next::Continue
-                    }
-                }
-            };
-            match next {
-                Next::Continue => {}
-                Next::AdvanceAlpha => {
-                    self.judge_stage_end(&state, &mut run);
-                    next_stage = true;
-                }
-                Next::Stop(status) => {
-                    run.status = status;
-                    break;
-                }
-            }
-        }
+        std::thread::scope(|scope| self.run_stages(&mut state, &mut run, stop, observer, scope));
         let finished = matches!(run.status, Status::Converged | Status::MaxIterations);
         let (cfg, closing) = match self.params.closing {
             Some(settings) if finished => {
                 run.notes.push("closing the fingers".into());
-                let (cfg, closing) = self.close_fingers(
-                    &state.cfg,
-                    state.rho,
-                    settings,
-                    &mut run,
-                    Some(&mut *observer),
-                );
+                let (cfg, closing) =
+                    self.close_fingers(&state.cfg, state.rho, settings, &mut run, &mut *observer);
                 self.keep_best(cfg, closing, &state, &mut run, observer)
             }
             _ => (state.cfg, Vec::new()),
@@ -349,16 +316,84 @@ impl<'a, O: Objective> Planner<'a, O> {
         outcome
     }
 
-    /// The closing stage from `from`. With an observer every round is reported as an iterate
-    /// (merit weight `rho`), and the separating planes follow the fingers; without, it runs
-    /// silently.
+    /// The SQP through the continuation's stages until it stops (the status in `run`).
+    /// Each stage end is closed and judged on a thread of `scope` while the SQP goes on (the
+    /// judging reads a copy of the stage's configuration): at most one at a time, joined before
+    /// the next starts and before this returns, so the result is the same as judging in line.
+    fn run_stages<'scope>(
+        &mut self,
+        state: &mut SqpState<State<O::State>>,
+        run: &mut Run,
+        stop: &AtomicBool,
+        observer: &mut dyn FnMut(&Iterate),
+        scope: &'scope Scope<'scope, '_>,
+    ) where
+        'a: 'scope,
+    {
+        let mut next_stage = false;
+        let mut judging: Option<ScopedJoinHandle<'_, Candidate>> = None;
+        while run.iteration < self.params.max_iterations {
+            if std::mem::take(&mut next_stage) && !self.next_stage(state, run) {
+                break;
+            }
+            let next = match self.sqp.iterate(&mut self.problem, state) {
+                Err(e) => Next::Stop(Status::Failed(e.to_string())),
+                Ok(Progress::Stalled { .. }) if stop.load(Ordering::Relaxed) => {
+                    Next::Stop(Status::Interrupted)
+                }
+                Ok(Progress::Stalled { converged }) => {
+                    run.failures += 1;
+                    if converged || run.failures >= 2 {
+                        self.stage_done()
+                    } else {
+                        run.notes.push("line search failed: Hessian reset".into());
+                        self.sqp.reset_hessian(state);
+                        Next::Continue
+                    }
+                }
+                Ok(Progress::Accepted { step }) => {
+                    self.accepted(state, step, run, observer);
+                    if stop.load(Ordering::Relaxed) {
+                        Next::Stop(Status::Interrupted)
+                    } else if self.stalled(run) {
+                        self.stage_done()
+                    } else if self.continuation.stage_exhausted() {
+                        Next::AdvanceAlpha
+                    } else {
+                        Next::Continue
+                    }
+                }
+            };
+            match next {
+                Next::Continue => {}
+                Next::AdvanceAlpha => {
+                    if let Some(job) = self.judge_stage_end(state, run, scope) {
+                        if let Some(previous) = judging.replace(job) {
+                            run.record_stage_end(joined(previous));
+                        }
+                    }
+                    next_stage = true;
+                }
+                Next::Stop(status) => {
+                    run.status = status;
+                    break;
+                }
+            }
+        }
+        if let Some(job) = judging {
+            run.record_stage_end(joined(job));
+        }
+    }
+
+    /// The closing stage from `from`: every round is reported as an iterate (merit weight
+    /// `rho`), and the separating planes follow the fingers.
     fn close_fingers(
         &mut self,
         from: &Configuration,
         rho: f64,
         settings: ClosingSettings,
         run: &mut Run,
-        mut observer: Option<&mut dyn FnMut(&Iterate)>,
+        observer: &mut dyn FnMut(&Iterate),
     ) -> (Configuration, Vec<DofClosing>) {
         use crate::sqp::Problem;
         let pairs = self.problem.self_collision_pairs();
@@ -369,9 +404,6 @@ impl<'a, O: Objective> Planner<'a, O> {
             settings,
         );
         closer.close(from, &mut |cfg: &Configuration| {
-            let Some(observer) = observer.as_deref_mut() else {
-                return;
-            };
             // Collision-free by the closer's exact check; the planes follow the fingers.
             self.problem.refit_planes(cfg);
             if let Some(point) = self.problem.evaluate(cfg) {
@@ -383,34 +415,39 @@ impl<'a, O: Objective> Planner<'a, O> {
         })
     }
 
-    /// With a judge and the closing stage on: closes the fingers from the stage's last
-    /// configuration (silently; the SQP goes on from the unclosed one) and records the grasp.
-    fn judge_stage_end(&mut self, state: &SqpState<State<O::State>>, run: &mut Run) {
+    /// With a judge and the closing stage on: starts closing the fingers from the stage's last
+    /// configuration (silently; the SQP goes on from the unclosed one) and judging the grasp,
+    /// on a thread of `scope`.
+    fn judge_stage_end<'scope>(
+        &self,
+        state: &SqpState<State<O::State>>,
+        run: &Run,
+        scope: &'scope Scope<'scope, '_>,
+    ) -> Option<ScopedJoinHandle<'scope, Candidate>>
+    where
+        'a: 'scope,
+    {
         let (Some(settings), Some(judge)) = (self.params.closing, self.input.judge) else {
-            return;
+            return None;
         };
         if run.iteration >= self.params.max_iterations {
-            return; // the run ends here: the final closing judges this configuration
+            return None; // the run ends here: the final closing judges this configuration
         }
-        let (configuration, closing) =
-            self.close_fingers(&state.cfg, state.rho, settings, run, None);
-        let judgement = judge(&configuration);
-        run.notes.push(format!(
-            "alpha {:.3e} m^2 ends; closed, it holds in {} of 6 directions on {} of {} fingers \
-             (Q1 {:.3e})",
-            self.continuation.alpha(),
-            judgement.directions_held,
-            judgement.fingers_touching,
-            judgement.fingers,
-            judgement.q1
-        ));
-        run.candidates.push(Candidate {
-            alpha: self.continuation.alpha(),
-            iteration: run.iteration,
-            judgement,
-            configuration,
-            closing,
-        });
+        let (robot, object) = (self.problem.robot(), self.problem.object_shape());
+        let pairs = self.problem.self_collision_pairs();
+        let (from, alpha, iteration) =
+            (state.cfg.clone(), self.continuation.alpha(), run.iteration);
+        Some(scope.spawn(move || {
+            let closer = Closer::new(robot, object, &pairs, settings);
+            let (configuration, closing) = closer.close(&from, &mut |_| {});
+            Candidate {
+                alpha,
+                iteration,
+                judgement: judge(&configuration),
+                configuration,
+                closing,
+            }
+        }))
     }
 
     /// With a judge: records the final closed grasp and returns the best of all stage ends
@@ -625,4 +662,10 @@ impl<'a, O: Objective> Planner<'a, O> {
             kernel_time: self.problem.objective.kernel_time(),
         }
     }
+}
+
+/// The stage end a judging thread produced; a panic there is the planner's own.
+fn joined(job: ScopedJoinHandle<'_, Candidate>) -> Candidate {
+    job.join()
+        .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
 }

@@ -93,8 +93,9 @@ pub const AMPLE_MULTIPLE: f64 = 10.0;
 /// hand could tell.
 pub const MULTIPLE_TIE: f64 = 1e-3;
 
-/// Judges the grasp at a closed configuration.
-pub type Judge<'a> = &'a dyn Fn(&Configuration) -> Judgement;
+/// Judges the grasp at a closed configuration (from another thread too: the planner judges
+/// its stage ends while the SQP goes on).
+pub type Judge<'a> = &'a (dyn Fn(&Configuration) -> Judgement + Sync);
 
 /// A stage end after closing, with its judgement.
 #[derive(Clone, Debug)]
