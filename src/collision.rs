@@ -57,6 +57,15 @@ impl ObjectShape {
         self.shape.project_local_point_and_get_location(p, false).0
     }
 
+    /// [`project`](Self::project) when the closest surface point is nearer than `reach` (m),
+    /// `None` when it is not: the mesh's BVH is searched from `reach` down, so a point far from
+    /// the surface costs a few box tests. The same projection as `project` where it answers.
+    pub fn project_within(&self, p: &Point3<f64>, reach: f64) -> Option<PointProjection> {
+        self.shape
+            .project_local_point_and_get_location_with_max_dist(p, false, reach)
+            .map(|(projection, _)| projection)
+    }
+
     /// The distance (m) between a hull placed at `pose` and the object, 0 when they intersect:
     /// [`clearance`](Self::clearance)`.distance` without the penetration depth, which costs a
     /// projection of every object vertex.

@@ -17,7 +17,10 @@ use crate::robot::Robot;
 ///
 /// Only the links with `near[l]` are visited (the projections are the cost): a link whose hull
 /// is outside the object and at least `d0` from its surface ([`ObjectShape::clearance`]) has
-/// no vertex inside or within `d0`, so it adds nothing.
+/// no vertex inside or within `d0`, so it adds nothing. The visited hulls must be free of the
+/// object (the planner's exact check comes first): then no vertex lies deeper inside than the
+/// surface's reach, each vertex is projected only within `d0`
+/// ([`ObjectShape::project_within`]), and one farther adds nothing.
 pub fn hull_vertex_barrier(
     object: &ObjectShape,
     robot: &Robot,
@@ -35,7 +38,9 @@ pub fn hull_vertex_barrier(
         };
         for v in &hull.mesh.vertices {
             let v = pose * v;
-            let proj = object.project(&v);
+            let Some(proj) = object.project_within(&v, d0) else {
+                continue;
+            };
             if proj.is_inside {
                 acc.add_infeasible();
                 continue;

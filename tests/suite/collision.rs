@@ -130,3 +130,39 @@ fn the_bounded_distance_is_parrys_distance() {
         "{crossing} {near} {far}"
     );
 }
+
+/// The bounded projection (the hull-vertex barrier's) is the full projection wherever the
+/// surface is within reach, to the last bit, and answers `None` exactly where it is not.
+#[test]
+fn the_bounded_projection_is_the_full_projection_within_reach() {
+    let loaded = TriMesh::load(&common::repo().join("objects/wine_glass.obj")).unwrap();
+    let mesh = grasp_viz::mesh::normalize(&loaded, 0.16).unwrap().mesh;
+    let object = ObjectShape::new(&mesh).unwrap();
+    let reach = 0.002;
+    let mut rng = common::TestRng::new(11);
+    let (mut within, mut beyond) = (0, 0);
+    for _ in 0..2000 {
+        let anchor = mesh.vertices[(rng.range(0.0, 1.0) * mesh.vertices.len() as f64) as usize];
+        let offset = nalgebra::Vector3::new(
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+        ) * rng.range(0.0, 0.006);
+        let p = anchor + offset;
+        let full = object.project(&p);
+        let distance = (full.point - p).norm();
+        match object.project_within(&p, reach) {
+            Some(bounded) => {
+                within += 1;
+                assert!(distance < reach, "answered at {distance} m");
+                assert_eq!(bounded.point, full.point);
+                assert_eq!(bounded.is_inside, full.is_inside);
+            }
+            None => {
+                beyond += 1;
+                assert!(distance >= reach, "missed a surface {distance} m away");
+            }
+        }
+    }
+    assert!(within > 200 && beyond > 200, "{within} within, {beyond} beyond");
+}
