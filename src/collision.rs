@@ -18,6 +18,10 @@ use parry3d_f64::shape::{
 use crate::mesh::{MeshError, TriMesh, IN_MEMORY};
 use crate::robot::{ConvexHull, Robot};
 
+/// A triangle is skipped by the face-plane bound only when the bound exceeds the best distance
+/// by more than this, m: the planes are rounded, and skipping must never change the minimum.
+const PLANE_ROUNDING: f64 = 1e-12;
+
 /// The object mesh prepared for distance and containment queries.
 pub struct ObjectShape {
     shape: ParryTriMesh,
@@ -108,8 +112,11 @@ impl ObjectShape {
                 // The hull's own box is tight where the box in the object's frame is not (a
                 // finger link lies slanted): the distance between it and the triangle's box in
                 // the hull's frame bounds the distance from below, and costs no GJK run.
+                // The hull's face planes bound it tighter still, for the many triangles beside
+                // a link's contact that lie beyond the contact face (by more than rounding).
                 let corners = [triangle.a, triangle.b, triangle.c].map(|v| to_hull * v);
-                (box_gap(&Aabb::from_points(corners), &hull_local_box) < best)
+                (box_gap(&Aabb::from_points(corners), &hull_local_box) < best
+                    && hull.separation_bound(&corners) < best + PLANE_ROUNDING)
                     .then(|| distance_below(&triangle, pose, &hull.polyhedron, best))
                     .flatten()
             },

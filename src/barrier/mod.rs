@@ -196,15 +196,7 @@ impl HullFaces {
                 })
             })
             .collect();
-        let mut planes: Vec<(Vector3<f64>, f64)> = Vec::new();
-        for (_, n, off) in &faces {
-            let same = |(m, o): &(Vector3<f64>, f64)| {
-                (m - n).norm_squared() <= 1e-24 && (o - off).abs() <= 1e-12
-            };
-            if !planes.iter().any(same) {
-                planes.push((*n, *off));
-            }
-        }
+        let planes = hull.planes.clone();
         let (lo, hi) = hull.mesh.aabb();
         let centre = nalgebra::center(&lo, &hi);
         let radius = v.iter().map(|p| (p - centre).norm()).fold(0.0, f64::max);

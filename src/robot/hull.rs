@@ -1,7 +1,7 @@
 //! One convex hull per link: the paper assumes convex links (Sec. IV-A), so a link's
 //! collision geometry, however many elements it has, is replaced by their common hull.
 
-use nalgebra::Point3;
+use nalgebra::{Point3, Vector3};
 use parry3d_f64::shape::ConvexPolyhedron;
 
 use crate::mesh::TriMesh;
@@ -29,6 +29,9 @@ pub struct ConvexHull {
     pub polyhedron: ConvexPolyhedron,
     /// Enclosed volume, m^3.
     pub volume: f64,
+    /// The distinct face planes in the link frame (coplanar triangles merged): unit outward
+    /// normal `n` and offset `o`, the hull being `{x : n . x <= o}` over all of them.
+    pub planes: Vec<(Vector3<f64>, f64)>,
 }
 
 impl ConvexHull {
@@ -49,15 +52,55 @@ impl ConvexHull {
         }
         let polyhedron = ConvexPolyhedron::from_convex_mesh(mesh.vertices.clone(), &mesh.triangles)
             .ok_or(HullError::Polyhedron)?;
+        let planes = face_planes(&mesh);
         Ok(ConvexHull {
             mesh,
             polyhedron,
             volume,
+            planes,
         })
+    }
+
+    /// A lower bound of the distance (m) from the convex hull of `points` (link frame) to the
+    /// hull: the largest over the face planes of the points' smallest signed distance to it
+    /// (every point of their hull lies at least that far outside that plane). Negative or zero
+    /// when it proves nothing.
+    pub fn separation_bound(&self, points: &[Point3<f64>]) -> f64 {
+        self.planes
+            .iter()
+            .map(|(n, offset)| {
+                points
+                    .iter()
+                    .map(|p| n.dot(&p.coords) - offset)
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .fold(f64::NEG_INFINITY, f64::max)
     }
 
     /// Number of hull vertices (the points of the self-collision barrier, Sec. IV-A).
     pub fn vertex_count(&self) -> usize {
         self.mesh.vertices.len()
     }
+}
+
+/// The distinct planes of an outward-wound convex mesh's faces (see [`ConvexHull::planes`]).
+fn face_planes(mesh: &TriMesh) -> Vec<(Vector3<f64>, f64)> {
+    let v = &mesh.vertices;
+    let mut planes: Vec<(Vector3<f64>, f64)> = Vec::new();
+    for t in &mesh.triangles {
+        let [a, b, c] = t.map(|i| v[i as usize]);
+        let n = (b - a).cross(&(c - a));
+        let len = n.norm();
+        if len == 0.0 {
+            continue;
+        }
+        let (n, offset) = (n / len, (n / len).dot(&a.coords));
+        let same = |(m, o): &(Vector3<f64>, f64)| {
+            (m - n).norm_squared() <= 1e-24 && (o - offset).abs() <= 1e-12
+        };
+        if !planes.iter().any(same) {
+            planes.push((n, offset));
+        }
+    }
+    planes
 }

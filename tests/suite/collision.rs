@@ -164,5 +164,52 @@ fn the_bounded_projection_is_the_full_projection_within_reach() {
             }
         }
     }
-    assert!(within > 200 && beyond > 200, "{within} within, {beyond} beyond");
+    assert!(
+        within > 200 && beyond > 200,
+        "{within} within, {beyond} beyond"
+    );
+}
+
+/// The face-plane bound that lets the bounded distance skip a triangle never exceeds the true
+/// triangle-to-hull distance (parry's), and is tight for a triangle facing a face.
+#[test]
+fn the_face_plane_bound_is_a_lower_bound_of_the_distance() {
+    use parry3d_f64::shape::Triangle;
+    let hull = cube_hull(0.01);
+    let mut rng = common::TestRng::new(3);
+    let mut positive = 0;
+    for _ in 0..2000 {
+        let mut corner = || {
+            Point3::new(
+                rng.range(-0.04, 0.04),
+                rng.range(-0.04, 0.04),
+                rng.range(-0.04, 0.04),
+            )
+        };
+        let corners = [corner(), corner(), corner()];
+        let bound = hull.separation_bound(&corners);
+        let distance = parry3d_f64::query::distance(
+            &Isometry3::identity(),
+            &Triangle::new(corners[0], corners[1], corners[2]),
+            &Isometry3::identity(),
+            &hull.polyhedron,
+        )
+        .unwrap();
+        assert!(
+            bound <= distance + 1e-15,
+            "bound {bound} > distance {distance}"
+        );
+        positive += usize::from(bound > 0.0);
+    }
+    assert!(
+        positive > 100,
+        "the bound proved something {positive} times"
+    );
+    // A triangle parallel to the +x face, 5 mm beyond it: bound and distance are both 5 mm.
+    let facing = [
+        Point3::new(0.015, -0.002, -0.002),
+        Point3::new(0.015, 0.002, -0.002),
+        Point3::new(0.015, 0.0, 0.003),
+    ];
+    assert!((hull.separation_bound(&facing) - 0.005).abs() < 1e-15);
 }
