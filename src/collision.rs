@@ -99,13 +99,23 @@ impl ObjectShape {
         let (centre, half) = (hull_box.center().coords, hull_box.half_extents());
         let hull_local_box = hull.polyhedron.compute_local_aabb();
         let to_hull = pose.inverse();
+        let rotation_abs = to_hull.rotation.to_rotation_matrix().matrix().abs();
         let nearest = self.shape.bvh().find_best(
             reach,
             // The distance between a node's box and the hull's box bounds the distance between
-            // anything inside them.
+            // anything inside them; so does the distance between the box around the node's box
+            // in the hull's frame and the hull's own box, the tighter of the two for a slanted
+            // link.
             |node: &BvhNode, _| {
-                Aabb::new(node.mins() - centre - half, node.maxs() - centre + half)
-                    .distance_to_origin()
+                let world = Aabb::new(node.mins() - centre - half, node.maxs() - centre + half)
+                    .distance_to_origin();
+                let node_centre = to_hull * nalgebra::center(&node.mins(), &node.maxs());
+                let node_half = rotation_abs * ((node.maxs() - node.mins()) * 0.5);
+                let local = box_gap(
+                    &Aabb::new(node_centre - node_half, node_centre + node_half),
+                    &hull_local_box,
+                );
+                world.max(local)
             },
             |triangle, best| {
                 let triangle = self.shape.triangle(triangle);
