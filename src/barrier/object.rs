@@ -146,16 +146,13 @@ impl ObjectBarrier {
             let grow = Vector3::repeat(d0);
             let (lo, hi) = (faces.lo - grow, faces.hi + grow);
             let mut visit = |x: &Point3<f64>| {
-                if !self.brute_force {
-                    if (x - centre).norm_squared() > reach * reach {
-                        return;
-                    }
-                    let local = pose.inverse_transform_point(x);
-                    if (0..3).any(|a| local[a] < lo[a] || local[a] > hi[a]) {
-                        return;
-                    }
+                if !self.brute_force && (x - centre).norm_squared() > reach * reach {
+                    return;
                 }
                 let local = pose.inverse_transform_point(x);
+                if !self.brute_force && (0..3).any(|a| local[a] < lo[a] || local[a] > hi[a]) {
+                    return;
+                }
                 match faces.distance(&local, d0) {
                     None => acc.add_infeasible(),
                     Some((d, _)) if d >= d0 => {}
