@@ -14,6 +14,24 @@ fn box_mesh(lo: [f64; 3], hi: [f64; 3]) -> TriMesh {
     common::box_mesh(Point3::from(lo), Point3::from(hi))
 }
 
+/// The bundled wine glass at 16 cm: thin features and a fine mesh.
+fn wine_glass() -> TriMesh {
+    let loaded = TriMesh::load(&common::repo().join("objects/wine_glass.obj")).unwrap();
+    grasp_viz::mesh::normalize(&loaded, 0.16).unwrap().mesh
+}
+
+/// A random point within `spread` (m, per axis, scaled by a random factor) of a random vertex
+/// of `mesh`.
+fn near_a_vertex(rng: &mut common::TestRng, mesh: &TriMesh, spread: f64) -> Point3<f64> {
+    let anchor = mesh.vertices[(rng.range(0.0, 1.0) * mesh.vertices.len() as f64) as usize];
+    let offset = nalgebra::Vector3::new(
+        rng.range(-1.0, 1.0),
+        rng.range(-1.0, 1.0),
+        rng.range(-1.0, 1.0),
+    ) * rng.range(0.0, spread);
+    anchor + offset
+}
+
 fn cube_hull(half: f64) -> ConvexHull {
     ConvexHull::from_points(&box_mesh([-half; 3], [half; 3]).vertices).unwrap()
 }
@@ -66,8 +84,7 @@ fn an_initial_pose_in_collision_is_an_error() {
 #[test]
 fn the_bounded_distance_is_parrys_distance() {
     use parry3d_f64::shape::{TriMesh as ParryTriMesh, TriMeshFlags};
-    let loaded = TriMesh::load(&common::repo().join("objects/wine_glass.obj")).unwrap();
-    let mesh = grasp_viz::mesh::normalize(&loaded, 0.16).unwrap().mesh;
+    let mesh = wine_glass();
     let object = ObjectShape::new(&mesh).unwrap();
     let flags = TriMeshFlags::MERGE_DUPLICATE_VERTICES
         | TriMeshFlags::DELETE_DEGENERATE_TRIANGLES
@@ -82,18 +99,13 @@ fn the_bounded_distance_is_parrys_distance() {
     let mut rng = common::TestRng::new(7);
     let (mut crossing, mut near, mut far) = (0, 0, 0);
     for _ in 0..400 {
-        let anchor = mesh.vertices[(rng.range(0.0, 1.0) * mesh.vertices.len() as f64) as usize];
-        let offset = nalgebra::Vector3::new(
-            rng.range(-1.0, 1.0),
-            rng.range(-1.0, 1.0),
-            rng.range(-1.0, 1.0),
-        ) * rng.range(0.0, 0.04);
+        let anchor = near_a_vertex(&mut rng, &mesh, 0.04);
         let rotation = nalgebra::UnitQuaternion::from_scaled_axis(nalgebra::Vector3::new(
             rng.range(-3.0, 3.0),
             rng.range(-3.0, 3.0),
             rng.range(-3.0, 3.0),
         ));
-        let pose = Isometry3::from_parts((anchor + offset).coords.into(), rotation);
+        let pose = Isometry3::from_parts(anchor.coords.into(), rotation);
         let parry = parry3d_f64::query::distance(
             &Isometry3::identity(),
             &reference,
@@ -135,20 +147,13 @@ fn the_bounded_distance_is_parrys_distance() {
 /// surface is within reach, to the last bit, and answers `None` exactly where it is not.
 #[test]
 fn the_bounded_projection_is_the_full_projection_within_reach() {
-    let loaded = TriMesh::load(&common::repo().join("objects/wine_glass.obj")).unwrap();
-    let mesh = grasp_viz::mesh::normalize(&loaded, 0.16).unwrap().mesh;
+    let mesh = wine_glass();
     let object = ObjectShape::new(&mesh).unwrap();
     let reach = 0.002;
     let mut rng = common::TestRng::new(11);
     let (mut within, mut beyond) = (0, 0);
     for _ in 0..2000 {
-        let anchor = mesh.vertices[(rng.range(0.0, 1.0) * mesh.vertices.len() as f64) as usize];
-        let offset = nalgebra::Vector3::new(
-            rng.range(-1.0, 1.0),
-            rng.range(-1.0, 1.0),
-            rng.range(-1.0, 1.0),
-        ) * rng.range(0.0, 0.006);
-        let p = anchor + offset;
+        let p = near_a_vertex(&mut rng, &mesh, 0.006);
         let full = object.project(&p);
         let distance = (full.point - p).norm();
         match object.project_within(&p, reach) {
