@@ -110,6 +110,9 @@ pub struct Iterate {
     pub kernel_cells: Arc<Vec<Cell>>,
     /// Changes whenever `kernel_cells` do.
     pub kernel_generation: u64,
+    /// Time spent in kernel sums since the plan from this approach started (zero for a
+    /// planner without them).
+    pub kernel_time: Duration,
     /// Notable events of this iteration (line-search trouble, stage changes), for the log.
     pub notes: Vec<String>,
 }
@@ -617,6 +620,7 @@ impl<'a, O: Objective> Planner<'a, O> {
             planes: self.problem.planes().to_vec(),
             kernel_cells: structure.cells,
             kernel_generation: structure.generation,
+            kernel_time: objective.kernel_time(),
             notes: std::mem::take(&mut run.notes),
         }
     }

@@ -278,6 +278,7 @@ fn report(
         planes: Vec::new(),
         kernel_cells: Arc::default(),
         kernel_generation: 0,
+        kernel_time: Duration::ZERO,
         notes,
     }
 }

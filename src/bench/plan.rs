@@ -8,11 +8,15 @@
 //! would come after a closing stage and an evaluation). The mean iteration time is the wall
 //! time from the first accepted iterate to the last SQP one over the iterations between them:
 //! the one-time start (the evaluator's build, the first evaluation) is left out, the rebuilds
-//! of later alpha stages (and `auto`'s pick there) are in.
+//! of later alpha stages (and `auto`'s pick there) are in. Over the same iterations the table
+//! splits that time into the kernel sums (the evaluator's moment sums over sample pairs, with
+//! the hand samples' transform to the world) and the rest of the iteration: the barriers and
+//! the exact check, kinematics, G_d and its Jacobian from the moments, the QP, the BFGS update
+//! and the stage changes.
 
 use std::fmt::Write as _;
 use std::sync::atomic::AtomicBool;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use super::{load_at_density, BenchError};
 use crate::kernel::Method;
@@ -38,6 +42,8 @@ pub struct PlanBenchRow {
     pub iterations: usize,
     /// `None`: skipped, or fewer than two iterations.
     pub mean_iteration_ms: Option<f64>,
+    /// The part of `mean_iteration_ms` spent in kernel sums.
+    pub mean_kernel_ms: Option<f64>,
     /// Q_inf at the final pose with the scene's alpha (paper units); `None`: skipped.
     pub q_inf_final: Option<f64>,
 }
@@ -64,6 +70,7 @@ pub fn plan_bench(
                 method: format!("{method} (skipped)"),
                 iterations: 0,
                 mean_iteration_ms: None,
+                mean_kernel_ms: None,
                 q_inf_final: None,
             };
             if method != Method::Brute || pairs <= PLAN_BRUTE_MAX_PAIRS {
@@ -75,7 +82,7 @@ pub fn plan_bench(
                 })?;
                 row.method = label(method, &report);
                 row.iterations = report.iterations;
-                row.mean_iteration_ms = mean;
+                (row.mean_iteration_ms, row.mean_kernel_ms) = mean.unzip();
                 row.q_inf_final = Some(report.q_inf.final_);
             }
             rows.push(row);
@@ -84,15 +91,19 @@ pub fn plan_bench(
     Ok(rows)
 }
 
-/// The plan's report and its mean SQP iteration time, ms (see the module docs).
-fn timed_plan(setup: &Setup) -> Result<(PlanReport, Option<f64>), pipeline::Error> {
-    let mut accepted = Vec::new();
-    let report = pipeline::plan(setup, &AtomicBool::new(false), &mut |_| {
-        accepted.push(Instant::now())
+/// The plan's report, its mean SQP iteration time and the kernel sums' part of it, ms (see
+/// the module docs).
+fn timed_plan(setup: &Setup) -> Result<(PlanReport, Option<(f64, f64)>), pipeline::Error> {
+    let mut accepted: Vec<(Instant, Duration)> = Vec::new();
+    let report = pipeline::plan(setup, &AtomicBool::new(false), &mut |it| {
+        accepted.push((Instant::now(), it.kernel_time))
     })?;
     let n = report.iterations.min(accepted.len());
-    let mean =
-        (n >= 2).then(|| (accepted[n - 1] - accepted[0]).as_secs_f64() * 1e3 / (n - 1) as f64);
+    let mean = (n >= 2).then(|| {
+        let ((t0, k0), (t1, k1)) = (accepted[0], accepted[n - 1]);
+        let per_iteration = |d: Duration| d.as_secs_f64() * 1e3 / (n - 1) as f64;
+        (per_iteration(t1 - t0), per_iteration(k1 - k0))
+    });
     Ok((report, mean))
 }
 
@@ -133,12 +144,20 @@ pub fn plan_csv(rows: &[PlanBenchRow]) -> String {
     csv
 }
 
-/// The rows as an aligned text table, with each method's Q_inf over brute force's at the same
-/// density where brute force ran.
+/// The rows as an aligned text table: the iteration time split into the kernel sums and the
+/// rest, and each method's Q_inf over brute force's at the same density where brute force ran.
 pub fn plan_table(rows: &[PlanBenchRow]) -> String {
     let mut out = format!(
-        "{:>7} {:>8} {:<22} {:>6} {:>10} {:>12} {:>9}\n",
-        "density", "r (m)", "method", "iters", "ms/iter", "Q_inf final", "Q/Q_brute"
+        "{:>7} {:>8} {:<22} {:>6} {:>10} {:>10} {:>10} {:>12} {:>9}\n",
+        "density",
+        "r (m)",
+        "method",
+        "iters",
+        "ms/iter",
+        "kernel ms",
+        "rest ms",
+        "Q_inf final",
+        "Q/Q_brute"
     );
     let cell = |v: Option<f64>, f: &dyn Fn(f64) -> String| v.map_or("-".to_string(), f);
     for r in rows {
@@ -147,14 +166,21 @@ pub fn plan_table(rows: &[PlanBenchRow]) -> String {
             .find(|b| b.density == r.density && b.method == "brute")
             .and_then(|b| b.q_inf_final);
         let ratio = r.q_inf_final.zip(brute).map(|(q, b)| q / b);
+        let rest = r
+            .mean_iteration_ms
+            .zip(r.mean_kernel_ms)
+            .map(|(t, k)| t - k);
+        let ms = |v: f64| format!("{v:.2}");
         let _ = writeln!(
             out,
-            "{:>7} {:>8.5} {:<22} {:>6} {:>10} {:>12} {:>9}",
+            "{:>7} {:>8.5} {:<22} {:>6} {:>10} {:>10} {:>10} {:>12} {:>9}",
             r.density,
             r.radius_m,
             r.method,
             r.iterations,
-            cell(r.mean_iteration_ms, &|v| format!("{v:.2}")),
+            cell(r.mean_iteration_ms, &ms),
+            cell(r.mean_kernel_ms, &ms),
+            cell(rest, &ms),
             cell(r.q_inf_final, &|v| format!("{v:.5e}")),
             cell(ratio, &|v| format!("{v:.5}")),
         );

@@ -72,8 +72,10 @@ impl Subproblem<'_> {
         }
         let a = CscMatrix::from(&rows);
         let cones = [NonnegativeConeT(rows.len())];
+        // Presolve only drops rows with infinite bounds, and every bound here is finite.
         let settings = DefaultSettingsBuilder::default()
             .verbose(false)
+            .presolve_enable(false)
             .build()
             .map_err(|e| QpError::Settings(format!("{e:?}")))?;
         let mut solver = DefaultSolver::new(&p, &c, &a, &b, &cones, settings)
