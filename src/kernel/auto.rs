@@ -25,16 +25,19 @@ pub(crate) const INTERACTION_COST: f64 = 150.0;
 /// Lanes of the widest vectors (f64 under AVX-512).
 pub(crate) const VECTOR_LANES: usize = 8;
 
-/// The evaluator `auto` picked for the prepared alpha.
+/// The candidate `auto` picked for the prepared alpha.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Pick {
-    Grid(Grid),
-    Hybrid(Fgt),
+    Grid,
+    Hybrid,
 }
 
-/// Picks [`Grid`] or [`Fgt::hybrid`] per kernel width (see the module docs).
+/// Picks [`Grid`] or [`Fgt::hybrid`] per kernel width (see the module docs). Both are kept
+/// and prepared for every alpha (the transform's expansion orders do not depend on alpha,
+/// so only the lattices are rebuilt); the pick is used.
 pub struct Auto {
-    targets: Vec<Point3<f64>>,
-    tolerance: f64,
+    grid: Grid,
+    hybrid: Fgt,
     pick: Pick,
     /// Modelled costs of the candidates at the prepared alpha.
     costs: [(Method, f64); 2],
@@ -44,36 +47,35 @@ pub struct Auto {
 
 impl Auto {
     pub fn new(targets: &[Point3<f64>], alpha: f64, tolerance: f64) -> Auto {
-        let (pick, costs) = Self::choose(targets, alpha, tolerance);
-        Auto {
-            targets: targets.to_vec(),
-            tolerance,
-            pick,
-            costs,
+        let mut auto = Auto {
+            grid: Grid::new(targets, alpha, tolerance),
+            hybrid: Fgt::hybrid(targets, alpha, tolerance),
+            pick: Pick::Grid,
+            costs: [(Method::Grid, 0.0), (Method::Hybrid, 0.0)],
             epoch: 0,
-        }
+        };
+        auto.choose();
+        auto
     }
 
-    fn choose(targets: &[Point3<f64>], alpha: f64, tolerance: f64) -> (Pick, [(Method, f64); 2]) {
-        let grid = Grid::new(targets, alpha, tolerance);
-        let hybrid = Fgt::hybrid(targets, alpha, tolerance);
-        let costs = [
-            (Method::Grid, grid.model_cost()),
-            (Method::Hybrid, hybrid.model_cost()),
+    /// Picks the candidate of the smaller modelled cost at the prepared alpha.
+    fn choose(&mut self) {
+        self.costs = [
+            (Method::Grid, self.grid.model_cost()),
+            (Method::Hybrid, self.hybrid.model_cost()),
         ];
-        let pick = if costs[1].1 < costs[0].1 {
-            Pick::Hybrid(hybrid)
+        self.pick = if self.costs[1].1 < self.costs[0].1 {
+            Pick::Hybrid
         } else {
-            Pick::Grid(grid)
+            Pick::Grid
         };
-        (pick, costs)
     }
 
     /// The method picked for the prepared alpha.
     pub fn picked(&self) -> Method {
         match self.pick {
-            Pick::Grid(_) => Method::Grid,
-            Pick::Hybrid(_) => Method::Hybrid,
+            Pick::Grid => Method::Grid,
+            Pick::Hybrid => Method::Hybrid,
         }
     }
 
@@ -83,16 +85,16 @@ impl Auto {
     }
 
     fn inner(&self) -> &dyn KernelEvaluator {
-        match &self.pick {
-            Pick::Grid(g) => g,
-            Pick::Hybrid(h) => h,
+        match self.pick {
+            Pick::Grid => &self.grid,
+            Pick::Hybrid => &self.hybrid,
         }
     }
 
     fn inner_mut(&mut self) -> &mut dyn KernelEvaluator {
-        match &mut self.pick {
-            Pick::Grid(g) => g,
-            Pick::Hybrid(h) => h,
+        match self.pick {
+            Pick::Grid => &mut self.grid,
+            Pick::Hybrid => &mut self.hybrid,
         }
     }
 }
@@ -100,8 +102,8 @@ impl Auto {
 impl KernelEvaluator for Auto {
     fn name(&self) -> &'static str {
         match self.pick {
-            Pick::Grid(_) => "auto:grid",
-            Pick::Hybrid(_) => "auto:hybrid",
+            Pick::Grid => "auto:grid",
+            Pick::Hybrid => "auto:hybrid",
         }
     }
 
@@ -109,7 +111,9 @@ impl KernelEvaluator for Auto {
         if alpha == self.alpha() {
             return;
         }
-        (self.pick, self.costs) = Self::choose(&self.targets, alpha, self.tolerance);
+        self.grid.prepare(alpha);
+        self.hybrid.prepare(alpha);
+        self.choose();
         self.epoch += 1;
     }
 

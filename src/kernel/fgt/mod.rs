@@ -23,6 +23,8 @@ mod bound;
 mod expansion;
 mod hermite;
 
+use std::sync::Arc;
+
 use nalgebra::{Point3, Vector3};
 
 use super::auto::{DIRECT_COST, INTERACTION_COST, VECTOR_LANES};
@@ -44,13 +46,13 @@ const HALF_SIDES: [f64; 4] = [0.25, 0.125, 0.0625, 0.03125];
 /// (boxes are smaller than the grid's cells, so fewer pairs are pruned).
 const VISITED_FRACTION: f64 = 0.7;
 
-/// Everything that depends on alpha: the box lattice, the order per box offset and the
-/// Hermite functions at every box offset.
-#[derive(Clone, Debug)]
-struct Plan {
-    /// `sqrt(alpha)`, m.
-    width: f64,
-    lattice: TargetLattice,
+/// The expansions' orders per box offset and the Hermite functions at every offset. In
+/// kernel widths they depend on the tolerance only, not on alpha: they are worked out once
+/// per evaluator and shared by the plans of every alpha.
+#[derive(Debug)]
+struct Orders {
+    /// The box half-side, kernel widths.
+    half_side: f64,
     /// The largest order (the stride of every coefficient tensor).
     p: usize,
     /// Offsets range over `-span ..= span` per axis.
@@ -61,25 +63,21 @@ struct Plan {
     hermite: Vec<Vec<f64>>,
 }
 
-impl Plan {
-    fn new(targets: &[Point3<f64>], alpha: f64, tolerance: f64) -> Plan {
-        let width = alpha.sqrt();
+impl Orders {
+    /// The orders of the largest box half-side of [`HALF_SIDES`] that meets `tolerance`.
+    fn for_tolerance(tolerance: f64) -> Orders {
         let rho_reach = reach_in_widths(tolerance);
-        for rho in HALF_SIDES {
-            if let Some(plan) = Self::with_half_side(targets, width, rho, rho_reach, tolerance) {
-                return plan;
-            }
-        }
-        panic!("no box size reaches the tolerance {tolerance:e} (outside the checked range)");
+        HALF_SIDES
+            .iter()
+            .find_map(|&rho| Self::with_half_side(rho, rho_reach, tolerance))
+            .unwrap_or_else(|| {
+                panic!(
+                    "no box size reaches the tolerance {tolerance:e} (outside the checked range)"
+                )
+            })
     }
 
-    fn with_half_side(
-        targets: &[Point3<f64>],
-        width: f64,
-        rho: f64,
-        rho_reach: f64,
-        tolerance: f64,
-    ) -> Option<Plan> {
+    fn with_half_side(rho: f64, rho_reach: f64, tolerance: f64) -> Option<Orders> {
         let tails = Tails::new(rho, rho);
         let side = 2.0 * rho;
         let span = 1 + (rho_reach / side).floor() as i32;
@@ -99,31 +97,55 @@ impl Plan {
         let hermite = (-span..=span)
             .map(|k| hermite::functions(k as f64 * side, 2 * p))
             .collect();
-        Some(Plan {
-            width,
-            lattice: TargetLattice::new(targets, side * width, rho_reach * width),
+        Some(Orders {
+            half_side: rho,
             p,
             span,
             orders,
             hermite,
         })
     }
+}
+
+/// Everything that depends on alpha: the box lattice, with the shared [`Orders`].
+#[derive(Clone, Debug)]
+struct Plan {
+    /// `sqrt(alpha)`, m.
+    width: f64,
+    lattice: TargetLattice,
+    /// The largest order (the stride of every coefficient tensor).
+    p: usize,
+    orders: Arc<Orders>,
+}
+
+impl Plan {
+    fn new(targets: &[Point3<f64>], alpha: f64, tolerance: f64, orders: Arc<Orders>) -> Plan {
+        let width = alpha.sqrt();
+        let side = 2.0 * orders.half_side * width;
+        Plan {
+            width,
+            lattice: TargetLattice::new(targets, side, reach_in_widths(tolerance) * width),
+            p: orders.p,
+            orders,
+        }
+    }
 
     /// Order of the box pair (target key - source key), 0 beyond reach.
     fn order(&self, k: Key) -> usize {
-        let n = (2 * self.span + 1) as usize;
+        let Orders { span, orders, .. } = &*self.orders;
+        let n = (2 * span + 1) as usize;
         let index = |c: i32| {
-            let c = c + self.span;
+            let c = c + span;
             (0..n as i32).contains(&c).then_some(c as usize)
         };
         match (index(k[0]), index(k[1]), index(k[2])) {
-            (Some(a), Some(b), Some(c)) => self.orders[(a * n + b) * n + c] as usize,
+            (Some(a), Some(b), Some(c)) => orders[(a * n + b) * n + c] as usize,
             _ => 0,
         }
     }
 
     fn hermite(&self, k: Key) -> [&[f64]; 3] {
-        k.map(|c| &self.hermite[(c + self.span) as usize][..])
+        k.map(|c| &self.orders.hermite[(c + self.orders.span) as usize][..])
     }
 
     /// Vector operations of one translation of order `q` (three `q x q` by `q x q^2`
@@ -184,7 +206,12 @@ impl Fgt {
             hybrid,
             alpha,
             reach: cutoff_radius(alpha, tolerance),
-            plan: Plan::new(targets, alpha, tolerance),
+            plan: Plan::new(
+                targets,
+                alpha,
+                tolerance,
+                Arc::new(Orders::for_tolerance(tolerance)),
+            ),
             isa: Isa::detect(),
             structure: StructureTracker::default(),
         }
@@ -442,7 +469,8 @@ impl KernelEvaluator for Fgt {
         assert!(alpha > 0.0 && alpha.is_finite(), "kernel width {alpha} m^2");
         self.alpha = alpha;
         self.reach = cutoff_radius(alpha, self.tolerance);
-        self.plan = Plan::new(&self.targets, alpha, self.tolerance);
+        let orders = Arc::clone(&self.plan.orders);
+        self.plan = Plan::new(&self.targets, alpha, self.tolerance, orders);
         self.structure.reset();
     }
 
