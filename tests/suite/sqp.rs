@@ -93,3 +93,105 @@ fn rho_makes_the_merit_slope_negative() {
     assert!(merit_slope(&grad, &step, viol, rho) < 0.0);
     assert!((merit(2.0, q, &g, 1.0) - (2.0 - 0.5 + 0.5)).abs() < 1e-15);
 }
+
+/// A random subproblem of the SQP's shape: `n` variables, `d_count` constraints whose values
+/// spread over `[0, spread)`, a positive-definite Hessian and a trust box of half-width `box_`.
+fn random_subproblem(
+    rng: &mut rand_chacha::ChaCha8Rng,
+    n: usize,
+    d_count: usize,
+    spread: f64,
+    box_: f64,
+) -> (DMatrix<f64>, Vec<f64>, Vec<f64>, DMatrix<f64>) {
+    use rand::Rng;
+    let m = DMatrix::from_fn(n, n, |_, _| rng.random_range(-1.0..1.0));
+    let h = &m * m.transpose() + DMatrix::identity(n, n) * 0.1;
+    let gradient = (0..n).map(|_| rng.random_range(-1.0..1.0) / box_).collect();
+    let g = (0..d_count)
+        .map(|_| rng.random_range(0.0..spread))
+        .collect();
+    let jac = DMatrix::from_fn(d_count, n, |_, _| rng.random_range(-1.0..1.0));
+    (h, gradient, g, jac)
+}
+
+/// The two solutions agree to the interior-point solver's accuracy: the step and the slack to
+/// 1e-6, the multipliers to 1e-4 (they are less well determined where constraints nearly
+/// coincide).
+fn assert_same_step(fast: &grasp_viz::sqp::Step, all: &grasp_viz::sqp::Step, case: &str) {
+    let theta = fast
+        .theta
+        .iter()
+        .zip(&all.theta)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    let multipliers = fast
+        .multipliers
+        .iter()
+        .zip(&all.multipliers)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        theta < 1e-6 && (fast.slack - all.slack).abs() < 1e-6 && multipliers < 1e-4,
+        "{case}: step differs by {theta:e}, slack {:e}, multipliers {multipliers:e}",
+        (fast.slack - all.slack).abs()
+    );
+}
+
+#[test]
+fn the_working_set_qp_is_the_whole_qp() {
+    use rand::SeedableRng;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(16);
+    // Tight and wide spreads of G_d, small and large trust boxes: with a wide box and a
+    // tight spread the binding constraints are not those of the smallest G_d, and the
+    // working set has to grow.
+    for (spread, box_) in [
+        (0.01, 0.01),
+        (0.01, 1.0),
+        (1.0, 0.01),
+        (1.0, 1.0),
+        (0.1, 10.0),
+    ] {
+        for trial in 0..10 {
+            let (h, gradient, g, jac) = random_subproblem(&mut rng, 10, 128, spread, box_);
+            let (lower, upper) = (vec![-box_; 10], vec![box_; 10]);
+            let sub = Subproblem {
+                hessian: &h,
+                barrier_gradient: &gradient,
+                g: &g,
+                g_jacobian: &jac,
+                q: g.iter().copied().fold(f64::INFINITY, f64::min),
+                lower: &lower,
+                upper: &upper,
+            };
+            let case = format!("spread {spread}, box {box_}, trial {trial}");
+            assert_same_step(&sub.solve().unwrap(), &sub.solve_all().unwrap(), &case);
+        }
+    }
+}
+
+#[test]
+fn a_binding_constraint_outside_the_first_working_set_joins_it() {
+    // 40 constraints with G_d = 1 + d and no slope but the last, which falls steeply along
+    // the barrier's descent: 40 - 100 t meets the first (1) at t = 0.39, well inside the box,
+    // and the barrier's pull (50 t) is weaker than the slack's loss beyond it (100 t). The
+    // first working set (the 16 smallest G_d) misses the last constraint.
+    let d_count = 40;
+    let h = DMatrix::from_element(1, 1, 1.0);
+    let g: Vec<f64> = (0..d_count).map(|d| 1.0 + d as f64).collect();
+    let mut jac = DMatrix::zeros(d_count, 1);
+    jac[(d_count - 1, 0)] = -100.0;
+    let sub = Subproblem {
+        hessian: &h,
+        barrier_gradient: &[-50.0],
+        g: &g,
+        g_jacobian: &jac,
+        q: 1.0,
+        lower: &[-1.0],
+        upper: &[1.0],
+    };
+    let (fast, all) = (sub.solve().unwrap(), sub.solve_all().unwrap());
+    assert_same_step(&fast, &all, "steep last constraint");
+    assert!((fast.theta[0] - 0.39).abs() < 1e-6, "{fast:?}");
+    assert!(fast.slack.abs() < 1e-6, "{fast:?}");
+    assert!(fast.multipliers[d_count - 1] > 0.1, "{fast:?}");
+}
