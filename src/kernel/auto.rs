@@ -12,7 +12,7 @@
 
 use nalgebra::Point3;
 
-use super::{Fgt, Grid, KernelEvaluator, KernelMoments, Method, SourceLink, Structure};
+use super::{Fgt, Grid, KernelEvaluator, KernelMoments, SourceLink, Structure};
 
 /// Vector operations of the pair loop per hand sample and block of 8 object samples
 /// (distance, exponential, cut-off and four sums: 31 instructions with AVX-512, plus loop).
@@ -39,8 +39,6 @@ pub struct Auto {
     grid: Grid,
     hybrid: Fgt,
     pick: Pick,
-    /// Modelled costs of the candidates at the prepared alpha.
-    costs: [(Method, f64); 2],
     /// Counts the picks, so that the structure's generation changes with the evaluator.
     epoch: u64,
 }
@@ -51,37 +49,21 @@ impl Auto {
             grid: Grid::new(targets, alpha, tolerance),
             hybrid: Fgt::hybrid(targets, alpha, tolerance),
             pick: Pick::Grid,
-            costs: [(Method::Grid, 0.0), (Method::Hybrid, 0.0)],
             epoch: 0,
         };
         auto.choose();
         auto
     }
 
-    /// Picks the candidate of the smaller modelled cost at the prepared alpha.
+    /// Picks the candidate of the smaller modelled cost at the prepared alpha (the grid on a
+    /// tie). The transform's count stops once it passes the grid's.
     fn choose(&mut self) {
-        self.costs = [
-            (Method::Grid, self.grid.model_cost()),
-            (Method::Hybrid, self.hybrid.model_cost()),
-        ];
-        self.pick = if self.costs[1].1 < self.costs[0].1 {
+        let grid = self.grid.model_cost();
+        self.pick = if self.hybrid.model_cost(grid) < grid {
             Pick::Hybrid
         } else {
             Pick::Grid
         };
-    }
-
-    /// The method picked for the prepared alpha.
-    pub fn picked(&self) -> Method {
-        match self.pick {
-            Pick::Grid => Method::Grid,
-            Pick::Hybrid => Method::Hybrid,
-        }
-    }
-
-    /// The modelled cost (vector operations) of each candidate at the prepared alpha.
-    pub fn costs(&self) -> [(Method, f64); 2] {
-        self.costs
     }
 
     fn inner(&self) -> &dyn KernelEvaluator {

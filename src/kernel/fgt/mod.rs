@@ -268,19 +268,25 @@ impl Fgt {
     }
 
     /// The modelled cost (vector operations) of one evaluation with the object samples
-    /// themselves as the hand samples, like [`crate::kernel::Grid::model_cost`].
-    pub fn model_cost(&self) -> f64 {
-        self.model_cost_for(&[&self.targets])
+    /// themselves as the hand samples, like [`crate::kernel::Grid::model_cost`]. The count
+    /// stops as soon as it reaches `limit` (every term is positive), and what it has then is
+    /// returned: `auto` only asks whether the cost is below the grid's. With an infinite
+    /// `limit`, the whole count.
+    pub fn model_cost(&self, limit: f64) -> f64 {
+        self.model_cost_for(&[&self.targets], limit)
     }
 
-    pub fn model_cost_for(&self, sources: &[&[Point3<f64>]]) -> f64 {
+    pub fn model_cost_for(&self, sources: &[&[Point3<f64>]], limit: f64) -> f64 {
         let bins: Vec<SourceBins> = sources
             .iter()
             .map(|s| SourceBins::new(s, 1.0 / self.plan.lattice.side))
             .collect();
         let pairs = interactions(&self.plan.lattice, &bins, self.reach);
-        let modes = self.modes(&pairs, &bins);
         let mut cost = pairs.len() as f64 * INTERACTION_COST;
+        if cost >= limit {
+            return cost;
+        }
+        let modes = self.modes(&pairs, &bins);
         let mut expanded: Vec<Vec<bool>> = bins.iter().map(|b| vec![false; b.len()]).collect();
         let mut start = 0;
         for group in pairs.chunk_by(|a, b| (a.0, a.1) == (b.0, b.1)) {
@@ -302,6 +308,9 @@ impl Fgt {
             }
             if q_eff > 0 {
                 cost += blocks * Plan::evaluate_cost(q_eff);
+            }
+            if cost >= limit {
+                return cost;
             }
             start += group.len();
         }
