@@ -95,13 +95,33 @@ impl ObjectShape {
         pose: &Isometry3<f64>,
         reach: f64,
     ) -> Option<f64> {
+        self.distance_within_from(hull, pose, reach, &mut None)
+    }
+
+    /// [`distance_within`](Self::distance_within), the search started from the triangle
+    /// `nearest` (the one nearest to the hull at a nearby pose, e.g. the previous line-search
+    /// trial's): its distance, when within reach, bounds the search from the first node, which
+    /// then visits fewer of the triangles that cannot beat it. `nearest` becomes the triangle
+    /// found nearest (`None` beyond reach). The distance is the same to the last bit: GJK's
+    /// bound only ever stops a run that proves its triangle farther, so every triangle within
+    /// the bound gets the same distance whatever the bound.
+    pub fn distance_within_from(
+        &self,
+        hull: &ConvexHull,
+        pose: &Isometry3<f64>,
+        reach: f64,
+        nearest: &mut Option<u32>,
+    ) -> Option<f64> {
+        let seed = nearest.and_then(|t| {
+            distance_below(&self.shape.triangle(t), pose, &hull.polyhedron, reach).map(|d| (t, d))
+        });
         let hull_box = hull.polyhedron.compute_aabb(pose);
         let (centre, half) = (hull_box.center().coords, hull_box.half_extents());
         let hull_local_box = hull.polyhedron.compute_local_aabb();
         let to_hull = pose.inverse();
         let rotation_abs = to_hull.rotation.to_rotation_matrix().matrix().abs();
-        let nearest = self.shape.bvh().find_best(
-            reach,
+        let found = self.shape.bvh().find_best(
+            seed.map_or(reach, |(_, d)| d),
             // The distance between a node's box and the hull's box bounds the distance between
             // anything inside them; so does the distance between the box around the node's box
             // in the hull's frame and the hull's own box, the tighter of the two for a slanted
@@ -131,13 +151,16 @@ impl ObjectShape {
                     .flatten()
             },
         );
+        // The search finds only triangles strictly nearer than the seed.
+        let found = found.or(seed);
+        *nearest = found.map(|(t, _)| t);
         // A hull wholly inside the object meets no triangle: test containment too (only a hull
         // whose box lies inside the object's box can be inside).
         let inside = || {
             self.shape.local_aabb().contains(&hull_box)
                 && self.project(&(pose * hull.mesh.vertices[0])).is_inside
         };
-        match nearest {
+        match found {
             Some((_, distance)) if distance > 0.0 && !inside() => Some(distance),
             Some(_) => Some(0.0),
             None => inside().then_some(0.0),

@@ -98,6 +98,9 @@ pub struct GraspProblem<'a, O: Objective> {
     self_collision: SelfCollision,
     settings: BarrierSettings,
     joint_limits: Vec<(f64, f64)>,
+    /// Per link, the object triangle nearest to its hull at the last configuration evaluated
+    /// (where within the barrier's reach): the next exact check starts from it.
+    nearest_triangles: Vec<Option<u32>>,
 }
 
 impl<'a, O: Objective> GraspProblem<'a, O> {
@@ -121,6 +124,7 @@ impl<'a, O: Objective> GraspProblem<'a, O> {
             self_collision: SelfCollision::new(robot, &poses, settings.self_d0, 1.0)?,
             settings,
             joint_limits: robot.dofs.iter().map(|d| (d.lower, d.upper)).collect(),
+            nearest_triangles: vec![None; robot.links.len()],
         })
     }
 
@@ -160,7 +164,7 @@ impl<'a, O: Objective> GraspProblem<'a, O> {
     /// The barriers at the poses, or `None` when one is infinite or the exact mesh check finds
     /// a hull crossing the object.
     fn barriers(
-        &self,
+        &mut self,
         poses: &[Isometry3<f64>],
         jacobians: &[LinkJacobian],
     ) -> Option<(BarrierValue, BarrierValue)> {
@@ -172,13 +176,15 @@ impl<'a, O: Objective> GraspProblem<'a, O> {
         // The exact check first: it tells which hulls are within the barrier's reach, and only
         // their vertices need projecting onto the mesh.
         let d0 = self.settings.object_d0;
+        let shape = self.object_shape;
         let distances: Vec<Option<f64>> = robot
             .links
             .iter()
             .zip(poses)
-            .map(|(link, pose)| {
+            .zip(&mut self.nearest_triangles)
+            .map(|((link, pose), nearest)| {
                 let hull = link.hull.as_ref()?;
-                self.object_shape.distance_within(hull, pose, d0)
+                shape.distance_within_from(hull, pose, d0, nearest)
             })
             .collect();
         if distances.contains(&Some(0.0)) {

@@ -143,6 +143,66 @@ fn the_bounded_distance_is_parrys_distance() {
     );
 }
 
+/// The search started from a triangle (the barriers start each link's from the one nearest at
+/// the previous trial) finds the same distance to the last bit as the search from scratch,
+/// whether the triangle is the previous pose's nearest, a stale one (the nearest at another
+/// pose far away) or none.
+#[test]
+fn the_seeded_bounded_distance_is_the_bounded_distance_to_the_bit() {
+    let mesh = wine_glass();
+    let object = ObjectShape::new(&mesh).unwrap();
+    let robot =
+        grasp_viz::robot::Robot::load(&common::repo().join("robots/barrett/barrett.urdf")).unwrap();
+    let link = robot.links.iter().find(|l| l.name == "distal_1").unwrap();
+    let hull = link.hull.as_ref().unwrap();
+    let reach = 1e-2;
+    let mut rng = common::TestRng::new(11);
+    let (mut seeded, mut crossing, mut stale) = (0, 0, None);
+    for _ in 0..600 {
+        let anchor = near_a_vertex(&mut rng, &mesh, 0.05);
+        let axis = nalgebra::Vector3::new(
+            rng.range(-3.0, 3.0),
+            rng.range(-3.0, 3.0),
+            rng.range(-3.0, 3.0),
+        );
+        let pose = Isometry3::from_parts(
+            anchor.coords.into(),
+            nalgebra::UnitQuaternion::from_scaled_axis(axis),
+        );
+        // The next trial: up to half a millimetre and a hundredth of a radian away.
+        let step = nalgebra::Vector3::new(
+            rng.range(-5e-4, 5e-4),
+            rng.range(-5e-4, 5e-4),
+            rng.range(-5e-4, 5e-4),
+        );
+        let turn = nalgebra::UnitQuaternion::from_scaled_axis(axis.normalize() * 0.01);
+        let next = Isometry3::from_parts((anchor.coords + step).into(), turn * pose.rotation);
+        let mut nearest = None;
+        object.distance_within_from(hull, &pose, reach, &mut nearest);
+        let expected = object.distance_within(hull, &next, reach);
+        for start in [nearest, stale, None] {
+            let mut hint = start;
+            let distance = object.distance_within_from(hull, &next, reach, &mut hint);
+            assert_eq!(distance, expected, "started from {start:?}");
+            assert_eq!(
+                hint.is_some(),
+                distance.is_some(),
+                "{hint:?} for {distance:?}"
+            );
+        }
+        match expected {
+            Some(0.0) => crossing += 1,
+            Some(_) if nearest.is_some() => seeded += 1,
+            _ => {}
+        }
+        stale = nearest.or(stale);
+    }
+    assert!(
+        seeded > 50 && crossing > 20,
+        "{seeded} poses apart within reach of the previous nearest, {crossing} crossing"
+    );
+}
+
 /// The bounded projection (the hull-vertex barrier's) is the full projection wherever the
 /// surface is within reach, to the last bit, and answers `None` exactly where it is not.
 #[test]
