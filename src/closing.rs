@@ -9,6 +9,8 @@
 //! against hulls, and hull against hull for the self-collision pairs): a step that would
 //! collide is shortened by bisection until it stops short of contact.
 
+use std::cell::Cell;
+
 use nalgebra::Isometry3;
 
 use crate::collision::ObjectShape;
@@ -70,6 +72,9 @@ pub struct Closer<'a> {
     /// Per joint variable, the links with hulls it moves.
     moved: Vec<Vec<usize>>,
     settings: ClosingSettings,
+    /// Per link, the object triangle nearest to its hull at the last round's check: the next
+    /// check starts from it ([`ObjectShape::distance_within_from`]; the same distances).
+    nearest: Vec<Cell<Option<u32>>>,
 }
 
 /// A joint variable moves its links at least this share of their speed toward the object to
@@ -92,6 +97,7 @@ impl<'a> Closer<'a> {
     ) -> Closer<'a> {
         Closer {
             moved: moved_links(robot),
+            nearest: vec![Cell::new(None); robot.links.len()],
             robot,
             object,
             pairs,
@@ -305,7 +311,12 @@ impl<'a> Closer<'a> {
             .iter()
             .filter_map(|&l| {
                 let hull = self.robot.links[l].hull.as_ref()?;
-                self.object.distance_within(hull, &poses[l], reach)
+                let mut nearest = self.nearest[l].get();
+                let distance =
+                    self.object
+                        .distance_within_from(hull, &poses[l], reach, &mut nearest);
+                self.nearest[l].set(nearest);
+                distance
             })
             .fold(f64::INFINITY, f64::min)
     }
