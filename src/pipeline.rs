@@ -3,6 +3,7 @@
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
+use std::sync::Mutex;
 use std::time::Duration;
 
 use crate::anneal::{self, PostureError};
@@ -11,7 +12,7 @@ use crate::export::mjcf::ExportError;
 use crate::kernel::{self, Method};
 use crate::kinematics::{link_poses, Configuration};
 use crate::metrics::result_file::ResultFileError;
-use crate::metrics::{evaluate_grasp, EvaluationParams, GraspMetrics};
+use crate::metrics::{evaluate_grasp, Evaluation, EvaluationError, EvaluationParams, GraspMetrics};
 use crate::planner::{Iterate, Outcome, PlanInput, Planner, Status};
 use crate::problem::{Closeness, GraspProblem, Objective, ProblemError, QInf};
 use crate::report::{write_atomically, PlanReport};
@@ -181,8 +182,9 @@ pub fn plan(
     stop: &AtomicBool,
     observer: &mut dyn FnMut(&Iterate),
 ) -> Result<PlanReport, Error> {
+    let judged = Judged::default();
     let outcome = match setup.scene.method {
-        PlanMethod::Ipcc => plan_sqp(setup, || q_inf_objective(setup), stop, observer)?,
+        PlanMethod::Ipcc => plan_sqp(setup, || q_inf_objective(setup), &judged, stop, observer)?,
         PlanMethod::Closeness => {
             let objective = || {
                 Closeness::new(
@@ -194,7 +196,7 @@ pub fn plan(
                     setup.scene.wrench.torque_length,
                 )
             };
-            let mut outcome = plan_sqp(setup, objective, stop, observer)?;
+            let mut outcome = plan_sqp(setup, objective, &judged, stop, observer)?;
             measure_q_inf(setup, &mut outcome);
             outcome
         }
@@ -206,13 +208,48 @@ pub fn plan(
     };
     let tolerance = setup.scene.solver.contact_tolerance;
     let metrics = GraspMetrics::measure(setup, &outcome.configuration, tolerance);
-    let evaluation = evaluate_grasp(
-        &setup.robot,
-        &setup.object,
-        &outcome.configuration,
-        &EvaluationParams::from_scene(&setup.scene),
-    );
+    let evaluation = match judged.take(&outcome.configuration) {
+        Some(evaluation) => Ok(evaluation),
+        None => evaluate_grasp(
+            &setup.robot,
+            &setup.object,
+            &outcome.configuration,
+            &EvaluationParams::from_scene(&setup.scene),
+        ),
+    };
     Ok(PlanReport::new(setup, &outcome, &metrics, evaluation))
+}
+
+/// The evaluations a plan's judge made ([`evaluate_grasp`], with the scene's parameters), kept
+/// so that the kept grasp, which was judged already (as a stage end, or as an approach's final
+/// grasp), is not evaluated a second time for the result (Q1's 6-D hull and the hold test's
+/// conic programs: a fifth of a second on the default scene). Shared with the thread that
+/// judges the stage ends.
+#[derive(Default)]
+struct Judged(Mutex<Vec<(Configuration, Evaluation)>>);
+
+impl Judged {
+    /// Evaluates the grasp at `cfg`, and keeps the evaluation.
+    fn evaluate(&self, setup: &Setup, cfg: &Configuration) -> Result<Evaluation, EvaluationError> {
+        let params = EvaluationParams::from_scene(&setup.scene);
+        let evaluation = evaluate_grasp(&setup.robot, &setup.object, cfg, &params)?;
+        self.lock().push((cfg.clone(), evaluation.clone()));
+        Ok(evaluation)
+    }
+
+    /// The evaluation made at exactly `cfg`, if any.
+    fn take(&self, cfg: &Configuration) -> Option<Evaluation> {
+        let mut kept = self.lock();
+        let at = kept.iter().position(|(c, _)| c == cfg)?;
+        Some(kept.swap_remove(at).1)
+    }
+
+    fn lock(&self) -> std::sync::MutexGuard<'_, Vec<(Configuration, Evaluation)>> {
+        // A judging thread that panicked has left whole entries or none.
+        self.0
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner())
+    }
 }
 
 /// The paper's objective for `setup`, at the scene's initial alpha.
@@ -240,13 +277,13 @@ fn q_inf_objective(setup: &Setup) -> QInf<'_> {
 fn plan_sqp<O: Objective>(
     setup: &Setup,
     objective: impl Fn() -> O,
+    judged: &Judged,
     stop: &AtomicBool,
     observer: &mut dyn FnMut(&Iterate),
 ) -> Result<Outcome, Error> {
-    let evaluation_params = EvaluationParams::from_scene(&setup.scene);
-    let evaluate = |cfg: &_| evaluate_grasp(&setup.robot, &setup.object, cfg, &evaluation_params);
     let judge = |cfg: &_| {
-        evaluate(cfg)
+        judged
+            .evaluate(setup, cfg)
             .as_ref()
             .map_or(Judgement::NOTHING, |e| e.judgement())
     };
