@@ -223,7 +223,7 @@ pub fn plan(
 /// The evaluations a plan's judge made ([`evaluate_grasp`], with the scene's parameters), kept
 /// so that the kept grasp, which was judged already (as a stage end, or as an approach's final
 /// grasp), is not evaluated a second time for the result (Q1's 6-D hull and the hold test's
-/// conic programs: a fifth of a second on the default scene). Shared with the thread that
+/// conic programs: about 0.15 s on the default scene). Shared with the thread that
 /// judges the stage ends.
 #[derive(Default)]
 struct Judged(Mutex<Vec<(Configuration, Evaluation)>>);
