@@ -118,18 +118,14 @@ fn random_subproblem(
 /// 1e-6, the multipliers to 1e-4 (they are less well determined where constraints nearly
 /// coincide).
 fn assert_same_step(fast: &grasp_viz::sqp::Step, all: &grasp_viz::sqp::Step, case: &str) {
-    let theta = fast
-        .theta
-        .iter()
-        .zip(&all.theta)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
-    let multipliers = fast
-        .multipliers
-        .iter()
-        .zip(&all.multipliers)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
+    let largest_difference = |a: &[f64], b: &[f64]| {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max)
+    };
+    let theta = largest_difference(&fast.theta, &all.theta);
+    let multipliers = largest_difference(&fast.multipliers, &all.multipliers);
     assert!(
         theta < 1e-6 && (fast.slack - all.slack).abs() < 1e-6 && multipliers < 1e-4,
         "{case}: step differs by {theta:e}, slack {:e}, multipliers {multipliers:e}",

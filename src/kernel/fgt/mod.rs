@@ -113,8 +113,6 @@ struct Plan {
     /// `sqrt(alpha)`, m.
     width: f64,
     lattice: TargetLattice,
-    /// The largest order (the stride of every coefficient tensor).
-    p: usize,
     orders: Arc<Orders>,
 }
 
@@ -125,7 +123,6 @@ impl Plan {
         Plan {
             width,
             lattice: TargetLattice::new(targets, side, reach_in_widths(tolerance) * width),
-            p: orders.p,
             orders,
         }
     }
@@ -156,7 +153,7 @@ impl Plan {
 
     /// Vector operations of the Hermite moments of one hand sample.
     fn moments_cost(&self) -> f64 {
-        let p = self.p;
+        let p = self.orders.p;
         (p * (p * p).div_ceil(VECTOR_LANES) + p * p) as f64
     }
 
@@ -224,7 +221,7 @@ impl Fgt {
 
     /// The largest expansion order per axis at the prepared alpha.
     pub fn max_order(&self) -> usize {
-        self.plan.p
+        self.plan.orders.p
     }
 
     /// The box offset (target key - source key) of an interaction.
@@ -333,7 +330,7 @@ impl Fgt {
             .collect();
         needed.sort_unstable();
         needed.dedup();
-        let p = self.plan.p;
+        let p = self.plan.orders.p;
         let (side, inv_width) = (self.plan.lattice.side, 1.0 / self.plan.width);
         let work: f64 = needed
             .iter()
@@ -378,7 +375,7 @@ impl Fgt {
         moments: &[Vec<Vec<f64>>],
     ) -> Vec<MomentEntry> {
         let plan = &self.plan;
-        let (lattice, p) = (&plan.lattice, plan.p);
+        let (lattice, p) = (&plan.lattice, plan.orders.p);
         let cell = &lattice.cells[pairs[0].0 as usize];
         let centre: [f64; 3] = cell_box(cell.key, lattice.side).centre.coords.into();
         let (inv_alpha, reach2) = (1.0 / self.alpha, self.reach * self.reach);
@@ -497,7 +494,7 @@ impl KernelEvaluator for Fgt {
         let pairs = interactions(lattice, &bins, self.reach);
         let modes = self.modes(&pairs, &bins);
         let moments = self.hermite_moments(&pairs, &modes, &bins);
-        let p = self.plan.p;
+        let p = self.plan.orders.p;
         let work: f64 = pairs
             .iter()
             .zip(&modes)
