@@ -179,6 +179,9 @@ pub enum Command {
         /// The planner: ipcc, closeness or anneal (overrides `method`).
         #[arg(long, value_name = "NAME")]
         method: Option<PlanMethod>,
+        /// States of the refinement after each plan, 0 for none (overrides `refine.states`).
+        #[arg(long = "refine-states", value_name = "N")]
+        refine_states: Option<usize>,
     },
     /// Merge the results in one or more folders (e.g. a batch's shards) into one summary.
     Summarize {
@@ -369,12 +372,14 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
             max_iterations,
             seed,
             method,
+            refine_states,
         } => {
             let grid = Grid::new(&alpha, &radius)?;
             let base = Overrides {
                 max_iterations,
                 seed,
                 method,
+                refine_states,
                 ..Overrides::default()
             };
             let runs = grid.jobs(&scene, &base);

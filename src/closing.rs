@@ -273,10 +273,14 @@ impl<'a> Closer<'a> {
     /// Whether `cfg` is collision-free by the exact check: no hull meets the object and no
     /// two links of the pairs meet (the check every state of a search starts with).
     pub fn is_free(&self, cfg: &Configuration) -> bool {
+        self.is_clear(cfg, f64::MIN_POSITIVE)
+    }
+
+    /// Whether `cfg` keeps every hull farther than `margin` (m) from the object, and no two
+    /// links of the pairs meet.
+    pub fn is_clear(&self, cfg: &Configuration, margin: f64) -> bool {
         let poses = link_poses(self.robot, cfg);
-        !self
-            .object
-            .hand_within(self.robot, &poses, f64::MIN_POSITIVE)
+        !self.object.hand_within(self.robot, &poses, margin)
             && !self
                 .pairs
                 .iter()

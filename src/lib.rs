@@ -22,6 +22,7 @@ pub mod pipeline;
 pub mod planner;
 pub mod problem;
 pub mod quality;
+pub mod refine;
 pub mod report;
 pub mod rng;
 pub mod robot;

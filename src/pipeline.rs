@@ -15,6 +15,7 @@ use crate::metrics::result_file::ResultFileError;
 use crate::metrics::{evaluate_grasp, Evaluation, EvaluationError, EvaluationParams, GraspMetrics};
 use crate::planner::{Iterate, Outcome, PlanInput, Planner, Status};
 use crate::problem::{Closeness, GraspProblem, Objective, ProblemError, QInf};
+use crate::refine::refine;
 use crate::report::{write_atomically, PlanReport};
 use crate::robot::RobotError;
 use crate::scene::{PlanMethod, Scene, SceneError};
@@ -45,6 +46,9 @@ pub struct Overrides {
     /// The planner: ipcc, closeness or anneal (overrides `method`).
     #[arg(long = "method", value_name = "NAME")]
     pub method: Option<PlanMethod>,
+    /// States of the refinement after the plan, 0 for none (overrides `refine.states`).
+    #[arg(long = "refine-states", value_name = "N")]
+    pub refine_states: Option<usize>,
 }
 
 /// A `--kernel` (or `--methods`) value: a method name, or an error listing the methods.
@@ -95,6 +99,9 @@ impl Overrides {
         }
         if let Some(method) = self.method {
             scene.method = method;
+        }
+        if let Some(states) = self.refine_states {
+            scene.refine.states = states;
         }
         Ok(())
     }
@@ -183,8 +190,15 @@ pub fn plan(
     observer: &mut dyn FnMut(&Iterate),
 ) -> Result<PlanReport, Error> {
     let judged = Judged::default();
-    let outcome = match setup.scene.method {
-        PlanMethod::Ipcc => plan_sqp(setup, || q_inf_objective(setup), &judged, stop, observer)?,
+    // The refinement's iterates are numbered on from the plan's last one.
+    let mut last_iteration = 0;
+    let mut planning = |it: &Iterate| {
+        last_iteration = it.iteration;
+        observer(it)
+    };
+    let observed = &mut planning;
+    let mut outcome = match setup.scene.method {
+        PlanMethod::Ipcc => plan_sqp(setup, || q_inf_objective(setup), &judged, stop, observed)?,
         PlanMethod::Closeness => {
             let objective = || {
                 Closeness::new(
@@ -196,16 +210,36 @@ pub fn plan(
                     setup.scene.wrench.torque_length,
                 )
             };
-            let mut outcome = plan_sqp(setup, objective, &judged, stop, observer)?;
+            let mut outcome = plan_sqp(setup, objective, &judged, stop, observed)?;
             measure_q_inf(setup, &mut outcome);
             outcome
         }
         PlanMethod::Anneal => {
-            let mut outcome = anneal::run(setup, stop, observer)?;
+            let mut outcome = anneal::run(setup, stop, observed)?;
             measure_q_inf(setup, &mut outcome);
             outcome
         }
     };
+    if setup.scene.refine.states > 0 && outcome.status.is_finished() {
+        let judge = |cfg: &Configuration| judged.judgement(setup, cfg);
+        let planned = judge(&outcome.configuration);
+        let refinement = refine(
+            setup,
+            &mut outcome,
+            planned,
+            &judge,
+            stop,
+            &mut |it: &Iterate| {
+                let mut it = it.clone();
+                it.iteration += last_iteration;
+                observer(&it)
+            },
+        );
+        if refinement.improved > 0 {
+            measure_q_inf_final(setup, &mut outcome);
+        }
+        outcome.refinement = Some(refinement);
+    }
     let tolerance = setup.scene.solver.contact_tolerance;
     let metrics = GraspMetrics::measure(setup, &outcome.configuration, tolerance);
     let evaluation = match judged.take(&outcome.configuration) {
@@ -235,6 +269,21 @@ impl Judged {
         let evaluation = evaluate_grasp(&setup.robot, &setup.object, cfg, &params)?;
         self.lock().push((cfg.clone(), evaluation.clone()));
         Ok(evaluation)
+    }
+
+    /// The judgement of the grasp at `cfg`: from its evaluation when one was made, else
+    /// evaluated (and kept); a grasp that cannot be evaluated holds nothing.
+    fn judgement(&self, setup: &Setup, cfg: &Configuration) -> Judgement {
+        let made = self
+            .lock()
+            .iter()
+            .find(|(c, _)| c == cfg)
+            .map(|(_, e)| e.judgement());
+        made.unwrap_or_else(|| {
+            self.evaluate(setup, cfg)
+                .as_ref()
+                .map_or(Judgement::NOTHING, |e| e.judgement())
+        })
     }
 
     /// The evaluation made at exactly `cfg`, if any.
@@ -413,16 +462,33 @@ fn plan_from<O: Objective>(
 /// final configurations as IPCC's are (the scene's alpha, and the outcome's last alpha): the
 /// paper compares the methods "in terms of the Q_inf metric for fairness".
 fn measure_q_inf(setup: &Setup, outcome: &mut Outcome) {
+    outcome.q_inf_initial =
+        q_inf_at(setup, &outcome.initial, &[setup.params.continuation.alpha])[0];
+    measure_q_inf_final(setup, outcome);
+}
+
+/// The final Q_inf fields of an outcome, measured at its configuration (after the refinement
+/// moved it, say).
+fn measure_q_inf_final(setup: &Setup, outcome: &mut Outcome) {
+    let alphas = [setup.params.continuation.alpha, outcome.alpha_final];
+    [outcome.q_inf_final, outcome.q_inf_final_alpha] =
+        q_inf_at(setup, &outcome.configuration, &alphas)[..]
+            .try_into()
+            .expect("one value per alpha");
+}
+
+/// Q_inf (paper units) of the grasp at `cfg` with each kernel width of `alphas`, m^2.
+fn q_inf_at(setup: &Setup, cfg: &Configuration, alphas: &[f64]) -> Vec<f64> {
     let mut objective = q_inf_objective(setup);
-    let mut at = |cfg: &Configuration, alpha: f64| {
-        objective.set_alpha(alpha);
-        let (g, _) = objective.evaluate(&link_poses(&setup.robot, cfg));
-        min(&g).0 * objective.scale()
-    };
-    let alpha = setup.params.continuation.alpha;
-    outcome.q_inf_initial = at(&outcome.initial, alpha);
-    outcome.q_inf_final = at(&outcome.configuration, alpha);
-    outcome.q_inf_final_alpha = at(&outcome.configuration, outcome.alpha_final);
+    let poses = link_poses(&setup.robot, cfg);
+    alphas
+        .iter()
+        .map(|&alpha| {
+            objective.set_alpha(alpha);
+            let (g, _) = objective.evaluate(&poses);
+            min(&g).0 * objective.scale()
+        })
+        .collect()
 }
 
 /// The folder, relative to the working directory, that results and recordings go to when no

@@ -16,6 +16,7 @@ use crate::continuation::{Continuation, Schedule};
 use crate::kernel::{Cell, Structure};
 use crate::kinematics::Configuration;
 use crate::problem::{BarrierSettings, GraspProblem, Objective, State};
+use crate::refine::Refinement;
 use crate::selection::{self, Candidate, Judge};
 use crate::sqp::{merit, min, Point, Progress, Sqp, SqpSettings, SqpState};
 use crate::wrench::{contact_forces, WrenchDirections};
@@ -64,6 +65,12 @@ impl Status {
             Status::Interrupted => "interrupted",
             Status::Failed(_) => "failed",
         }
+    }
+
+    /// The plan ran to its end (converged or at its iteration limit), neither interrupted
+    /// nor failed.
+    pub fn is_finished(&self) -> bool {
+        matches!(self, Status::Converged | Status::MaxIterations)
     }
 }
 
@@ -166,6 +173,8 @@ pub struct Outcome {
     /// reported; empty for a single start.
     pub approaches: Vec<Attempt>,
     pub chosen_approach: Option<usize>,
+    /// What the refinement stage did ([`crate::refine`]); `None` when it did not run.
+    pub refinement: Option<Refinement>,
     pub total_time: Duration,
     pub kernel_time: Duration,
 }
@@ -662,6 +671,7 @@ impl<'a, O: Objective> Planner<'a, O> {
             chosen: None,
             approaches: Vec::new(),
             chosen_approach: None,
+            refinement: None,
             total_time: clock.elapsed(),
             kernel_time: self.problem.objective.kernel_time(),
         }

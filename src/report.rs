@@ -11,6 +11,7 @@ use crate::closing::Stop;
 use crate::kernel::plane_integral;
 use crate::metrics::{Evaluation, EvaluationError, GraspMetrics};
 use crate::planner::Outcome;
+use crate::refine::Refinement;
 use crate::robot::Robot;
 use crate::scene::Scene;
 use crate::selection::Judgement;
@@ -47,6 +48,9 @@ pub struct PlanReport {
     /// The approaches planned from ([`crate::approach`]); absent for a single start.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub search: Option<Search>,
+    /// What the refinement stage did ([`crate::refine`]); absent when it did not run.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub refinement: Option<Refinement>,
     /// Does the grasp hold? The evaluation independent of the optimiser ([`crate::metrics`]).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub evaluation: Option<Evaluation>,
@@ -264,7 +268,11 @@ pub struct Samples {
 
 #[derive(Serialize)]
 pub struct Timing {
+    /// The whole plan, the refinement included.
     pub total_s: f64,
+    /// The refinement's part of `total_s` (0 without one).
+    pub refinement_s: f64,
+    /// The plan without the refinement over its iterations.
     pub mean_iteration_ms: f64,
     /// Share of the total spent in the kernel sums.
     pub kernel_share: f64,
@@ -326,10 +334,12 @@ pub struct Parameters {
 impl Timing {
     fn of(outcome: &Outcome) -> Timing {
         let total = outcome.total_time.as_secs_f64();
+        let refining = outcome.refinement.as_ref().map_or(0.0, |r| r.seconds);
         Timing {
             total_s: total,
+            refinement_s: refining,
             mean_iteration_ms: if outcome.iterations > 0 {
-                total * 1e3 / outcome.iterations as f64
+                (total - refining) * 1e3 / outcome.iterations as f64
             } else {
                 0.0
             },
@@ -452,6 +462,7 @@ impl PlanReport {
             closing: Closing::of(&setup.robot, outcome),
             selection: Selection::of(outcome),
             search: Search::of(outcome),
+            refinement: outcome.refinement.clone(),
             evaluation_error: evaluation.as_ref().err().map(ToString::to_string),
             evaluation: evaluation.ok(),
         }

@@ -57,6 +57,9 @@ pub struct Scene {
     pub method: PlanMethod,
     /// The annealing's budget and steps (`[anneal]`, used by `method = "anneal"`).
     pub anneal: AnnealSpec,
+    /// The local search about the planned grasp (`[refine]`, [`crate::refine`]), after every
+    /// method.
+    pub refine: RefineSpec,
     /// Seed of every random choice (Poisson-disk sampling, the annealing's moves): same scene
     /// and seed, same result.
     pub seed: u64,
@@ -141,6 +144,32 @@ impl Default for AnnealSpec {
             step_translation: 0.01,
             step_rotation: 0.1,
             step_posture: 0.2,
+        }
+    }
+}
+
+/// The refinement stage after every method ([`crate::refine`]): a fixed budget of states about
+/// the planned grasp, each a Gaussian move of the base, the fingers opened by Gaussian amounts
+/// and closed again, judged as the plan's grasps are (the full evaluation, about 0.15 s a state
+/// on the default scene, plus the closing).
+#[derive(Clone, Debug, PartialEq)]
+pub struct RefineSpec {
+    /// States tried (0: no refinement).
+    pub states: usize,
+    /// Standard deviation of a move of the base translation (m), of the base rotation (rad)
+    /// and of each joint (rad or m; a closing joint opens by its magnitude).
+    pub step_translation: f64,
+    pub step_rotation: f64,
+    pub step_posture: f64,
+}
+
+impl Default for RefineSpec {
+    fn default() -> Self {
+        RefineSpec {
+            states: 48,
+            step_translation: 0.003,
+            step_rotation: 0.03,
+            step_posture: 0.1,
         }
     }
 }
@@ -362,6 +391,8 @@ struct SceneFile {
     #[serde(default)]
     anneal: AnnealFile,
     #[serde(default)]
+    refine: RefineFile,
+    #[serde(default)]
     seed: u64,
 }
 
@@ -371,6 +402,15 @@ struct AnnealFile {
     states: Option<usize>,
     initial_temperature: Option<f64>,
     cooling: Option<f64>,
+    step_translation: Option<f64>,
+    step_rotation: Option<f64>,
+    step_posture: Option<f64>,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct RefineFile {
+    states: Option<usize>,
     step_translation: Option<f64>,
     step_rotation: Option<f64>,
     step_posture: Option<f64>,
@@ -508,6 +548,7 @@ impl Scene {
             search: check.search(file.search)?,
             method: check.method(file.method)?,
             anneal: check.anneal(file.anneal)?,
+            refine: check.refine(file.refine)?,
             object,
             seed: file.seed,
         })
@@ -900,6 +941,28 @@ impl Check<'_> {
             step_posture: self.positive(
                 "anneal.step_posture",
                 a.step_posture.unwrap_or(d.step_posture),
+                "rad or m",
+            )?,
+        })
+    }
+
+    fn refine(&self, r: RefineFile) -> Result<RefineSpec, SceneError> {
+        let d = RefineSpec::default();
+        Ok(RefineSpec {
+            states: r.states.unwrap_or(d.states),
+            step_translation: self.positive(
+                "refine.step_translation",
+                r.step_translation.unwrap_or(d.step_translation),
+                "m",
+            )?,
+            step_rotation: self.positive(
+                "refine.step_rotation",
+                r.step_rotation.unwrap_or(d.step_rotation),
+                "rad",
+            )?,
+            step_posture: self.positive(
+                "refine.step_posture",
+                r.step_posture.unwrap_or(d.step_posture),
                 "rad or m",
             )?,
         })

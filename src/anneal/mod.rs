@@ -144,7 +144,7 @@ impl Judge<'_> {
 }
 
 /// A standard normal draw (Box-Muller).
-fn normal(rng: &mut ChaCha8Rng) -> f64 {
+pub(crate) fn normal(rng: &mut ChaCha8Rng) -> f64 {
     let u: f64 = 1.0 - rng.random::<f64>(); // in (0, 1]
     let v: f64 = rng.random();
     (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
@@ -240,21 +240,36 @@ pub fn run(
             ));
             best = Some(state.clone());
         }
-        observer(&report(setup, &state, k + 1, temperature, scale, notes));
+        observer(&closed_iterate(
+            setup,
+            &state.closed,
+            k + 1,
+            state.energy,
+            scale,
+            temperature,
+            Some(state.closest),
+            notes,
+        ));
     }
     Ok(outcome(setup, best, status, tried, clock.elapsed()))
 }
 
-/// The iterate of an accepted state (see the module documentation).
-fn report(
+/// The iterate of a closed grasp found by a search (an accepted state here, an improvement in
+/// [`crate::refine`]): numbered `index`, with the search's `merit`, move scale `step` and
+/// temperature `rho`, and the smallest link-to-object distance `closest` (m) when known; Q_inf
+/// is not computed (`NaN`).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn closed_iterate(
     setup: &Setup,
-    state: &State,
+    closed: &Configuration,
     index: usize,
-    temperature: f64,
-    scale: f64,
+    merit: f64,
+    step: f64,
+    rho: f64,
+    closest: Option<f64>,
     notes: Vec<String>,
 ) -> Iterate {
-    let poses = link_poses(&setup.robot, &state.closed);
+    let poses = link_poses(&setup.robot, closed);
     Iterate {
         iteration: index,
         alpha: setup.scene.kernel.alpha,
@@ -265,15 +280,15 @@ fn report(
             setup.scene.sampling.radius,
         ),
         link_poses: poses,
-        configuration: state.closed.clone(),
+        configuration: closed.clone(),
         q_inf: f64::NAN,
         binding_direction: 0,
-        merit: state.energy,
-        step: scale,
-        rho: temperature,
+        merit,
+        step,
+        rho,
         barrier_object: 0.0,
         barrier_self: 0.0,
-        closest_within_reach: Some(state.closest),
+        closest_within_reach: closest,
         contact_forces: Vec::new(),
         planes: Vec::new(),
         kernel_cells: Arc::default(),
@@ -321,6 +336,7 @@ fn outcome(
         // The annealing is a global search of its own.
         approaches: Vec::new(),
         chosen_approach: None,
+        refinement: None,
         total_time,
         kernel_time: Duration::ZERO,
     }

@@ -5,7 +5,7 @@
 //! Each plan is [`pipeline::plan`] with the scene's settings, the method and at most
 //! `max_iterations` SQP iterations, from the scene's pose alone (`search.approaches = 1`: the
 //! methods are compared on one and the same SQP path, and the iterates of a later approach
-//! would come after a closing stage and an evaluation). The mean iteration time is the wall
+//! would come after a closing stage and an evaluation), and without the refinement stage. The mean iteration time is the wall
 //! time from the first accepted iterate to the last SQP one over the iterations between them:
 //! the one-time start (the evaluator's build, the first evaluation) is left out, the rebuilds
 //! of later alpha stages (and `auto`'s pick there) are in. Over the same iterations the table
@@ -59,6 +59,8 @@ pub fn plan_bench(
     let mut scene = scene.clone();
     scene.solver.max_iterations = max_iterations;
     scene.search.approaches = 1;
+    // The benchmark measures the SQP; the refinement after it is no SQP iteration.
+    scene.refine.states = 0;
     let mut rows = Vec::new();
     for &density in densities {
         let mut setup = load_at_density(&scene, density)?;

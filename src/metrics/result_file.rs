@@ -206,9 +206,17 @@ fn base_pose(fields: &Fields) -> Result<Isometry3<f64>, ResultFileError> {
             ),
         ));
     }
+    // A planner's own quaternion is unit to rounding: used as written, the pose is the
+    // planner's to the bit (normalising it again moves the last bits, and with them which of
+    // two nearly equidistant surface points is a contact). Any other is normalised.
+    let rotation = if (q.norm() - 1.0).abs() <= 4.0 * f64::EPSILON {
+        UnitQuaternion::new_unchecked(q)
+    } else {
+        UnitQuaternion::from_quaternion(q)
+    };
     Ok(Isometry3::from_parts(
         Translation3::from(Vector3::from(t)),
-        UnitQuaternion::from_quaternion(q),
+        rotation,
     ))
 }
 

@@ -157,6 +157,8 @@ fn the_search_plans_each_approach_and_keeps_the_best() {
     setup.scene.search.approaches = 3;
     setup.params.max_iterations = 6;
     setup.params.closing = None;
+    // The search itself: the refinement after it would move the kept grasp.
+    setup.scene.refine.states = 0;
     let mut numbers = Vec::new();
     let report = plan(&setup, &AtomicBool::new(false), &mut |it| {
         numbers.push(it.iteration)

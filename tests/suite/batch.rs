@@ -43,6 +43,7 @@ fn jobs(scenes: &[PathBuf]) -> Vec<Job> {
     let overrides = Overrides {
         radius: Some(0.012),
         max_iterations: Some(3),
+        refine_states: Some(2),
         ..Overrides::default()
     };
     scenes

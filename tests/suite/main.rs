@@ -19,6 +19,7 @@ mod mutation;
 mod objects;
 mod planner;
 mod quality;
+mod refine;
 mod robot_fixtures;
 mod robot_urdf;
 mod scene;

@@ -26,6 +26,7 @@ fn check_every_iterate(name: &str, iterations: usize) {
     // The scene's pose and one turned approach (the search goes on while no grasp is in form
     // closure, which at 1 cm and a few iterations is nearly always).
     setup.scene.search.approaches = 2;
+    setup.scene.refine.states = 6;
     let mut checked = 0;
     let mut check = |it: &Iterate| {
         let m = GraspMetrics::measure(&setup, &it.configuration, 1e-3);
@@ -40,18 +41,24 @@ fn check_every_iterate(name: &str, iterations: usize) {
     };
     let report = plan(&setup, &AtomicBool::new(false), &mut check).unwrap();
     // The observer sees every SQP iteration, then every closing round, then the grasp of an
-    // earlier stage when that one is kept.
-    let rounds = report.closing.as_ref().map_or(0, |c| c.rounds);
+    // earlier stage when that one is kept, then every grasp the refinement improved to.
+    let improved = report.refinement.as_ref().map_or(0, |r| r.improved);
+    let rounds = match improved {
+        0 => report.closing.as_ref().map_or(0, |c| c.rounds),
+        // The report gives the refined grasp's closing, which the observer does not see.
+        _ => 0,
+    };
     let kept_earlier = report
         .selection
         .as_ref()
         .is_some_and(|s| s.chosen + 1 < s.candidates.len());
-    let expected = report.iterations + rounds + usize::from(kept_earlier);
+    let expected = report.iterations + rounds + usize::from(kept_earlier) + improved;
     match &report.search {
         // Several approaches: each had its own closing rounds; the report gives the kept one's.
         Some(search) if search.approaches.len() > 1 => {
             assert!(checked >= expected, "{name}: {checked} of {expected}")
         }
+        _ if improved > 0 => assert!(checked >= expected, "{name}: {checked} of {expected}"),
         _ => assert_eq!(checked, expected, "{name}"),
     }
     assert!(report.iterations > 0, "{name}: no step was accepted");
