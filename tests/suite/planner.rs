@@ -268,38 +268,9 @@ fn evaluate_on_a_result_gives_the_planners_figures() {
     let read = |p: &std::path::Path| -> serde_json::Value {
         serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
     };
-    // Evaluating the pose read back from the file can pick another representative point of a
-    // contact cell than the planner's own evaluation did (seen on barrett_torus at 0.12 m: one
-    // point of 27 in a 5 mm cell, hold margins 3e-9 apart, relative); every figure agrees to 1e-6.
-    let (planned, evaluated) = (read(&result)["evaluation"].clone(), read(&evaluation));
-    for key in [
-        "links_in_contact",
-        "force_closure",
-        "holds",
-        "mass_kg",
-        "friction",
-    ] {
-        assert_eq!(planned[key], evaluated[key], "{key}");
-    }
-    let close = |a: &serde_json::Value, b: &serde_json::Value| {
-        let (a, b) = (a.as_f64().unwrap(), b.as_f64().unwrap());
-        (a - b).abs() <= 1e-6 * a.abs().max(b.abs()).max(1e-12)
-    };
-    assert!(close(&planned["q1"], &evaluated["q1"]), "q1");
-    let contacts = |v: &serde_json::Value| v["contacts"].as_array().unwrap().len();
-    assert_eq!(contacts(&planned), contacts(&evaluated));
-    for (p, e) in planned["hold"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .zip(evaluated["hold"].as_array().unwrap())
-    {
-        assert_eq!(p["holds"], e["holds"], "{p} {e}");
-        assert!(
-            close(&p["weight_multiple"], &e["weight_multiple"]),
-            "{p} {e}"
-        );
-    }
+    // The file gives the planner's pose to the bit (its quaternion is read as written), so the
+    // evaluation is the planner's own, figure for figure: contacts, Q1, the hold test.
+    assert_eq!(read(&result)["evaluation"], read(&evaluation));
 }
 
 #[test]
