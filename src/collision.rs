@@ -22,6 +22,14 @@ use crate::robot::{ConvexHull, Robot};
 /// by more than this, m: the planes are rounded, and skipping must never change the minimum.
 const PLANE_ROUNDING: f64 = 1e-12;
 
+/// A node or triangle is pruned by a box bound only when the bound exceeds the best distance
+/// by more than this, m. The bounds are rounded, and the triangles that share a link's nearest
+/// vertex or edge tie to within rounding: pruned on a rounded bound, which of them is measured
+/// would depend on the order of the search (and the search's start), and the minimum by the
+/// last bits. With the margin every triangle within rounding of the minimum is measured, so
+/// the minimum is the same from any start.
+const BOX_ROUNDING: f64 = 1e-12;
+
 /// The object mesh prepared for distance and containment queries.
 pub struct ObjectShape {
     shape: ParryTriMesh,
@@ -104,7 +112,10 @@ impl ObjectShape {
     /// then visits fewer of the triangles that cannot beat it. `nearest` becomes the triangle
     /// found nearest (`None` beyond reach). The distance is the same to the last bit: GJK's
     /// bound only ever stops a run that proves its triangle farther, so every triangle within
-    /// the bound gets the same distance whatever the bound.
+    /// the bound gets the same distance whatever the bound, and the box bounds prune with a
+    /// margin ([`BOX_ROUNDING`]), so every triangle within rounding of the minimum is measured
+    /// whatever the start (without it, triangles tied at a shared vertex or edge were measured
+    /// or pruned by the order of the search, and the minimum moved by an ulp or two).
     pub fn distance_within_from(
         &self,
         hull: &ConvexHull,
@@ -135,7 +146,7 @@ impl ObjectShape {
                     &Aabb::new(node_centre - node_half, node_centre + node_half),
                     &hull_local_box,
                 );
-                world.max(local)
+                world.max(local) - BOX_ROUNDING
             },
             |triangle, best| {
                 let triangle = self.shape.triangle(triangle);
@@ -145,9 +156,9 @@ impl ObjectShape {
                 // The hull's face planes bound it tighter still, for the many triangles beside
                 // a link's contact that lie beyond the contact face (by more than rounding).
                 let corners = [triangle.a, triangle.b, triangle.c].map(|v| to_hull * v);
-                (box_gap(&Aabb::from_points(corners), &hull_local_box) < best
+                (box_gap(&Aabb::from_points(corners), &hull_local_box) < best + BOX_ROUNDING
                     && hull.separation_bound(&corners) < best + PLANE_ROUNDING)
-                    .then(|| distance_below(&triangle, pose, &hull.polyhedron, best))
+                    .then(|| distance_below(&triangle, pose, &hull.polyhedron, best + BOX_ROUNDING))
                     .flatten()
             },
         );

@@ -203,6 +203,60 @@ fn the_seeded_bounded_distance_is_the_bounded_distance_to_the_bit() {
     );
 }
 
+/// Triangles that share the nearest vertex or edge tie to within rounding; the search measures
+/// every one of them whatever it starts from, so the distance is the same from each of their
+/// starts, to the bit (the starts: the triangles nearest at poses up to 5 micrometres
+/// away, among them the tied ones).
+#[test]
+fn tied_triangles_give_the_same_distance_from_any_start() {
+    let loaded = TriMesh::load(&common::repo().join("objects/mug.obj")).unwrap();
+    let mesh = grasp_viz::mesh::normalize(&loaded, 0.12).unwrap().mesh;
+    let object = ObjectShape::new(&mesh).unwrap();
+    let robot =
+        grasp_viz::robot::Robot::load(&common::repo().join("robots/barrett/barrett.urdf")).unwrap();
+    let hulls: Vec<_> = robot.links.iter().filter_map(|l| l.hull.as_ref()).collect();
+    let reach = 1e-2;
+    let mut rng = common::TestRng::new(23);
+    let mut tied = 0;
+    for k in 0..600 {
+        let hull = hulls[k % hulls.len()];
+        let anchor = near_a_vertex(&mut rng, &mesh, 0.01);
+        let axis = nalgebra::Vector3::new(
+            rng.range(-3.0, 3.0),
+            rng.range(-3.0, 3.0),
+            rng.range(-3.0, 3.0),
+        );
+        let pose = Isometry3::from_parts(
+            anchor.coords.into(),
+            nalgebra::UnitQuaternion::from_scaled_axis(axis),
+        );
+        let Some(expected) = object.distance_within(hull, &pose, reach) else {
+            continue;
+        };
+        let mut starts = Vec::new();
+        for _ in 0..8 {
+            let nudge = nalgebra::Vector3::new(
+                rng.range(-5e-6, 5e-6),
+                rng.range(-5e-6, 5e-6),
+                rng.range(-5e-6, 5e-6),
+            );
+            let nudged = Isometry3::from_parts((anchor.coords + nudge).into(), pose.rotation);
+            let mut nearest = None;
+            object.distance_within_from(hull, &nudged, reach, &mut nearest);
+            if nearest.is_some() && !starts.contains(&nearest) {
+                starts.push(nearest);
+            }
+        }
+        tied += usize::from(starts.len() > 1);
+        for start in starts {
+            let mut hint = start;
+            let distance = object.distance_within_from(hull, &pose, reach, &mut hint);
+            assert_eq!(distance, Some(expected), "started from {start:?}");
+        }
+    }
+    assert!(tied >= 10, "{tied} poses with more than one start");
+}
+
 /// The bounded projection (the hull-vertex barrier's) is the full projection wherever the
 /// surface is within reach, to the last bit, and answers `None` exactly where it is not.
 #[test]
