@@ -30,6 +30,17 @@ const PLANE_ROUNDING: f64 = 1e-12;
 /// the minimum is the same from any start.
 const BOX_ROUNDING: f64 = 1e-12;
 
+/// The margin of the box bounds when the best distance so far is `best`: [`BOX_ROUNDING`], or
+/// none once a triangle meets the hull (`best = 0`, exact: nothing is nearer, and a search
+/// that went on would measure every triangle whose box touches the hull's).
+fn tie_margin(best: f64) -> f64 {
+    if best > 0.0 {
+        BOX_ROUNDING
+    } else {
+        0.0
+    }
+}
+
 /// The object mesh prepared for distance and containment queries.
 pub struct ObjectShape {
     shape: ParryTriMesh,
@@ -137,7 +148,7 @@ impl ObjectShape {
             // anything inside them; so does the distance between the box around the node's box
             // in the hull's frame and the hull's own box, the tighter of the two for a slanted
             // link.
-            |node: &BvhNode, _| {
+            |node: &BvhNode, best| {
                 let world = Aabb::new(node.mins() - centre - half, node.maxs() - centre + half)
                     .distance_to_origin();
                 let node_centre = to_hull * nalgebra::center(&node.mins(), &node.maxs());
@@ -146,7 +157,7 @@ impl ObjectShape {
                     &Aabb::new(node_centre - node_half, node_centre + node_half),
                     &hull_local_box,
                 );
-                world.max(local) - BOX_ROUNDING
+                world.max(local) - tie_margin(best)
             },
             |triangle, best| {
                 let triangle = self.shape.triangle(triangle);
@@ -156,9 +167,10 @@ impl ObjectShape {
                 // The hull's face planes bound it tighter still, for the many triangles beside
                 // a link's contact that lie beyond the contact face (by more than rounding).
                 let corners = [triangle.a, triangle.b, triangle.c].map(|v| to_hull * v);
-                (box_gap(&Aabb::from_points(corners), &hull_local_box) < best + BOX_ROUNDING
+                let bound = best + tie_margin(best);
+                (box_gap(&Aabb::from_points(corners), &hull_local_box) < bound
                     && hull.separation_bound(&corners) < best + PLANE_ROUNDING)
-                    .then(|| distance_below(&triangle, pose, &hull.polyhedron, best + BOX_ROUNDING))
+                    .then(|| distance_below(&triangle, pose, &hull.polyhedron, bound))
                     .flatten()
             },
         );

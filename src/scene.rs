@@ -150,8 +150,8 @@ impl Default for AnnealSpec {
 
 /// The refinement stage after every method ([`crate::refine`]): a fixed budget of states about
 /// the planned grasp, each a Gaussian move of the base, the fingers opened by Gaussian amounts
-/// and closed again, judged as the plan's grasps are (the full evaluation, about 0.15 s a state
-/// on the default scene, plus the closing).
+/// and closed again, judged as the plan's grasps are (a closing and a full evaluation: 48 states
+/// took 2 to 16 s a run in the Table III batch).
 #[derive(Clone, Debug, PartialEq)]
 pub struct RefineSpec {
     /// States tried (0: no refinement).
