@@ -462,33 +462,29 @@ fn plan_from<O: Objective>(
 /// final configurations as IPCC's are (the scene's alpha, and the outcome's last alpha): the
 /// paper compares the methods "in terms of the Q_inf metric for fairness".
 fn measure_q_inf(setup: &Setup, outcome: &mut Outcome) {
-    outcome.q_inf_initial =
-        q_inf_at(setup, &outcome.initial, &[setup.params.continuation.alpha])[0];
-    measure_q_inf_final(setup, outcome);
+    let mut objective = q_inf_objective(setup);
+    let alpha = setup.params.continuation.alpha;
+    outcome.q_inf_initial = q_inf_at(setup, &mut objective, &outcome.initial, alpha);
+    measure_q_inf_final_with(setup, &mut objective, outcome);
 }
 
 /// The final Q_inf fields of an outcome, measured at its configuration (after the refinement
 /// moved it, say).
 fn measure_q_inf_final(setup: &Setup, outcome: &mut Outcome) {
-    let alphas = [setup.params.continuation.alpha, outcome.alpha_final];
-    [outcome.q_inf_final, outcome.q_inf_final_alpha] =
-        q_inf_at(setup, &outcome.configuration, &alphas)[..]
-            .try_into()
-            .expect("one value per alpha");
+    measure_q_inf_final_with(setup, &mut q_inf_objective(setup), outcome);
 }
 
-/// Q_inf (paper units) of the grasp at `cfg` with each kernel width of `alphas`, m^2.
-fn q_inf_at(setup: &Setup, cfg: &Configuration, alphas: &[f64]) -> Vec<f64> {
-    let mut objective = q_inf_objective(setup);
-    let poses = link_poses(&setup.robot, cfg);
-    alphas
-        .iter()
-        .map(|&alpha| {
-            objective.set_alpha(alpha);
-            let (g, _) = objective.evaluate(&poses);
-            min(&g).0 * objective.scale()
-        })
-        .collect()
+fn measure_q_inf_final_with(setup: &Setup, objective: &mut QInf, outcome: &mut Outcome) {
+    let cfg = &outcome.configuration;
+    outcome.q_inf_final = q_inf_at(setup, objective, cfg, setup.params.continuation.alpha);
+    outcome.q_inf_final_alpha = q_inf_at(setup, objective, cfg, outcome.alpha_final);
+}
+
+/// Q_inf (paper units) of the grasp at `cfg` with kernel width `alpha`, m^2.
+fn q_inf_at(setup: &Setup, objective: &mut QInf, cfg: &Configuration, alpha: f64) -> f64 {
+    objective.set_alpha(alpha);
+    let (g, _) = objective.evaluate(&link_poses(&setup.robot, cfg));
+    min(&g).0 * objective.scale()
 }
 
 /// The folder, relative to the working directory, that results and recordings go to when no

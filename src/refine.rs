@@ -27,7 +27,7 @@ use std::time::Instant;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-use crate::anneal::{closed_iterate, normal};
+use crate::anneal::{base_move, closed_iterate, normal};
 use crate::closing::{Closer, ClosingSettings, DofClosing};
 use crate::kinematics::{Configuration, BASE_DOFS};
 use crate::planner::{Iterate, Outcome, Status};
@@ -64,15 +64,8 @@ fn neighbour(
     rng: &mut ChaCha8Rng,
 ) -> (Configuration, Vec<f64>) {
     let mut start = cfg.clone();
-    let mut delta = vec![0.0; cfg.dimension()];
-    for (i, d) in delta.iter_mut().take(BASE_DOFS).enumerate() {
-        let step = if i < 3 {
-            spec.step_translation
-        } else {
-            spec.step_rotation
-        };
-        *d = step * normal(rng);
-    }
+    let mut delta = base_move(spec.step_translation, spec.step_rotation, rng).to_vec();
+    delta.resize(cfg.dimension(), 0.0);
     for (k, (q, d)) in start.q.iter_mut().zip(&mut delta[BASE_DOFS..]).enumerate() {
         let draw = spec.step_posture * normal(rng);
         *d = match closing.get(k) {

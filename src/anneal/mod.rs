@@ -150,6 +150,18 @@ pub(crate) fn normal(rng: &mut ChaCha8Rng) -> f64 {
     (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
 }
 
+/// A Gaussian move of the base as [`Configuration::step`] takes it: each axis of the
+/// translation with standard deviation `translation` (m), each of the world-frame rotation
+/// vector with `rotation` (rad).
+pub(crate) fn base_move(translation: f64, rotation: f64, rng: &mut ChaCha8Rng) -> [f64; BASE_DOFS] {
+    let mut delta = [0.0; BASE_DOFS];
+    for (i, d) in delta.iter_mut().enumerate() {
+        let step = if i < 3 { translation } else { rotation };
+        *d = step * normal(rng);
+    }
+    delta
+}
+
 /// A proposal from the pre-grasp of `state`: Gaussian steps of the spec's sizes times `scale`.
 fn neighbour(
     base: &Isometry3<f64>,
@@ -158,15 +170,11 @@ fn neighbour(
     scale: f64,
     rng: &mut ChaCha8Rng,
 ) -> (Isometry3<f64>, Vec<f64>) {
-    let mut delta = [0.0; BASE_DOFS];
-    for (i, d) in delta.iter_mut().enumerate() {
-        let step = if i < 3 {
-            spec.step_translation
-        } else {
-            spec.step_rotation
-        };
-        *d = step * scale * normal(rng);
-    }
+    let delta = base_move(
+        spec.step_translation * scale,
+        spec.step_rotation * scale,
+        rng,
+    );
     let moved = Configuration {
         base: *base,
         q: Vec::new(),

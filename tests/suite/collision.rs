@@ -32,6 +32,26 @@ fn near_a_vertex(rng: &mut common::TestRng, mesh: &TriMesh, spread: f64) -> Poin
     anchor + offset
 }
 
+/// A pose at [`near_a_vertex`] turned by a random rotation vector (up to 3 rad per axis), and
+/// that rotation vector.
+fn pose_near_a_vertex(
+    rng: &mut common::TestRng,
+    mesh: &TriMesh,
+    spread: f64,
+) -> (Isometry3<f64>, nalgebra::Vector3<f64>) {
+    let anchor = near_a_vertex(rng, mesh, spread);
+    let axis = nalgebra::Vector3::new(
+        rng.range(-3.0, 3.0),
+        rng.range(-3.0, 3.0),
+        rng.range(-3.0, 3.0),
+    );
+    let pose = Isometry3::from_parts(
+        anchor.coords.into(),
+        nalgebra::UnitQuaternion::from_scaled_axis(axis),
+    );
+    (pose, axis)
+}
+
 fn cube_hull(half: f64) -> ConvexHull {
     ConvexHull::from_points(&box_mesh([-half; 3], [half; 3]).vertices).unwrap()
 }
@@ -159,16 +179,8 @@ fn the_seeded_bounded_distance_is_the_bounded_distance_to_the_bit() {
     let mut rng = common::TestRng::new(11);
     let (mut seeded, mut crossing, mut stale) = (0, 0, None);
     for _ in 0..600 {
-        let anchor = near_a_vertex(&mut rng, &mesh, 0.05);
-        let axis = nalgebra::Vector3::new(
-            rng.range(-3.0, 3.0),
-            rng.range(-3.0, 3.0),
-            rng.range(-3.0, 3.0),
-        );
-        let pose = Isometry3::from_parts(
-            anchor.coords.into(),
-            nalgebra::UnitQuaternion::from_scaled_axis(axis),
-        );
+        let (pose, axis) = pose_near_a_vertex(&mut rng, &mesh, 0.05);
+        let anchor = Point3::from(pose.translation.vector);
         // The next trial: up to half a millimetre and a hundredth of a radian away.
         let step = nalgebra::Vector3::new(
             rng.range(-5e-4, 5e-4),
@@ -220,16 +232,8 @@ fn tied_triangles_give_the_same_distance_from_any_start() {
     let mut tied = 0;
     for k in 0..600 {
         let hull = hulls[k % hulls.len()];
-        let anchor = near_a_vertex(&mut rng, &mesh, 0.01);
-        let axis = nalgebra::Vector3::new(
-            rng.range(-3.0, 3.0),
-            rng.range(-3.0, 3.0),
-            rng.range(-3.0, 3.0),
-        );
-        let pose = Isometry3::from_parts(
-            anchor.coords.into(),
-            nalgebra::UnitQuaternion::from_scaled_axis(axis),
-        );
+        let (pose, _) = pose_near_a_vertex(&mut rng, &mesh, 0.01);
+        let anchor = Point3::from(pose.translation.vector);
         let Some(expected) = object.distance_within(hull, &pose, reach) else {
             continue;
         };
