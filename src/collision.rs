@@ -41,6 +41,33 @@ fn tie_margin(best: f64) -> f64 {
     }
 }
 
+/// A link is answered from its last measurement only when the bounds clear 0 and the reach by
+/// more than this, m: far above the rounding of GJK's distances (about 1e-7 of them), so the
+/// answer is the one a search would give.
+const MEMO_MARGIN: f64 = 1e-7;
+
+/// Where a link hull stands against the object, as the barriers ask it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Proximity {
+    /// The hull meets the object's surface or lies inside the object.
+    Crossing,
+    /// Clear of the object and nearer than the reach.
+    Within,
+    /// At least the reach away.
+    Beyond,
+}
+
+/// What [`ObjectShape::proximity`] remembers of one link between calls: where its search
+/// starts, and its last measured clearance.
+#[derive(Clone, Debug, Default)]
+pub struct ProximityMemo {
+    /// The object triangle nearest to the hull at the last search (within reach).
+    nearest: Option<u32>,
+    /// The pose and distance (m) of the last search that found the hull clear and within
+    /// reach.
+    measured: Option<(Isometry3<f64>, f64)>,
+}
+
 /// The object mesh prepared for distance and containment queries.
 pub struct ObjectShape {
     shape: ParryTriMesh,
@@ -187,6 +214,37 @@ impl ObjectShape {
             Some((_, distance)) if distance > 0.0 && !inside() => Some(distance),
             Some(_) => Some(0.0),
             None => inside().then_some(0.0),
+        }
+    }
+
+    /// Where a hull placed at `pose` stands against the object with the reach `reach` (m):
+    /// [`distance_within_from`](Self::distance_within_from) read as crossing, within or
+    /// beyond, with no search where `memo`'s last measurement decides it.
+    ///
+    /// Between two poses the distance between the hull and the object changes by at most the
+    /// hull's [`displacement`](ConvexHull::displacement). So a hull last measured clear at distance `d` and
+    /// moved by at most `m` since, with `d - m > 0` and `d + m < reach`, is still clear and
+    /// within reach: the answer of a search, without one. Near the end of an SQP stage, where
+    /// the contact links move by micrometres per trial, most checks end there.
+    pub fn proximity(
+        &self,
+        hull: &ConvexHull,
+        pose: &Isometry3<f64>,
+        reach: f64,
+        memo: &mut ProximityMemo,
+    ) -> Proximity {
+        if let Some((measured_at, distance)) = &memo.measured {
+            let moved = hull.displacement(measured_at, pose);
+            if distance - moved > MEMO_MARGIN && distance + moved < reach - MEMO_MARGIN {
+                return Proximity::Within;
+            }
+        }
+        let distance = self.distance_within_from(hull, pose, reach, &mut memo.nearest);
+        memo.measured = distance.filter(|&d| d > 0.0).map(|d| (*pose, d));
+        match distance {
+            Some(d) if d > 0.0 => Proximity::Within,
+            Some(_) => Proximity::Crossing,
+            None => Proximity::Beyond,
         }
     }
 

@@ -17,7 +17,7 @@ mod planes;
 use nalgebra::{DMatrix, Matrix6, Point3, Vector3, Vector6};
 
 pub use mesh::hull_vertex_barrier;
-pub use object::ObjectBarrier;
+pub use object::{NeighbourLists, ObjectBarrier, NEIGHBOUR_SKIN};
 pub use planes::{non_adjacent_pairs, LinkPair, PlaneError, SelfCollision};
 
 use crate::kinematics::LinkJacobian;
@@ -177,6 +177,8 @@ pub(crate) struct HullFaces {
     pub(crate) radius: f64,
     pub(crate) lo: Point3<f64>,
     pub(crate) hi: Point3<f64>,
+    /// The hull's vertices (for how far it moves between poses).
+    pub(crate) vertices: Vec<Point3<f64>>,
 }
 
 impl HullFaces {
@@ -207,6 +209,7 @@ impl HullFaces {
             radius,
             lo,
             hi,
+            vertices: v.clone(),
         }
     }
 

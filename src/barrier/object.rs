@@ -4,7 +4,7 @@ use nalgebra::{Isometry3, Point3, Vector3};
 
 use super::{Accumulator, BarrierValue, HullFaces};
 use crate::kinematics::LinkJacobian;
-use crate::robot::Robot;
+use crate::robot::{max_displacement, Robot};
 
 /// `L_o(theta) = weight * sum_x sum_l b(d_l(x, theta))`: `d_l` is the Euclidean distance (m)
 /// from the object sample `x` (fixed, world frame) to the solid convex hull of link `l`, `b` the
@@ -14,9 +14,10 @@ use crate::robot::Robot;
 /// Gradient: `dd/dtheta_k = -n . (v_k + w_k x p)` with `p` the closest hull point (moving with
 /// the link) and `n = (x - p) / |x - p|`.
 ///
-/// Broad phase: the samples sit in a uniform grid built once; per link only the samples within
-/// `radius + d0` of the hull's bounding-sphere centre are visited, and of those only the ones
-/// inside the link-frame box of the hull grown by `d0` are projected.
+/// Broad phase: the samples sit in a uniform grid built once; per link a neighbour list holds
+/// the samples that can come within `d0` while the link moves less than [`NEIGHBOUR_SKIN`];
+/// of those only the ones within `radius + d0` of the hull's bounding-sphere centre and inside
+/// the link-frame box of the hull grown by `d0` are projected.
 #[derive(Clone, Debug)]
 pub struct ObjectBarrier {
     /// Support (m): samples at least `d0` from a hull cost nothing.
@@ -109,8 +110,9 @@ impl ObjectBarrier {
         (i * self.dims[1] + j) * self.dims[2] + k
     }
 
-    /// Calls `f` on every sample in the grid cells overlapping the box `centre +- reach`.
-    fn for_near(&self, centre: &Point3<f64>, reach: f64, mut f: impl FnMut(&Point3<f64>)) {
+    /// Calls `f` on the index of every sample in the grid cells overlapping the box
+    /// `centre +- reach`, in ascending order (the samples are sorted by cell).
+    fn for_near(&self, centre: &Point3<f64>, reach: f64, mut f: impl FnMut(usize)) {
         let r = Vector3::repeat(reach);
         let lo = centre - r;
         let hi = centre + r;
@@ -124,21 +126,64 @@ impl ObjectBarrier {
         for i in i0..=i1 {
             for j in j0..=j1 {
                 let row = self.cell_index([i, j, 0]);
-                let (s, e) = (self.starts[row + k0], self.starts[row + k1 + 1]);
-                self.points[s..e].iter().for_each(&mut f);
+                (self.starts[row + k0]..self.starts[row + k1 + 1]).for_each(&mut f);
             }
+        }
+    }
+
+    /// The neighbour list of a hull at `pose`: the samples not proved farther than
+    /// `d0 + NEIGHBOUR_SKIN` from it by its bounding sphere, its box or a face plane.
+    fn neighbours(&self, faces: &HullFaces, pose: &Isometry3<f64>) -> NeighbourList {
+        let reach = self.d0 + NEIGHBOUR_SKIN;
+        let centre = pose * faces.centre;
+        let sphere = faces.radius + reach;
+        let grow = Vector3::repeat(reach);
+        let (lo, hi) = (faces.lo - grow, faces.hi + grow);
+        let mut samples = Vec::new();
+        self.for_near(&centre, sphere, |i| {
+            let x = &self.points[i];
+            if (x - centre).norm_squared() > sphere * sphere {
+                return;
+            }
+            let local = pose.inverse_transform_point(x);
+            let outside_box = (0..3).any(|a| local[a] < lo[a] || local[a] > hi[a]);
+            let beyond_a_plane = || {
+                faces
+                    .planes
+                    .iter()
+                    .any(|(n, offset)| n.dot(&local.coords) - offset >= reach)
+            };
+            if !outside_box && !beyond_a_plane() {
+                samples.push(i as u32);
+            }
+        });
+        NeighbourList {
+            pose: *pose,
+            samples,
         }
     }
 
     /// `L_o` at the link poses `poses` with their Jacobians `jacobians` (both from
     /// [`crate::kinematics::link_jacobians`] for the robot given to [`new`](Self::new)).
-    pub fn evaluate(&self, poses: &[Isometry3<f64>], jacobians: &[LinkJacobian]) -> BarrierValue {
+    ///
+    /// `lists` carries every link's neighbour list from one evaluation to the next (a fresh
+    /// [`NeighbourLists::default`] works too): a list is remade only when its link has moved
+    /// [`NEIGHBOUR_SKIN`] from where it was made. The value is the same to the bit either way:
+    /// a sample left out of a list was at least `d0 + NEIGHBOUR_SKIN` from the hull, so it is
+    /// still beyond the support, and the listed samples are visited in the grid's order.
+    pub fn evaluate(
+        &self,
+        poses: &[Isometry3<f64>],
+        jacobians: &[LinkJacobian],
+        lists: &mut NeighbourLists,
+    ) -> BarrierValue {
         assert_eq!(poses.len(), self.hulls.len(), "one pose per link");
         assert_eq!(jacobians.len(), self.hulls.len(), "one Jacobian per link");
         let dimension = jacobians.first().map_or(0, |j| j.linear.ncols());
         let mut acc = Accumulator::new(self.hulls.len(), self.weight);
         let d0 = self.d0;
-        for (l, faces) in self.hulls.iter().enumerate() {
+        lists.lists.resize(self.hulls.len(), None);
+        for ((l, faces), list) in self.hulls.iter().enumerate().zip(&mut lists.lists) {
             let Some(faces) = faces else { continue };
             let pose = &poses[l];
             let centre = pose * faces.centre;
@@ -165,10 +210,48 @@ impl ObjectBarrier {
             };
             if self.brute_force {
                 self.points.iter().for_each(visit);
-            } else {
-                self.for_near(&centre, reach, &mut visit);
+                continue;
             }
+            let current = match list.take() {
+                Some(near)
+                    if max_displacement(&faces.vertices, &near.pose, pose)
+                        <= NEIGHBOUR_SKIN - SKIN_ROUNDING =>
+                {
+                    near
+                }
+                _ => self.neighbours(faces, pose),
+            };
+            for &i in &current.samples {
+                visit(&self.points[i as usize]);
+            }
+            *list = Some(current);
         }
         acc.finish(jacobians, dimension)
     }
+}
+
+/// How far (m) a link may move from where its neighbour list was made before the list is made
+/// again. The list holds the samples within `d0` plus this of the hull, so while the hull moves
+/// less, no other sample can come within `d0`. 2 mm: several SQP steps of a link near the
+/// object (its line-search trials move it 0.3 mm at the median on the default scene), against
+/// lists of about twice the samples within the support.
+pub const NEIGHBOUR_SKIN: f64 = 2e-3;
+
+/// A list is remade when its link has moved to within this of the skin, m: the displacement
+/// and the bounds are rounded.
+const SKIN_ROUNDING: f64 = 1e-9;
+
+/// Per link, the object samples that can come within the barrier's support while the link
+/// stays within [`NEIGHBOUR_SKIN`] of the pose its list was made at (a Verlet list).
+#[derive(Clone, Debug, Default)]
+pub struct NeighbourLists {
+    lists: Vec<Option<NeighbourList>>,
+}
+
+#[derive(Clone, Debug)]
+struct NeighbourList {
+    /// The link pose the list was made at.
+    pose: Isometry3<f64>,
+    /// Indices of the barrier's samples, ascending (the order the grid visits them).
+    samples: Vec<u32>,
 }

@@ -323,6 +323,18 @@ pub(crate) fn interactions(
     bins: &[SourceBins],
     reach: f64,
 ) -> Vec<Interaction> {
+    interactions_at_most(lattice, bins, reach, usize::MAX).unwrap_or_default()
+}
+
+/// [`interactions`] when there are at most `max` of them, `None` (found as soon as there are
+/// more) when there are more: a cost model that only asks whether the pairs alone cost more
+/// than a bound stops there.
+pub(crate) fn interactions_at_most(
+    lattice: &TargetLattice,
+    bins: &[SourceBins],
+    reach: f64,
+    max: usize,
+) -> Option<Vec<Interaction>> {
     let mut found = Vec::new();
     let mut near = Vec::new();
     for (block, bin) in bins.iter().enumerate() {
@@ -330,6 +342,9 @@ pub(crate) fn interactions(
             near.clear();
             lattice.cells_near(&bin.bounds[sc], reach, &mut near);
             found.extend(near.iter().map(|&tc| (tc, block as u32, sc as u32)));
+            if found.len() > max {
+                return None;
+            }
         }
     }
     let mut next = vec![0usize; lattice.cells.len() + 1];
@@ -345,7 +360,7 @@ pub(crate) fn interactions(
         sorted[*slot] = p;
         *slot += 1;
     }
-    sorted
+    Some(sorted)
 }
 
 /// Sources per leaf: the pair loop visits a leaf only if its bounds are within reach of the

@@ -18,9 +18,10 @@ pub use closeness::{proximity, Closeness, ClosenessState};
 pub use q_inf::{QInf, QInfState};
 
 use crate::barrier::{
-    hull_vertex_barrier, BarrierValue, LinkPair, ObjectBarrier, PlaneError, SelfCollision,
+    hull_vertex_barrier, BarrierValue, LinkPair, NeighbourLists, ObjectBarrier, PlaneError,
+    SelfCollision,
 };
-use crate::collision::ObjectShape;
+use crate::collision::{ObjectShape, Proximity, ProximityMemo};
 use crate::kernel::Structure;
 use crate::kinematics::{link_jacobians, link_poses, Configuration, LinkJacobian};
 use crate::robot::Robot;
@@ -98,9 +99,11 @@ pub struct GraspProblem<'a, O: Objective> {
     self_collision: SelfCollision,
     settings: BarrierSettings,
     joint_limits: Vec<(f64, f64)>,
-    /// Per link, the object triangle nearest to its hull at the last configuration evaluated
-    /// (where within the barrier's reach): the next exact check starts from it.
-    nearest_triangles: Vec<Option<u32>>,
+    /// Per link, what the exact check remembers between configurations (where its search
+    /// starts, the last clearance it measured).
+    proximity_memos: Vec<ProximityMemo>,
+    /// The object barrier's neighbour lists, carried between configurations.
+    neighbour_lists: NeighbourLists,
 }
 
 impl<'a, O: Objective> GraspProblem<'a, O> {
@@ -124,7 +127,8 @@ impl<'a, O: Objective> GraspProblem<'a, O> {
             self_collision: SelfCollision::new(robot, &poses, settings.self_d0, 1.0)?,
             settings,
             joint_limits: robot.dofs.iter().map(|d| (d.lower, d.upper)).collect(),
-            nearest_triangles: vec![None; robot.links.len()],
+            proximity_memos: vec![ProximityMemo::default(); robot.links.len()],
+            neighbour_lists: NeighbourLists::default(),
         })
     }
 
@@ -169,7 +173,10 @@ impl<'a, O: Objective> GraspProblem<'a, O> {
         jacobians: &[LinkJacobian],
     ) -> Option<(BarrierValue, BarrierValue)> {
         let robot = self.robot;
-        let samples = self.object_barrier.evaluate(poses, jacobians);
+        let samples = self
+            .object_barrier
+            .evaluate(poses, jacobians, &mut self.neighbour_lists);
+
         if samples.infeasible {
             return None;
         }
@@ -177,25 +184,30 @@ impl<'a, O: Objective> GraspProblem<'a, O> {
         // their vertices need projecting onto the mesh.
         let d0 = self.settings.object_d0;
         let shape = self.object_shape;
-        let distances: Vec<Option<f64>> = robot
+        let proximities: Vec<Option<Proximity>> = robot
             .links
             .iter()
             .zip(poses)
-            .zip(&mut self.nearest_triangles)
-            .map(|((link, pose), nearest)| {
+            .zip(&mut self.proximity_memos)
+            .map(|((link, pose), memo)| {
                 let hull = link.hull.as_ref()?;
-                shape.distance_within_from(hull, pose, d0, nearest)
+                Some(shape.proximity(hull, pose, d0, memo))
             })
             .collect();
-        if distances.contains(&Some(0.0)) {
+        if proximities.contains(&Some(Proximity::Crossing)) {
             return None;
         }
-        let near: Vec<bool> = distances.iter().map(Option::is_some).collect();
+
+        let near: Vec<bool> = proximities
+            .iter()
+            .map(|p| *p == Some(Proximity::Within))
+            .collect();
         let vertices =
             hull_vertex_barrier(self.object_shape, robot, poses, jacobians, &near, d0, 1.0);
         if vertices.infeasible {
             return None;
         }
+
         let self_collision = self.self_collision.evaluate(robot, poses, jacobians);
         if self_collision.infeasible {
             return None;

@@ -1,7 +1,7 @@
 //! One convex hull per link: the paper assumes convex links (Sec. IV-A), so a link's
 //! collision geometry, however many elements it has, is replaced by their common hull.
 
-use nalgebra::{Point3, Vector3};
+use nalgebra::{Isometry3, Point3, Vector3};
 use parry3d_f64::shape::ConvexPolyhedron;
 
 use crate::mesh::TriMesh;
@@ -77,10 +77,31 @@ impl ConvexHull {
             .fold(f64::NEG_INFINITY, f64::max)
     }
 
+    /// The farthest any point of the hull moves (m) when the link goes from pose `from` to
+    /// pose `to`: its farthest moving vertex's distance, since the displacement
+    /// `|T' x - T x|` is convex in `x`. Nothing comes nearer to or farther from the hull by
+    /// more than this.
+    pub fn displacement(&self, from: &Isometry3<f64>, to: &Isometry3<f64>) -> f64 {
+        max_displacement(&self.mesh.vertices, from, to)
+    }
+
     /// Number of hull vertices (the points of the self-collision barrier, Sec. IV-A).
     pub fn vertex_count(&self) -> usize {
         self.mesh.vertices.len()
     }
+}
+
+/// The farthest any of `points` (link frame) moves between the poses `from` and `to`, m.
+pub(crate) fn max_displacement(
+    points: &[Point3<f64>],
+    from: &Isometry3<f64>,
+    to: &Isometry3<f64>,
+) -> f64 {
+    points
+        .iter()
+        .map(|p| (to * p - from * p).norm_squared())
+        .fold(0.0, f64::max)
+        .sqrt()
 }
 
 /// The distinct planes of an outward-wound convex mesh's faces (see [`ConvexHull::planes`]).

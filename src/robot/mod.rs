@@ -15,6 +15,7 @@ use std::path::PathBuf;
 use nalgebra::{Isometry3, Unit, Vector3};
 
 pub use fingers::Fingers;
+pub(crate) use hull::max_displacement;
 pub use hull::{ConvexHull, HullError};
 pub use shape::{Geometry, Shape};
 

@@ -6,7 +6,10 @@ use crate::common;
 
 use std::collections::HashSet;
 
-use grasp_viz::barrier::{barrier, non_adjacent_pairs, BarrierValue, ObjectBarrier, SelfCollision};
+use grasp_viz::barrier::{
+    barrier, non_adjacent_pairs, BarrierValue, NeighbourLists, ObjectBarrier, SelfCollision,
+    NEIGHBOUR_SKIN,
+};
 use grasp_viz::kinematics::{link_jacobians, link_poses, Configuration};
 use grasp_viz::robot::Robot;
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
@@ -104,7 +107,7 @@ fn brute_distances(robot: &Robot, object: &[Point3<f64>], cfg: &Configuration) -
 
 fn object_value(robot: &Robot, barrier: &ObjectBarrier, cfg: &Configuration) -> BarrierValue {
     let (poses, jacobians) = link_jacobians(robot, cfg);
-    barrier.evaluate(&poses, &jacobians)
+    barrier.evaluate(&poses, &jacobians, &mut NeighbourLists::default())
 }
 
 /// Checks `gradient` against central differences of `f` (h = 1e-7), to 1e-6 of its max entry.
@@ -261,6 +264,40 @@ fn object_barrier_min_distance_and_broad_phase_match_brute_force() {
     assert_eq!(v.value, 0.0);
     assert_eq!(v.min_distance, f64::INFINITY);
     assert!(v.gradient.iter().all(|&g| g == 0.0));
+}
+
+/// The neighbour lists carried along a path of small and large steps (a quarter of the skin up
+/// to twice it, so some lists are kept for several steps and some remade) give the barrier of
+/// fresh lists to the bit, at every step.
+#[test]
+fn object_barrier_with_carried_neighbour_lists_equals_fresh_lists() {
+    let robot = barrett();
+    let object = sphere_samples(0.08, 2000);
+    let barrier = ObjectBarrier::new(&robot, &object, D0, 1.0);
+    let mut rng = common::TestRng::new(21);
+    let mut lists = NeighbourLists::default();
+    let mut within = 0;
+    for start in wrap_configs(3, 17) {
+        let mut cfg = start;
+        for step in 0..40 {
+            let (poses, jacobians) = link_jacobians(&robot, &cfg);
+            let carried = barrier.evaluate(&poses, &jacobians, &mut lists);
+            let fresh = barrier.evaluate(&poses, &jacobians, &mut NeighbourLists::default());
+            assert_eq!(carried, fresh, "step {step}");
+            within += usize::from(carried.min_distance < D0);
+            // Steps of a quarter of the skin mostly, every fifth one twice the skin (in
+            // metres at the base; joint steps of the same size in radians).
+            let size = if step % 5 == 4 { 2.0 } else { 0.25 } * NEIGHBOUR_SKIN;
+            let delta: Vec<f64> = (0..cfg.dimension())
+                .map(|_| rng.range(-size, size) / 3.0)
+                .collect();
+            cfg = cfg.step(&delta);
+        }
+    }
+    assert!(
+        within > 20,
+        "the paths must stay near the object ({within} steps within d0)"
+    );
 }
 
 #[test]

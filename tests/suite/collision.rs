@@ -261,6 +261,77 @@ fn tied_triangles_give_the_same_distance_from_any_start() {
     assert!(tied >= 10, "{tied} poses with more than one start");
 }
 
+/// Along random walks of the Barrett links near the mug (steps of 20 micrometres to 2 mm, so
+/// that some are answered from the memo and some searched; drifting out across the reach or in
+/// to contact), `proximity` with a carried memo
+/// classifies every pose as the bounded distance does: crossing at 0, within below the reach,
+/// beyond otherwise.
+#[test]
+fn proximity_from_a_memo_is_the_searched_answer() {
+    use grasp_viz::collision::{Proximity, ProximityMemo};
+    let loaded = TriMesh::load(&common::repo().join("objects/mug.obj")).unwrap();
+    let mesh = grasp_viz::mesh::normalize(&loaded, 0.12).unwrap().mesh;
+    let object = ObjectShape::new(&mesh).unwrap();
+    let robot =
+        grasp_viz::robot::Robot::load(&common::repo().join("robots/barrett/barrett.urdf")).unwrap();
+    let hulls: Vec<_> = robot.links.iter().filter_map(|l| l.hull.as_ref()).collect();
+    let reach = 1e-3;
+    let mut rng = common::TestRng::new(29);
+    let mut seen = [0usize; 3];
+    for k in 0..60 {
+        let hull = hulls[k % hulls.len()];
+        // From near a vertex, out from the centre until the hull is half the reach away.
+        let (near, _) = pose_near_a_vertex(&mut rng, &mesh, 0.004);
+        let out = near.translation.vector.normalize();
+        let at = |s: f64| {
+            Isometry3::from_parts((near.translation.vector + out * s).into(), near.rotation)
+        };
+        let (mut inside, mut outside) = (0.0, 0.01);
+        while object.distance(hull, &at(outside)) < 0.5 * reach {
+            outside *= 2.0;
+        }
+        for _ in 0..40 {
+            let middle = 0.5 * (inside + outside);
+            if object.distance(hull, &at(middle)) < 0.5 * reach {
+                inside = middle;
+            } else {
+                outside = middle;
+            }
+        }
+        let mut pose = at(outside);
+        let mut memo = ProximityMemo::default();
+        for step in 0..40 {
+            let expected = match object.distance_within(hull, &pose, reach) {
+                Some(d) if d > 0.0 => Proximity::Within,
+                Some(_) => Proximity::Crossing,
+                None => Proximity::Beyond,
+            };
+            assert_eq!(
+                object.proximity(hull, &pose, reach, &mut memo),
+                expected,
+                "walk {k}, step {step}"
+            );
+            seen[expected as usize] += 1;
+            let size = if step % 8 == 7 { 2e-3 } else { 2e-5 };
+            let shift = nalgebra::Vector3::new(
+                rng.range(-size, size),
+                rng.range(-size, size),
+                rng.range(-size, size),
+            );
+            // A drift of 20 micrometres a step, out on odd walks and in on even ones, takes
+            // the hull across the reach or into contact while the memo answers.
+            let drift = out * if k % 2 == 1 { 2e-5 } else { -2e-5 };
+            let turn = nalgebra::UnitQuaternion::from_scaled_axis(shift * 10.0);
+            let moved = pose.translation.vector + shift + drift;
+            pose = Isometry3::from_parts(moved.into(), turn * pose.rotation);
+        }
+    }
+    assert!(
+        seen.iter().all(|&n| n >= 20),
+        "crossing, within, beyond: {seen:?}"
+    );
+}
+
 /// The bounded projection (the hull-vertex barrier's) is the full projection wherever the
 /// surface is within reach, to the last bit, and answers `None` exactly where it is not.
 #[test]

@@ -30,7 +30,10 @@ use nalgebra::{Point3, Vector3};
 use super::auto::{DIRECT_COST, INTERACTION_COST, VECTOR_LANES};
 use super::direct::{self, Points};
 use super::grid::merge_by_target;
-use super::lattice::{cell_box, interactions, Interaction, Key, SourceBins, TargetLattice, LANES};
+use super::lattice::{
+    cell_box, interactions, interactions_at_most, Interaction, Key, SourceBins, TargetLattice,
+    LANES,
+};
 use super::simd::Isa;
 use super::{
     cutoff_radius, map_by_work, reach_in_widths, KernelEvaluator, KernelMoments, MomentEntry,
@@ -278,7 +281,13 @@ impl Fgt {
             .iter()
             .map(|s| SourceBins::new(s, 1.0 / self.plan.lattice.side))
             .collect();
-        let pairs = interactions(&self.plan.lattice, &bins, self.reach);
+        // More pairs than this cost `limit` by their bookkeeping alone (`as` saturates: an
+        // infinite limit allows any number).
+        let max_pairs = (limit / INTERACTION_COST) as usize;
+        let Some(pairs) = interactions_at_most(&self.plan.lattice, &bins, self.reach, max_pairs)
+        else {
+            return (max_pairs + 1) as f64 * INTERACTION_COST;
+        };
         let mut cost = pairs.len() as f64 * INTERACTION_COST;
         if cost >= limit {
             return cost;
