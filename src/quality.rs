@@ -141,7 +141,9 @@ fn support_moments(support: &SupportTable, moments: &KernelMoments) -> Vec<f64> 
     let work = (moments.entries().len() * MOMENTS_PER_LINK * d_count) as f64;
     let parts = map_by_work(&d_blocks, work, |&db| {
         let table = SupportTiles {
-            support,
+            values: support.as_slice(),
+            samples: support.sample_count(),
+            directions: d_count,
             first: db * lanes,
         };
         product_with(isa, table, moments, &runs)
@@ -157,10 +159,12 @@ fn support_moments(support: &SupportTable, moments: &KernelMoments) -> Vec<f64> 
     p
 }
 
-/// The support table seen from one block of directions `first..`.
+/// The support table (row-major `D x N`) seen from one block of directions `first..`.
 #[derive(Clone, Copy)]
 struct SupportTiles<'a> {
-    support: &'a SupportTable,
+    values: &'a [f64],
+    samples: usize,
+    directions: usize,
     first: usize,
 }
 
@@ -174,10 +178,15 @@ impl SupportTiles<'_> {
                 continue;
             }
             last = e.target;
-            let column = self.support.column(e.target as usize);
-            let row = &mut tile[e.target as usize - base];
+            let x = e.target as usize;
+            let row = &mut tile[x - base];
             for (j, g) in row.iter_mut().enumerate() {
-                *g = column.get(self.first + j).copied().unwrap_or(0.0);
+                let d = self.first + j;
+                *g = if d < self.directions {
+                    self.values[d * self.samples + x]
+                } else {
+                    0.0
+                };
             }
         }
     }
@@ -365,28 +374,37 @@ pub fn world_samples(
 }
 
 /// `G_d` alone (no Jacobian), for line-search trials: `A_o S c` with the kernel integral `c`.
-/// Only samples with `c(x) != 0` are visited, in sample order, the `j`-th into the partial sum
-/// `j mod 8` of every direction; each direction's eight are combined in a fixed order. Every
-/// sample adds its whole column of the table (contiguous) to the partial sums at once.
+/// Only samples with `c(x) != 0` are visited; each direction sums them in eight interleaved
+/// partial sums combined in a fixed order.
 pub fn values(support: &SupportTable, object_weight: f64, kernel_integral: &[f64]) -> Vec<f64> {
     assert_eq!(kernel_integral.len(), support.sample_count());
-    let d_count = support.direction_count();
-    // `partial[j][d]`: contiguous in `d`, so the column adds vectorise.
-    let mut partial = vec![vec![0.0; d_count]; 8];
-    let nonzero = kernel_integral
+    let nonzero: Vec<(usize, f64)> = kernel_integral
         .iter()
         .enumerate()
-        .filter(|(_, &c)| c != 0.0);
-    for (j, (x, &c)) in nonzero.enumerate() {
-        for (a, g) in partial[j % 8].iter_mut().zip(support.column(x)) {
-            *a += g * c;
+        .filter(|(_, &c)| c != 0.0)
+        .map(|(x, &c)| (x, c))
+        .collect();
+    let directions: Vec<usize> = (0..support.direction_count()).collect();
+    let work = (nonzero.len() * directions.len()) as f64;
+    map_by_work(&directions, work, |&d| {
+        let row = support.row(d);
+        let mut acc = [0.0; 8];
+        let chunks = nonzero.chunks_exact(8);
+        let tail = chunks.remainder();
+        for chunk in chunks {
+            for j in 0..8 {
+                acc[j] += row[chunk[j].0] * chunk[j].1;
+            }
         }
-    }
-    (0..d_count)
-        .map(|d| {
-            let a = |j: usize| partial[j][d];
-            let pairs = [a(0) + a(4), a(1) + a(5), a(2) + a(6), a(3) + a(7)];
-            object_weight * ((pairs[0] + pairs[2]) + (pairs[1] + pairs[3]))
-        })
-        .collect()
+        for (a, &(x, c)) in acc.iter_mut().zip(tail) {
+            *a += row[x] * c;
+        }
+        let pairs = [
+            acc[0] + acc[4],
+            acc[1] + acc[5],
+            acc[2] + acc[6],
+            acc[3] + acc[7],
+        ];
+        object_weight * ((pairs[0] + pairs[2]) + (pairs[1] + pairs[3]))
+    })
 }

@@ -247,13 +247,15 @@ pub fn contact_forces(
 }
 
 /// The supports `g_d(x)` of every direction at every object sample, `D` rows by `N` columns,
-/// stored column-major: column `x` (every direction at one sample) is contiguous, since the
-/// objective's sums run over the samples near the hand and take all directions of each.
+/// stored row-major: row `d` is contiguous.
+///
+/// Read as a column-major matrix, [`as_slice`](Self::as_slice) is the `N × D` transpose, ready for
+/// the dense `(D × N) · (N × k)` products of the objective, e.g. through
+/// `nalgebra::DMatrixView::from_slice(table.as_slice(), N, D)`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SupportTable {
     directions: usize,
     samples: usize,
-    /// Column `x` is `values[x * directions..(x + 1) * directions]`.
     values: Vec<f64>,
 }
 
@@ -268,12 +270,12 @@ impl SupportTable {
         self.samples
     }
 
-    /// `g_d(x)` for all directions `d` at sample `x`, in direction order.
+    /// `g_d(x)` for all samples `x`, in sample order.
     ///
     /// # Panics
-    /// If `x >= self.sample_count()`.
-    pub fn column(&self, x: usize) -> &[f64] {
-        &self.values[x * self.directions..(x + 1) * self.directions]
+    /// If `d >= self.direction_count()`.
+    pub fn row(&self, d: usize) -> &[f64] {
+        &self.values[d * self.samples..(d + 1) * self.samples]
     }
 
     /// `g_d(x)` for direction `d` and sample `x`.
@@ -281,7 +283,12 @@ impl SupportTable {
     /// # Panics
     /// If `d` or `x` is out of range.
     pub fn get(&self, d: usize, x: usize) -> f64 {
-        self.column(x)[d]
+        self.row(d)[x]
+    }
+
+    /// All values, row-major (`D × N`).
+    pub fn as_slice(&self) -> &[f64] {
+        &self.values
     }
 }
 
@@ -300,11 +307,12 @@ pub fn support_table(
 ) -> SupportTable {
     assert_eq!(points.len(), normals.len(), "one normal per object sample");
     let mut values = Vec::with_capacity(directions.len() * points.len());
-    for (x, n) in points.iter().zip(normals) {
+    for direction in directions.iter() {
         values.extend(
-            directions
+            points
                 .iter()
-                .map(|direction| support(&force_weight(direction, x, torque_length), n, mu)),
+                .zip(normals)
+                .map(|(x, n)| support(&force_weight(direction, x, torque_length), n, mu)),
         );
     }
     SupportTable {

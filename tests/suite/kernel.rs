@@ -124,9 +124,7 @@ impl Problem {
         let (qf, qe) = (quality(fast), quality(exact));
         let slack = tol + ROUNDING;
         for d in 0..self.support.direction_count() {
-            let g_sum: f64 = (0..self.support.sample_count())
-                .map(|x| self.support.get(d, x))
-                .sum();
+            let g_sum: f64 = self.support.row(d).iter().sum();
             let mass: f64 = self
                 .sizes()
                 .iter()
@@ -158,6 +156,7 @@ impl Problem {
 
     /// `(2 A_o / alpha) sqrt(alpha) sum_l A_l M_l sum_x g_d(x) |v_lk + omega_lk x x|`.
     fn jacobian_bound(&self, d: usize, k: usize, alpha: f64) -> f64 {
+        let g = self.support.row(d);
         (0..self.links.len())
             .map(|l| {
                 let (v, w) = (
@@ -167,8 +166,8 @@ impl Problem {
                 let carried: f64 = self
                     .targets
                     .iter()
-                    .enumerate()
-                    .map(|(i, x)| self.support.get(d, i) * (v + w.cross(&x.coords)).norm())
+                    .zip(g)
+                    .map(|(x, g)| g * (v + w.cross(&x.coords)).norm())
                     .sum();
                 self.link_weights[l] * self.links[l].len() as f64 * carried
             })

@@ -172,12 +172,12 @@ fn support_table_matches_support_with_torque() {
 
     assert_eq!(table.direction_count(), 128);
     assert_eq!(table.sample_count(), 300);
+    assert_eq!(table.as_slice().len(), 128 * 300);
     let mut positive = 0;
     for (d, w) in directions.iter().enumerate() {
+        assert_eq!(table.row(d), &table.as_slice()[d * 300..(d + 1) * 300]);
         for (i, (x, n)) in points.iter().zip(&normals).enumerate() {
             let g = table.get(d, i);
-            assert_eq!(table.column(i).len(), 128);
-            assert_eq!(table.column(i)[d], g);
             // The objective <w_d, ŵ(x, f)> of Eq. 5, evaluated on the wrench itself.
             let objective = |f: &Vector3<f64>| w.dot(&scaled_wrench(x, f, length));
             let best = optimal_force(&force_weight(w, x, length), n, mu);
@@ -206,6 +206,7 @@ fn support_table_of_no_samples_is_empty() {
     let table = support_table(&WrenchDirections::force98(), &[], &[], 0.1, 0.15);
     assert_eq!(table.direction_count(), 98);
     assert_eq!(table.sample_count(), 0);
+    assert!(table.row(97).is_empty());
 }
 
 /// The smallest angle between two of the vectors, degrees.
