@@ -78,11 +78,10 @@ pub fn evaluate(
 /// stream past it; only the columns of samples with entries are copied into it.
 const TILE: usize = 256;
 
-/// The stored moments grouped for the product: `sorted` holds the entries by
-/// (tile, link block, sample), copied so that every lane block streams through them; `runs`
-/// are its maximal ranges of one (tile, block).
+/// The stored moments grouped for the product: `order` lists the entries by
+/// (tile, link block, sample); `runs` are its maximal ranges of one (tile, block).
 struct Runs {
-    sorted: Vec<MomentEntry>,
+    order: Vec<u32>,
     runs: Vec<Run>,
 }
 
@@ -114,13 +113,13 @@ impl Runs {
                 range: (next[k], next[k + 1]),
             })
             .collect();
-        let mut sorted = moments.entries().to_vec();
-        for e in moments.entries() {
+        let mut order = vec![0u32; moments.entries().len()];
+        for (i, e) in moments.entries().iter().enumerate() {
             let slot = &mut next[key(e)];
-            sorted[*slot] = *e;
+            order[*slot] = i as u32;
             *slot += 1;
         }
-        Runs { sorted, runs }
+        Runs { order, runs }
     }
 }
 
@@ -192,15 +191,17 @@ impl SupportTiles<'_> {
     }
 }
 
-/// The sums of one run: `acc[k][j] += m_k(e) g_j(x_e)` over its entries `e`, each sample's
-/// `g` read from `tile[x_e - base]`.
+/// The sums of one run: `acc[k][j] += m_k(e) g_j(x_e)` over the entries `e` of `order`, each
+/// sample's `g` read from `tile[x_e - base]`.
 fn run_sum_portable<const W: usize>(
     acc: &mut [[f64; W]; MOMENTS_PER_LINK],
     entries: &[MomentEntry],
+    order: &[u32],
     tile: &[[f64; W]],
     base: usize,
 ) {
-    for e in entries {
+    for &i in order {
+        let e = &entries[i as usize];
         let g = &tile[e.target as usize - base];
         for (acc_k, &m) in acc.iter_mut().zip(&e.m) {
             for j in 0..W {
@@ -217,6 +218,7 @@ fn run_sum_portable<const W: usize>(
 fn run_sum_avx512(
     acc: &mut [[f64; 16]; MOMENTS_PER_LINK],
     entries: &[MomentEntry],
+    order: &[u32],
     tile: &[[f64; 16]],
     base: usize,
 ) {
@@ -231,7 +233,8 @@ fn run_sum_avx512(
             ]
         };
     }
-    for e in entries {
+    for &i in order {
+        let e = &entries[i as usize];
         let g = &tile[e.target as usize - base];
         // SAFETY: `g` holds 16 values.
         let (g0, g1) = unsafe {
@@ -261,6 +264,7 @@ fn run_sum_avx512(
 fn run_sum_avx2(
     acc: &mut [[f64; 8]; MOMENTS_PER_LINK],
     entries: &[MomentEntry],
+    order: &[u32],
     tile: &[[f64; 8]],
     base: usize,
 ) {
@@ -275,7 +279,8 @@ fn run_sum_avx2(
             ]
         };
     }
-    for e in entries {
+    for &i in order {
+        let e = &entries[i as usize];
         let g = &tile[e.target as usize - base];
         // SAFETY: `g` holds 8 values.
         let (g0, g1) = unsafe {
@@ -304,7 +309,7 @@ fn product<const W: usize>(
     table: SupportTiles<'_>,
     moments: &KernelMoments,
     runs: &Runs,
-    run_sum: impl Fn(&mut [[f64; W]; MOMENTS_PER_LINK], &[MomentEntry], &[[f64; W]], usize),
+    run_sum: impl Fn(&mut [[f64; W]; MOMENTS_PER_LINK], &[u32], &[[f64; W]], usize),
 ) -> Vec<f64> {
     let mut out = vec![0.0; moments.links.len() * MOMENTS_PER_LINK * W];
     let mut tile = vec![[0.0; W]; TILE];
@@ -319,8 +324,8 @@ fn product<const W: usize>(
             loaded = run.tile;
         }
         let mut acc = [[0.0; W]; MOMENTS_PER_LINK];
-        let of_run = &runs.sorted[run.range.0..run.range.1];
-        run_sum(&mut acc, of_run, &tile, run.tile * TILE);
+        let order = &runs.order[run.range.0..run.range.1];
+        run_sum(&mut acc, order, &tile, run.tile * TILE);
         let dst = &mut out[run.block * MOMENTS_PER_LINK * W..][..MOMENTS_PER_LINK * W];
         for (d, a) in dst.chunks_exact_mut(W).zip(&acc) {
             for j in 0..W {
@@ -338,23 +343,24 @@ fn product_with(
     moments: &KernelMoments,
     runs: &Runs,
 ) -> Vec<f64> {
+    let entries = moments.entries();
     #[cfg(target_arch = "x86_64")]
     match isa {
         // SAFETY (both): an `Isa` is only made for instruction sets the CPU has.
         Isa::Avx512 => {
-            return product::<16>(table, moments, runs, |acc, of_run, tile, base| unsafe {
-                run_sum_avx512(acc, of_run, tile, base)
+            return product::<16>(table, moments, runs, |acc, order, tile, base| unsafe {
+                run_sum_avx512(acc, entries, order, tile, base)
             })
         }
         Isa::Avx2 => {
-            return product::<8>(table, moments, runs, |acc, of_run, tile, base| unsafe {
-                run_sum_avx2(acc, of_run, tile, base)
+            return product::<8>(table, moments, runs, |acc, order, tile, base| unsafe {
+                run_sum_avx2(acc, entries, order, tile, base)
             })
         }
         Isa::Baseline => {}
     }
-    product::<8>(table, moments, runs, |acc, of_run, tile, base| {
-        run_sum_portable(acc, of_run, tile, base)
+    product::<8>(table, moments, runs, |acc, order, tile, base| {
+        run_sum_portable(acc, entries, order, tile, base)
     })
 }
 
