@@ -42,8 +42,9 @@ fn tie_margin(best: f64) -> f64 {
 }
 
 /// A link is answered from its last measurement only when the bounds clear 0 and the reach by
-/// more than this, m: far above the rounding of GJK's distances (about 1e-7 of them), so the
-/// answer is the one a search would give.
+/// more than this, m: far above the error of GJK's distances (it stops within about 1e-7 of
+/// the distance, under 1e-10 m at a barrier's reach of a millimetre), so the answer is the one
+/// a search would give.
 const MEMO_MARGIN: f64 = 1e-7;
 
 /// Where a link hull stands against the object, as the barriers ask it.
@@ -222,9 +223,9 @@ impl ObjectShape {
     /// beyond, with no search where `memo`'s last measurement decides it.
     ///
     /// Between two poses the distance between the hull and the object changes by at most the
-    /// hull's [`displacement`](ConvexHull::displacement). So a hull last measured clear at distance `d` and
-    /// moved by at most `m` since, with `d - m > 0` and `d + m < reach`, is still clear and
-    /// within reach: the answer of a search, without one. Near the end of an SQP stage, where
+    /// hull's [`displacement`](ConvexHull::displacement). So a hull last measured clear at
+    /// distance `d` and moved by at most `m` since, with `d - m > 0` and `d + m < reach`, is
+    /// still clear and within reach: the answer of a search, without one. Near the end of an SQP stage, where
     /// the contact links move by micrometres per trial, most checks end there.
     pub fn proximity(
         &self,
