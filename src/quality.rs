@@ -258,7 +258,11 @@ fn run_sum_avx512(
     }
 }
 
-/// [`run_sum_portable`] for 8 directions as two AVX2 vectors per moment.
+/// [`run_sum_portable`] for 8 directions as two AVX2 vectors per moment. In one pass the
+/// fourteen accumulators, the two vectors of `g` and the broadcast moment would need 17 of the
+/// 16 vector registers: two accumulators lived on the stack and every entry waited on their
+/// store and reload. So the moments are summed in two passes over the entries, 0..4 and 4..7,
+/// each sum the same operations in the same order.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn run_sum_avx2(
@@ -268,8 +272,23 @@ fn run_sum_avx2(
     tile: &[[f64; 8]],
     base: usize,
 ) {
+    let (low, high) = acc.split_at_mut(4);
+    run_sum_avx2_moments::<0, 4>(low, entries, order, tile, base);
+    run_sum_avx2_moments::<4, 3>(high, entries, order, tile, base);
+}
+
+/// The sums of the `N` moments `FIRST..FIRST + N` of one run (`acc[k]` for moment `FIRST + k`).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn run_sum_avx2_moments<const FIRST: usize, const N: usize>(
+    acc: &mut [[f64; 8]],
+    entries: &[MomentEntry],
+    order: &[u32],
+    tile: &[[f64; 8]],
+    base: usize,
+) {
     use std::arch::x86_64::*;
-    let mut v = [[_mm256_setzero_pd(); 2]; MOMENTS_PER_LINK];
+    let mut v = [[_mm256_setzero_pd(); 2]; N];
     for (vk, ak) in v.iter_mut().zip(acc.iter()) {
         // SAFETY: `ak` holds 8 values.
         *vk = unsafe {
@@ -289,7 +308,7 @@ fn run_sum_avx2(
                 _mm256_loadu_pd(g.as_ptr().add(4)),
             )
         };
-        for (vk, &m) in v.iter_mut().zip(&e.m) {
+        for (vk, &m) in v.iter_mut().zip(&e.m[FIRST..]) {
             let m = _mm256_set1_pd(m);
             vk[0] = _mm256_fmadd_pd(m, g0, vk[0]);
             vk[1] = _mm256_fmadd_pd(m, g1, vk[1]);
