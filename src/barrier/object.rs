@@ -166,11 +166,12 @@ impl ObjectBarrier {
     /// `L_o` at the link poses `poses` with their Jacobians `jacobians` (both from
     /// [`crate::kinematics::link_jacobians`] for the robot given to [`new`](Self::new)).
     ///
-    /// `lists` carries every link's neighbour list from one evaluation to the next (a fresh
-    /// [`NeighbourLists::default`] works too): a list is remade only when its link has moved
-    /// [`NEIGHBOUR_SKIN`] from where it was made. The value is the same to the bit either way:
-    /// a sample left out of a list was at least `d0 + NEIGHBOUR_SKIN` from the hull, so it is
-    /// still beyond the support, and the listed samples are visited in the grid's order.
+    /// `lists` carries every link's neighbour list from one evaluation of this barrier to the
+    /// next (a fresh [`NeighbourLists::default`] works too): a list is remade only when its link
+    /// has moved [`NEIGHBOUR_SKIN`] from where it was made. The value is the same to the bit
+    /// either way: a sample left out of a list was at least `d0 + NEIGHBOUR_SKIN` from the
+    /// hull, so it is still beyond the support, and the listed samples are visited in the
+    /// grid's order.
     pub fn evaluate(
         &self,
         poses: &[Isometry3<f64>],
