@@ -307,7 +307,7 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
             overrides,
         } => {
             let (setup, out) = load_for_planning(&scene, out, &overrides)?;
-            let report = pipeline::plan(&setup, &INTERRUPTED, &mut progress_line())?;
+            let report = pipeline::plan_on_the_pool(&setup, &INTERRUPTED, &mut progress_line())?;
             finish_plan(&setup, &report, &out)
         }
         Command::Evaluate {
@@ -616,7 +616,7 @@ fn watch(args: WatchArgs) -> Result<u8, Error> {
     }
     if streams.is_empty() {
         eprintln!("warning: no viewer or recording: planning without one");
-        let report = pipeline::plan(&setup, &INTERRUPTED, &mut progress_line())?;
+        let report = pipeline::plan_on_the_pool(&setup, &INTERRUPTED, &mut progress_line())?;
         return finish_plan(&setup, &report, &out);
     }
     let mut progress = progress_line();

@@ -182,6 +182,21 @@ pub fn load(path: &Path, overrides: &Overrides) -> Result<Setup, Error> {
     Ok(Setup::load(scene)?)
 }
 
+/// [`plan`] on a thread of rayon's pool, for a plan that has the machine to itself (the default
+/// command, `plan`, the viewer's planner, `bench plan`): its parallel sums then start on the
+/// planner's own thread while the other workers steal parts, instead of waiting for sleeping
+/// workers to wake. On the default plan 6.73 against 6.12 ms per iteration (means of twelve
+/// alternating runs of one binary, 9 of the 12 pairs in its favour; the kernel sums 3.85
+/// against 3.37 ms). The result is the same: no sum depends on the threads. Batch and sweep run
+/// their plans on `--jobs` threads of their own, which the pool's workers would limit.
+pub fn plan_on_the_pool(
+    setup: &Setup,
+    stop: &AtomicBool,
+    observer: &mut (dyn FnMut(&Iterate) + Send),
+) -> Result<PlanReport, Error> {
+    rayon::join(|| plan(setup, stop, observer), || ()).0
+}
+
 /// Plans `setup` by its method (`method`) and measures the result; `observer` sees every
 /// accepted iterate and `stop` ends the run at the end of an iteration.
 pub fn plan(

@@ -97,7 +97,7 @@ pub fn plan_bench(
 /// the module docs).
 fn timed_plan(setup: &Setup) -> Result<(PlanReport, Option<(f64, f64)>), pipeline::Error> {
     let mut accepted: Vec<(Instant, Duration)> = Vec::new();
-    let report = pipeline::plan(setup, &AtomicBool::new(false), &mut |it| {
+    let report = pipeline::plan_on_the_pool(setup, &AtomicBool::new(false), &mut |it| {
         accepted.push((Instant::now(), it.kernel_time))
     })?;
     let n = report.iterations.min(accepted.len());

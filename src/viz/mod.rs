@@ -318,10 +318,10 @@ fn log_events(
     warnings
 }
 
-/// Plans `setup` in a thread of its own while the viz threads log every iterate to the
-/// streams (the planner never waits for them); `observer` sees the iterates too. At the end the summary
-/// and the evaluation are logged and a recording saved at `saved` is moved into place. Returns
-/// the plan's report and the viewer's warnings.
+/// Plans `setup` on a thread of rayon's pool ([`pipeline::plan_on_the_pool`]) while the viz
+/// threads log every iterate to the streams (the planner never waits for them); `observer` sees
+/// the iterates too. At the end the summary and the evaluation are logged and a recording saved
+/// at `saved` is moved into place. Returns the plan's report and the viewer's warnings.
 pub fn plan_with_recording(
     setup: &Setup,
     streams: Vec<Stream>,
@@ -330,19 +330,13 @@ pub fn plan_with_recording(
     saved: Option<&Path>,
 ) -> (Result<PlanReport, pipeline::Error>, Vec<String>) {
     let viewer = Viewer::start(streams, SceneData::new(setup));
-    let report = std::thread::scope(|s| {
-        let planner = s.spawn(|| {
-            let mut to_viewer = viewer.observer();
-            pipeline::plan(setup, stop, &mut |it: &Iterate| {
-                to_viewer(it);
-                observer(it);
-            })
-        });
-        match planner.join() {
-            Ok(report) => report,
-            Err(panic) => std::panic::resume_unwind(panic),
-        }
-    });
+    let report = {
+        let mut to_viewer = viewer.observer();
+        pipeline::plan_on_the_pool(setup, stop, &mut |it: &Iterate| {
+            to_viewer(it);
+            observer(it);
+        })
+    };
     let (summary, evaluation) = match &report {
         Ok(r) => (r.summary_markdown(&setup.scene.name), r.evaluation.as_ref()),
         Err(e) => (format!("{}: {e}", setup.scene.name), None),
