@@ -20,6 +20,16 @@ fn wine_glass() -> TriMesh {
     grasp_viz::mesh::normalize(&loaded, 0.16).unwrap().mesh
 }
 
+/// The bundled mug at 12 cm, as the default scene has it.
+fn mug() -> TriMesh {
+    let loaded = TriMesh::load(&common::repo().join("objects/mug.obj")).unwrap();
+    grasp_viz::mesh::normalize(&loaded, 0.12).unwrap().mesh
+}
+
+fn barrett() -> grasp_viz::robot::Robot {
+    grasp_viz::robot::Robot::load(&common::repo().join("robots/barrett/barrett.urdf")).unwrap()
+}
+
 /// A random point within `spread` (m, per axis, scaled by a random factor) of a random vertex
 /// of `mesh`.
 fn near_a_vertex(rng: &mut common::TestRng, mesh: &TriMesh, spread: f64) -> Point3<f64> {
@@ -111,8 +121,7 @@ fn the_bounded_distance_is_parrys_distance() {
         | TriMeshFlags::ORIENTED;
     let reference =
         ParryTriMesh::with_flags(mesh.vertices.clone(), mesh.triangles.clone(), flags).unwrap();
-    let robot =
-        grasp_viz::robot::Robot::load(&common::repo().join("robots/barrett/barrett.urdf")).unwrap();
+    let robot = barrett();
     let link = robot.links.iter().find(|l| l.name == "distal_1").unwrap();
     let hull = link.hull.as_ref().unwrap();
 
@@ -171,8 +180,7 @@ fn the_bounded_distance_is_parrys_distance() {
 fn the_seeded_bounded_distance_is_the_bounded_distance_to_the_bit() {
     let mesh = wine_glass();
     let object = ObjectShape::new(&mesh).unwrap();
-    let robot =
-        grasp_viz::robot::Robot::load(&common::repo().join("robots/barrett/barrett.urdf")).unwrap();
+    let robot = barrett();
     let link = robot.links.iter().find(|l| l.name == "distal_1").unwrap();
     let hull = link.hull.as_ref().unwrap();
     let reach = 1e-2;
@@ -221,11 +229,9 @@ fn the_seeded_bounded_distance_is_the_bounded_distance_to_the_bit() {
 /// away, among them the tied ones).
 #[test]
 fn tied_triangles_give_the_same_distance_from_any_start() {
-    let loaded = TriMesh::load(&common::repo().join("objects/mug.obj")).unwrap();
-    let mesh = grasp_viz::mesh::normalize(&loaded, 0.12).unwrap().mesh;
+    let mesh = mug();
     let object = ObjectShape::new(&mesh).unwrap();
-    let robot =
-        grasp_viz::robot::Robot::load(&common::repo().join("robots/barrett/barrett.urdf")).unwrap();
+    let robot = barrett();
     let hulls: Vec<_> = robot.links.iter().filter_map(|l| l.hull.as_ref()).collect();
     let reach = 1e-2;
     let mut rng = common::TestRng::new(23);
@@ -263,17 +269,14 @@ fn tied_triangles_give_the_same_distance_from_any_start() {
 
 /// Along random walks of the Barrett links near the mug (steps of 20 micrometres to 2 mm, so
 /// that some are answered from the memo and some searched; drifting out across the reach or in
-/// to contact), `proximity` with a carried memo
-/// classifies every pose as the bounded distance does: crossing at 0, within below the reach,
-/// beyond otherwise.
+/// to contact), `proximity` with a carried memo classifies every pose as the bounded distance
+/// does: crossing at 0, within below the reach, beyond otherwise.
 #[test]
 fn proximity_from_a_memo_is_the_searched_answer() {
     use grasp_viz::collision::{Proximity, ProximityMemo};
-    let loaded = TriMesh::load(&common::repo().join("objects/mug.obj")).unwrap();
-    let mesh = grasp_viz::mesh::normalize(&loaded, 0.12).unwrap().mesh;
+    let mesh = mug();
     let object = ObjectShape::new(&mesh).unwrap();
-    let robot =
-        grasp_viz::robot::Robot::load(&common::repo().join("robots/barrett/barrett.urdf")).unwrap();
+    let robot = barrett();
     let hulls: Vec<_> = robot.links.iter().filter_map(|l| l.hull.as_ref()).collect();
     let reach = 1e-3;
     let mut rng = common::TestRng::new(29);
