@@ -182,6 +182,10 @@ pub enum Command {
         /// States of the refinement after each plan, 0 for none (overrides `refine.states`).
         #[arg(long = "refine-states", value_name = "N")]
         refine_states: Option<usize>,
+        /// Plan from every approach of the search and keep the best grasp (sets
+        /// `search.exhaustive`).
+        #[arg(long = "search-all")]
+        search_all: bool,
     },
     /// Merge the results in one or more folders (e.g. a batch's shards) into one summary.
     Summarize {
@@ -373,6 +377,7 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
             seed,
             method,
             refine_states,
+            search_all,
         } => {
             let grid = Grid::new(&alpha, &radius)?;
             let base = Overrides {
@@ -380,6 +385,7 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
                 seed,
                 method,
                 refine_states,
+                search_all,
                 ..Overrides::default()
             };
             let runs = grid.jobs(&scene, &base);

@@ -49,6 +49,10 @@ pub struct Overrides {
     /// States of the refinement after the plan, 0 for none (overrides `refine.states`).
     #[arg(long = "refine-states", value_name = "N")]
     pub refine_states: Option<usize>,
+    /// Plan from every approach of the search and keep the best grasp, instead of stopping at
+    /// the first that is enough (sets `search.exhaustive`).
+    #[arg(long = "search-all")]
+    pub search_all: bool,
 }
 
 /// A `--kernel` (or `--methods`) value: a method name, or an error listing the methods.
@@ -102,6 +106,9 @@ impl Overrides {
         }
         if let Some(states) = self.refine_states {
             scene.refine.states = states;
+        }
+        if self.search_all {
+            scene.search.exhaustive = true;
         }
         Ok(())
     }
@@ -336,7 +343,8 @@ fn q_inf_objective(setup: &Setup) -> QInf<'_> {
 /// The SQP through the continuation, then the closing stage, on the objective `objective`
 /// makes; from each approach of the scene's search ([`crate::approach`]) in turn until a grasp
 /// is enough ([`Judgement::is_enough`]: it holds in all six directions, in form closure, and
-/// envelops the object), keeping the best judged. An interrupted approach ends the search, and
+/// envelops the object), or from every approach when the search is exhaustive, keeping the
+/// best judged. An interrupted approach ends the search, and
 /// the result is marked interrupted.
 fn plan_sqp<O: Objective>(
     setup: &Setup,
@@ -425,7 +433,7 @@ fn plan_sqp<O: Objective>(
         {
             best = Some((k, outcome));
         }
-        if interrupted || judgement.is_enough() {
+        if interrupted || (judgement.is_enough() && !setup.scene.search.exhaustive) {
             break;
         }
     }

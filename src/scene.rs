@@ -278,9 +278,12 @@ pub struct ClosingSpec {
 #[derive(Clone, Debug, PartialEq)]
 pub struct SearchSpec {
     /// How many approaches to plan from at most, the scene's pose first; the next is tried only
-    /// while no grasp so far is enough ([`crate::selection::Judgement::is_enough`]). 1: the
-    /// scene's pose only.
+    /// while no grasp so far is enough ([`crate::selection::Judgement::is_enough`]), unless
+    /// `exhaustive`. 1: the scene's pose only.
     pub approaches: usize,
+    /// Plan from every one of the `approaches` and keep the best grasp, instead of stopping at
+    /// the first that is enough: more time for a better planned grasp.
+    pub exhaustive: bool,
 }
 
 /// Default number of approaches: all of them (the search stops at the first grasp that is enough).
@@ -420,6 +423,7 @@ struct RefineFile {
 #[serde(deny_unknown_fields)]
 struct SearchFile {
     approaches: Option<usize>,
+    exhaustive: Option<bool>,
 }
 
 #[derive(Deserialize, Default)]
@@ -996,7 +1000,10 @@ impl Check<'_> {
                 ),
             ));
         }
-        Ok(SearchSpec { approaches })
+        Ok(SearchSpec {
+            approaches,
+            exhaustive: s.exhaustive.unwrap_or(false),
+        })
     }
 
     fn evaluation(&self, e: EvaluationFile) -> Result<EvaluationSpec, SceneError> {

@@ -189,3 +189,33 @@ fn the_search_plans_each_approach_and_keeps_the_best() {
     assert!(single.search.is_none());
     assert_eq!(single.iterations, search.approaches[0].iterations);
 }
+
+/// On the default scene the first approach's grasp is enough (all six directions, form
+/// closure, two of three fingers or more), so the search stops there; an exhaustive search
+/// plans the next approach too, the first exactly as before, and keeps the better judged.
+#[test]
+fn an_exhaustive_search_goes_on_past_a_grasp_that_is_enough() {
+    let mut setup = load_setup("barrett_mug.toml", 0.01);
+    setup.scene.search.approaches = 2;
+    setup.scene.refine.states = 0;
+    let stopping = plan(&setup, &AtomicBool::new(false), &mut |_| {}).unwrap();
+    let stopping = stopping.search.expect("a search section");
+    assert_eq!(stopping.approaches.len(), 1);
+    let first = &stopping.approaches[0].judgement;
+    assert!(
+        first.directions_held == 6 && first.form_closure && first.fingers_touching >= 2,
+        "the first grasp is not enough: {}",
+        serde_json::to_string(first).unwrap()
+    );
+
+    setup.scene.search.exhaustive = true;
+    let all = plan(&setup, &AtomicBool::new(false), &mut |_| {}).unwrap();
+    let all = all.search.expect("a search section");
+    assert_eq!(all.approaches.len(), 2);
+    let json = |a: &grasp_viz::report::SearchApproach| serde_json::to_string(a).unwrap();
+    assert_eq!(json(&all.approaches[0]), json(&stopping.approaches[0]));
+    let chosen = &all.approaches[all.chosen].judgement;
+    assert_eq!(chosen.directions_held, 6);
+    assert!(chosen.form_closure);
+    assert!(chosen.q1 >= first.q1 || all.chosen == 0);
+}

@@ -86,6 +86,7 @@ fn defaults_and_paths() {
     assert_eq!(scene.wrench.torque_length, 0.15);
     assert_eq!(scene.solver.max_iterations, 1000);
     assert_eq!(scene.search.approaches, 9);
+    assert!(!scene.search.exhaustive);
     assert_eq!(scene.seed, 0);
     assert_eq!(scene.robot.base_pose.translation.vector.z, -0.3);
 }
@@ -164,6 +165,8 @@ fn negative_and_out_of_range_values_are_rejected() {
         let msg = error_of(&format!("{GOOD}\n[search]\napproaches = {bad}\n"));
         assert_mentions(&msg, &["search.approaches", "from 1", "to 9"]);
     }
+    let msg = error_of(&format!("{GOOD}\n[search]\nexhaustive = 2\n"));
+    assert_mentions(&msg, &["exhaustive = 2", "expected a boolean"]);
     let msg = error_of(&format!("{GOOD}\n[kernel]\nmethod = \"fast\"\n"));
     assert_mentions(
         &msg,
