@@ -5,14 +5,18 @@
 //! Each plan is [`pipeline::plan`] with the scene's settings, the method and at most
 //! `max_iterations` SQP iterations, from the scene's pose alone (`search.approaches = 1`: the
 //! methods are compared on one and the same SQP path, and the iterates of a later approach
-//! would come after a closing stage and an evaluation), and without the refinement stage. The mean iteration time is the wall
-//! time from the first accepted iterate to the last SQP one over the iterations between them:
-//! the one-time start (the evaluator's build, the first evaluation) is left out, the rebuilds
-//! of later alpha stages (and `auto`'s pick there) are in. Over the same iterations the table
-//! splits that time into the kernel sums (the evaluator's moment sums over sample pairs, with
-//! the hand samples' transform to the world) and the rest of the iteration: the barriers and
-//! the exact check, kinematics, G_d and its Jacobian from the moments, the QP, the BFGS update
-//! and the stage changes.
+//! would come after a closing stage and an evaluation), without the refinement stage, and
+//! without closing and judging the stage ends (`closing.keep_best = false`: that judging runs
+//! on a second thread beside the SQP and changes nothing on its path, but on a 2-core machine
+//! it takes a core from the SQP's parallel sums; the final closing stage still runs).
+//!
+//! The mean iteration time is the wall time from the first accepted iterate to the last SQP
+//! one over the iterations between them: the one-time start (the evaluator's build, the first
+//! evaluation) is left out, the rebuilds of later alpha stages (and `auto`'s pick there) are
+//! in. Over the same iterations the table splits that time into the kernel sums (the
+//! evaluator's moment sums over sample pairs, with the hand samples' transform to the world)
+//! and the rest of the iteration: the barriers and the exact check, kinematics, G_d and its
+//! Jacobian from the moments, the QP, the BFGS update and the stage changes.
 
 use std::fmt::Write as _;
 use std::sync::atomic::AtomicBool;
@@ -59,8 +63,10 @@ pub fn plan_bench(
     let mut scene = scene.clone();
     scene.solver.max_iterations = max_iterations;
     scene.search.approaches = 1;
-    // The benchmark measures the SQP; the refinement after it is no SQP iteration.
+    // The benchmark measures the SQP; the refinement after it and the judging of the stage
+    // ends beside it are no SQP iteration.
     scene.refine.states = 0;
+    scene.closing.keep_best = false;
     let mut rows = Vec::new();
     for &density in densities {
         let mut setup = load_at_density(&scene, density)?;
