@@ -353,12 +353,9 @@ fn plan_sqp<O: Objective>(
     stop: &AtomicBool,
     observer: &mut dyn FnMut(&Iterate),
 ) -> Result<Outcome, Error> {
-    let judge = |cfg: &_| {
-        judged
-            .evaluate(setup, cfg)
-            .as_ref()
-            .map_or(Judgement::NOTHING, |e| e.judgement())
-    };
+    // A stage that ends where the last one did (closeness, whose energy does not depend on
+    // alpha, ends most stages so) closes to the grasp judged before: its evaluation is reused.
+    let judge = |cfg: &_| judged.judgement(setup, cfg);
     let count = setup.scene.search.approaches;
     if count <= 1 {
         return plan_from(setup, &setup.initial, objective(), &judge, stop, observer);
