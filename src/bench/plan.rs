@@ -199,5 +199,8 @@ pub fn plan_table(rows: &[PlanBenchRow]) -> String {
             "brute force skipped where N M > {PLAN_BRUTE_MAX_PAIRS:e} pairs (a plan would take hours)"
         );
     }
+    out.push_str(
+        "the SQP alone: from the scene's pose, no refinement, stage ends not judged beside it\n",
+    );
     out
 }
