@@ -344,8 +344,7 @@ fn q_inf_objective(setup: &Setup) -> QInf<'_> {
 /// makes; from each approach of the scene's search ([`crate::approach`]) in turn until a grasp
 /// is enough ([`Judgement::is_enough`]: it holds in all six directions, in form closure, and
 /// envelops the object), or from every approach when the search is exhaustive, keeping the
-/// best judged. An interrupted approach ends the search, and
-/// the result is marked interrupted.
+/// best judged. An interrupted approach ends the search, and the result is marked interrupted.
 fn plan_sqp<O: Objective>(
     setup: &Setup,
     objective: impl Fn() -> O,
