@@ -19,7 +19,11 @@
 //! the comparison stays one of like with like.
 //!
 //! The moves are drawn from `ChaCha8Rng` seeded with the scene's `seed`: the same scene and
-//! seed give the same grasp, bit for bit.
+//! seed give the same grasp, bit for bit. A state's draws do not depend on the grasp it starts
+//! from, so two states are tried at once, on both cores, from the current grasp: when the
+//! first improves it, the second is tried again from the new grasp, with the same draws. Most
+//! states improve nothing, so the walk runs on two cores, and it is the serial walk to the bit
+//! (a batch's plans, side by side on their own threads, walk one state at a time).
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
@@ -52,22 +56,38 @@ pub struct Refinement {
     pub seconds: f64,
 }
 
+/// The standard normal draws of one state: six for the base move, one per joint variable.
+struct Draws {
+    base: [f64; BASE_DOFS],
+    posture: Vec<f64>,
+}
+
+impl Draws {
+    /// The next state's draws, in the order the walk has always drawn them.
+    fn next(joints: usize, rng: &mut ChaCha8Rng) -> Draws {
+        let base = std::array::from_fn(|_| normal(rng));
+        let posture = (0..joints).map(|_| normal(rng)).collect();
+        Draws { base, posture }
+    }
+}
+
 /// Where the closing that made the closed grasp `cfg` started (each closing joint,
 /// `closing[k].direction != 0`, opened by its travel: a collision-free pre-grasp), and a
-/// Gaussian move from there, as [`Configuration::step`] takes it: the base by translation and
-/// rotation vector, each closing joint opened by the magnitude of a step, each other joint
-/// moved either way.
+/// Gaussian move from there by `draws`, as [`Configuration::step`] takes it: the base by
+/// translation and rotation vector, each closing joint opened by the magnitude of a step, each
+/// other joint moved either way.
 fn neighbour(
     cfg: &Configuration,
     closing: &[DofClosing],
     spec: &RefineSpec,
-    rng: &mut ChaCha8Rng,
+    draws: &Draws,
 ) -> (Configuration, Vec<f64>) {
     let mut start = cfg.clone();
-    let mut delta = base_move(spec.step_translation, spec.step_rotation, rng).to_vec();
+    let mut delta = base_move(spec.step_translation, spec.step_rotation, &draws.base).to_vec();
     delta.resize(cfg.dimension(), 0.0);
-    for (k, (q, d)) in start.q.iter_mut().zip(&mut delta[BASE_DOFS..]).enumerate() {
-        let draw = spec.step_posture * normal(rng);
+    let joints = start.q.iter_mut().zip(&mut delta[BASE_DOFS..]);
+    for (k, ((q, d), z)) in joints.zip(&draws.posture).enumerate() {
+        let draw = spec.step_posture * z;
         *d = match closing.get(k) {
             Some(c) if c.direction != 0.0 => {
                 *q -= c.direction * c.travel;
@@ -77,6 +97,38 @@ fn neighbour(
         };
     }
     (start, delta)
+}
+
+/// A closed grasp the walk visited: the configuration, what the closing did, its rounds and
+/// the judge's verdict.
+struct Visited {
+    configuration: Configuration,
+    closing: Vec<DofClosing>,
+    rounds: usize,
+    judgement: Judgement,
+}
+
+/// One state of the walk from the grasp `cfg` (closed by `closing`): moved by `draws`, kept
+/// clear of the object, closed and judged; `None` when its start is not free.
+fn visit(
+    closer: &Closer,
+    setup: &Setup,
+    judge: Judge,
+    (cfg, closing): (&Configuration, &[DofClosing]),
+    draws: &Draws,
+) -> Option<Visited> {
+    let spec = &setup.scene.refine;
+    let (start, delta) = neighbour(cfg, closing, spec, draws);
+    let gap = 0.5 * setup.scene.closing.contact_gap;
+    let pre = moved_clear(closer, &setup.robot, &start, &delta, gap)?;
+    let mut rounds = 0;
+    let (configuration, closing) = closer.close(&pre, &mut |_| rounds += 1);
+    Some(Visited {
+        judgement: judge(&configuration),
+        configuration,
+        closing,
+        rounds,
+    })
 }
 
 /// `start` moved by the largest part `t` in [0, 1] of `delta` (bisected; joints within their
@@ -141,66 +193,123 @@ pub fn refine(
     let spec = &setup.scene.refine;
     let robot = &setup.robot;
     let pairs = meeting_pairs(robot, MEETING_MARGIN);
-    let closer = Closer::new(
-        robot,
-        &setup.object_shape,
-        &pairs,
-        ClosingSettings {
-            step: setup.scene.closing.step,
-            contact_gap: setup.scene.closing.contact_gap,
-        },
-    );
-    let gap = 0.5 * setup.scene.closing.contact_gap;
-    let mut rng = ChaCha8Rng::seed_from_u64(setup.scene.seed);
-    let mut best = planned;
-    let mut refinement = Refinement {
-        states: 0,
-        improved: 0,
-        q1_planned: planned.q1,
-        q1_kept: planned.q1,
-        seconds: 0.0,
+    let settings = ClosingSettings {
+        step: setup.scene.closing.step,
+        contact_gap: setup.scene.closing.contact_gap,
     };
-    for k in 0..spec.states {
+    // One closer per core: a closer keeps each link's nearest triangle between its checks.
+    let [mut closer, mut other_closer] =
+        [0, 1].map(|_| Closer::new(robot, &setup.object_shape, &pairs, settings));
+    let joints = outcome.configuration.q.len();
+    // Two states at once only on a thread of rayon's pool (a single plan runs there,
+    // `pipeline::plan_on_the_pool`). A batch runs its plans on threads of its own, side by
+    // side: there a state of a tenth of a second on a pool worker holds up the other plan's
+    // kernel sums (in a Table III run that did, closeness's 20 runs took 869 s of planning
+    // against 627 s in the next run, without).
+    let ahead = rayon::current_thread_index().is_some();
+    let mut rng = ChaCha8Rng::seed_from_u64(setup.scene.seed);
+    let mut walk = Walk {
+        planned,
+        best: planned,
+        refinement: Refinement {
+            states: 0,
+            improved: 0,
+            q1_planned: planned.q1,
+            q1_kept: planned.q1,
+            seconds: 0.0,
+        },
+    };
+    let mut k = 0;
+    while k < spec.states {
         if stop.load(Ordering::Relaxed) {
             outcome.status = Status::Interrupted;
             break;
         }
-        refinement.states += 1;
-        let (start, delta) = neighbour(&outcome.configuration, &outcome.closing, spec, &mut rng);
-        let Some(pre) = moved_clear(&closer, robot, &start, &delta, gap) else {
-            continue;
+        let first = Draws::next(joints, &mut rng);
+        let second = (k + 1 < spec.states).then(|| Draws::next(joints, &mut rng));
+        let current = (&outcome.configuration, &outcome.closing[..]);
+        let (first_visit, second_visit) = if ahead {
+            let (one, other, next) = (&mut closer, &mut other_closer, second.as_ref());
+            rayon::join(
+                move || visit(one, setup, judge, current, &first),
+                move || next.map(|d| visit(other, setup, judge, current, d)),
+            )
+        } else {
+            (visit(&closer, setup, judge, current, &first), None)
         };
-        let mut rounds = 0;
-        let (closed, closing) = closer.close(&pre, &mut |_| rounds += 1);
-        let judgement = judge(&closed);
-        if !judgement.better_than(&best) {
-            continue;
+        let replaced = walk.consider(setup, outcome, k, first_visit, observer);
+        if let Some(draws) = &second {
+            if stop.load(Ordering::Relaxed) {
+                outcome.status = Status::Interrupted;
+                break;
+            }
+            // Tried ahead from the grasp before the pair: valid unless the first state replaced
+            // it.
+            let visited = match second_visit {
+                Some(visited) if !replaced => visited,
+                _ => {
+                    let current = (&outcome.configuration, &outcome.closing[..]);
+                    visit(&other_closer, setup, judge, current, draws)
+                }
+            };
+            walk.consider(setup, outcome, k + 1, visited, observer);
         }
-        refinement.improved += 1;
-        best = judgement;
-        outcome.configuration = closed;
-        outcome.closing = closing;
-        outcome.closing_rounds = rounds;
+        k += 2;
+    }
+    let mut refinement = walk.refinement;
+    refinement.q1_kept = walk.best.q1;
+    refinement.seconds = clock.elapsed().as_secs_f64();
+    outcome.total_time += clock.elapsed();
+    refinement
+}
+
+/// The walk so far: the planned grasp's judgement, the best one, and the counts.
+struct Walk {
+    planned: Judgement,
+    best: Judgement,
+    refinement: Refinement,
+}
+
+impl Walk {
+    /// Counts state `state` (from 0) and keeps its grasp in `outcome` when it ranks higher than
+    /// the best so far (reported to `observer`); whether it did.
+    fn consider(
+        &mut self,
+        setup: &Setup,
+        outcome: &mut Outcome,
+        state: usize,
+        visited: Option<Visited>,
+        observer: &mut dyn FnMut(&Iterate),
+    ) -> bool {
+        self.refinement.states += 1;
+        let Some(visited) = visited else {
+            return false;
+        };
+        if !visited.judgement.better_than(&self.best) {
+            return false;
+        }
+        self.refinement.improved += 1;
+        self.best = visited.judgement;
+        outcome.configuration = visited.configuration;
+        outcome.closing = visited.closing;
+        outcome.closing_rounds = visited.rounds;
         // The viewer's merit curve shows -Q1 here (lower is better, as for the SQP's merit);
         // the moves have no scale or temperature schedule.
         observer(&closed_iterate(
             setup,
             &outcome.configuration,
-            refinement.improved,
-            -judgement.q1,
+            self.refinement.improved,
+            -self.best.q1,
             1.0,
             0.0,
             None,
             vec![format!(
                 "refinement state {}: Q1 {:.4} (planned {:.4})",
-                k + 1,
-                judgement.q1,
-                planned.q1
+                state + 1,
+                self.best.q1,
+                self.planned.q1
             )],
         ));
+        true
     }
-    refinement.q1_kept = best.q1;
-    refinement.seconds = clock.elapsed().as_secs_f64();
-    outcome.total_time += clock.elapsed();
-    refinement
 }

@@ -150,16 +150,14 @@ pub(crate) fn normal(rng: &mut ChaCha8Rng) -> f64 {
     (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
 }
 
-/// A Gaussian move of the base as [`Configuration::step`] takes it: each axis of the
-/// translation with standard deviation `translation` (m), each of the world-frame rotation
-/// vector with `rotation` (rad).
-pub(crate) fn base_move(translation: f64, rotation: f64, rng: &mut ChaCha8Rng) -> [f64; BASE_DOFS] {
-    let mut delta = [0.0; BASE_DOFS];
-    for (i, d) in delta.iter_mut().enumerate() {
+/// A Gaussian move of the base as [`Configuration::step`] takes it, from the standard normal
+/// draws `z` (in order, [`normal`]): each axis of the translation with standard deviation
+/// `translation` (m), each of the world-frame rotation vector with `rotation` (rad).
+pub(crate) fn base_move(translation: f64, rotation: f64, z: &[f64; BASE_DOFS]) -> [f64; BASE_DOFS] {
+    std::array::from_fn(|i| {
         let step = if i < 3 { translation } else { rotation };
-        *d = step * normal(rng);
-    }
-    delta
+        step * z[i]
+    })
 }
 
 /// A proposal from the pre-grasp of `state`: Gaussian steps of the spec's sizes times `scale`.
@@ -173,7 +171,7 @@ fn neighbour(
     let delta = base_move(
         spec.step_translation * scale,
         spec.step_rotation * scale,
-        rng,
+        &std::array::from_fn(|_| normal(rng)),
     );
     let moved = Configuration {
         base: *base,

@@ -6,7 +6,7 @@ use crate::common;
 
 use std::sync::atomic::AtomicBool;
 
-use grasp_viz::pipeline::plan;
+use grasp_viz::pipeline::{plan, plan_on_the_pool};
 use grasp_viz::report::PlanReport;
 use grasp_viz::scene::Scene;
 use grasp_viz::setup::Setup;
@@ -27,12 +27,15 @@ fn the_refine_table_sets_the_budget_and_names_a_bad_step() {
 
 /// The default scene, coarse and short, with `states` refinement states.
 fn coarse_plan(states: usize) -> PlanReport {
+    plan(&coarse_setup(states), &AtomicBool::new(false), &mut |_| {}).unwrap()
+}
+
+fn coarse_setup(states: usize) -> Setup {
     let mut scene = Scene::load(&common::repo().join("scenes/barrett_mug.toml")).unwrap();
     scene.sampling.radius = 0.012;
     scene.solver.max_iterations = 30;
     scene.refine.states = states;
-    let setup = Setup::load(scene).unwrap();
-    plan(&setup, &AtomicBool::new(false), &mut |_| {}).unwrap()
+    Setup::load(scene).unwrap()
 }
 
 /// The result file without its timings, the only thing allowed to differ between runs.
@@ -68,4 +71,23 @@ fn a_refined_grasp_is_free_deterministic_and_ranks_at_least_as_high_as_the_plan(
     assert_eq!(refined.collision.max_penetration_m, 0.0);
     assert!(refined.collision.min_distance_m > 0.0);
     assert!(!refined.collision.self_collision);
+}
+
+/// On rayon's pool (a single plan) the refinement tries two states at once, each pair from the
+/// same grasp, and tries the second again when the first replaced it; off the pool (a batch's
+/// plans, and this test's own thread) it walks one state at a time. Both are the same walk, to
+/// the bit, improvements and all.
+#[test]
+fn two_states_at_a_time_walk_as_one_at_a_time() {
+    let setup = coarse_setup(16);
+    let (one, two) = (
+        plan(&setup, &AtomicBool::new(false), &mut |_| {}).unwrap(),
+        plan_on_the_pool(&setup, &AtomicBool::new(false), &mut |_| {}).unwrap(),
+    );
+    let r = one.refinement.as_ref().unwrap();
+    assert!(
+        r.improved >= 2,
+        "a walk with improvements to compare: {r:?}"
+    );
+    assert_eq!(without_timing(&one), without_timing(&two));
 }
