@@ -225,8 +225,8 @@ impl ObjectShape {
     /// Between two poses the distance between the hull and the object changes by at most the
     /// hull's [`displacement`](ConvexHull::displacement). So a hull last measured clear at
     /// distance `d` and moved by at most `m` since, with `d - m > 0` and `d + m < reach`, is
-    /// still clear and within reach: the answer of a search, without one. Near the end of an SQP stage, where
-    /// the contact links move by micrometres per trial, most checks end there.
+    /// still clear and within reach: the answer of a search, without one. Near the end of an
+    /// SQP stage, where the contact links move by micrometres per trial, most checks end there.
     pub fn proximity(
         &self,
         hull: &ConvexHull,

@@ -176,7 +176,6 @@ impl<'a, O: Objective> GraspProblem<'a, O> {
         let samples = self
             .object_barrier
             .evaluate(poses, jacobians, &mut self.neighbour_lists);
-
         if samples.infeasible {
             return None;
         }

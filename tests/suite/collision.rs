@@ -30,15 +30,25 @@ fn barrett() -> grasp_viz::robot::Robot {
     grasp_viz::robot::Robot::load(&common::repo().join("robots/barrett/barrett.urdf")).unwrap()
 }
 
+/// A vector with each coordinate uniform in `[-half, half]`, drawn x, y, z.
+fn uniform_vector(rng: &mut common::TestRng, half: f64) -> nalgebra::Vector3<f64> {
+    nalgebra::Vector3::new(
+        rng.range(-half, half),
+        rng.range(-half, half),
+        rng.range(-half, half),
+    )
+}
+
+/// The links' hulls, in link order (links without one left out).
+fn hulls_of(robot: &grasp_viz::robot::Robot) -> Vec<&ConvexHull> {
+    robot.links.iter().filter_map(|l| l.hull.as_ref()).collect()
+}
+
 /// A random point within `spread` (m, per axis, scaled by a random factor) of a random vertex
 /// of `mesh`.
 fn near_a_vertex(rng: &mut common::TestRng, mesh: &TriMesh, spread: f64) -> Point3<f64> {
     let anchor = mesh.vertices[(rng.range(0.0, 1.0) * mesh.vertices.len() as f64) as usize];
-    let offset = nalgebra::Vector3::new(
-        rng.range(-1.0, 1.0),
-        rng.range(-1.0, 1.0),
-        rng.range(-1.0, 1.0),
-    ) * rng.range(0.0, spread);
+    let offset = uniform_vector(rng, 1.0) * rng.range(0.0, spread);
     anchor + offset
 }
 
@@ -50,11 +60,7 @@ fn pose_near_a_vertex(
     spread: f64,
 ) -> (Isometry3<f64>, nalgebra::Vector3<f64>) {
     let anchor = near_a_vertex(rng, mesh, spread);
-    let axis = nalgebra::Vector3::new(
-        rng.range(-3.0, 3.0),
-        rng.range(-3.0, 3.0),
-        rng.range(-3.0, 3.0),
-    );
+    let axis = uniform_vector(rng, 3.0);
     let pose = Isometry3::from_parts(
         anchor.coords.into(),
         nalgebra::UnitQuaternion::from_scaled_axis(axis),
@@ -129,11 +135,7 @@ fn the_bounded_distance_is_parrys_distance() {
     let (mut crossing, mut near, mut far) = (0, 0, 0);
     for _ in 0..400 {
         let anchor = near_a_vertex(&mut rng, &mesh, 0.04);
-        let rotation = nalgebra::UnitQuaternion::from_scaled_axis(nalgebra::Vector3::new(
-            rng.range(-3.0, 3.0),
-            rng.range(-3.0, 3.0),
-            rng.range(-3.0, 3.0),
-        ));
+        let rotation = nalgebra::UnitQuaternion::from_scaled_axis(uniform_vector(&mut rng, 3.0));
         let pose = Isometry3::from_parts(anchor.coords.into(), rotation);
         let parry = parry3d_f64::query::distance(
             &Isometry3::identity(),
@@ -190,11 +192,7 @@ fn the_seeded_bounded_distance_is_the_bounded_distance_to_the_bit() {
         let (pose, axis) = pose_near_a_vertex(&mut rng, &mesh, 0.05);
         let anchor = Point3::from(pose.translation.vector);
         // The next trial: up to half a millimetre and a hundredth of a radian away.
-        let step = nalgebra::Vector3::new(
-            rng.range(-5e-4, 5e-4),
-            rng.range(-5e-4, 5e-4),
-            rng.range(-5e-4, 5e-4),
-        );
+        let step = uniform_vector(&mut rng, 5e-4);
         let turn = nalgebra::UnitQuaternion::from_scaled_axis(axis.normalize() * 0.01);
         let next = Isometry3::from_parts((anchor.coords + step).into(), turn * pose.rotation);
         let mut nearest = None;
@@ -232,7 +230,7 @@ fn tied_triangles_give_the_same_distance_from_any_start() {
     let mesh = mug();
     let object = ObjectShape::new(&mesh).unwrap();
     let robot = barrett();
-    let hulls: Vec<_> = robot.links.iter().filter_map(|l| l.hull.as_ref()).collect();
+    let hulls = hulls_of(&robot);
     let reach = 1e-2;
     let mut rng = common::TestRng::new(23);
     let mut tied = 0;
@@ -245,11 +243,7 @@ fn tied_triangles_give_the_same_distance_from_any_start() {
         };
         let mut starts = Vec::new();
         for _ in 0..8 {
-            let nudge = nalgebra::Vector3::new(
-                rng.range(-5e-6, 5e-6),
-                rng.range(-5e-6, 5e-6),
-                rng.range(-5e-6, 5e-6),
-            );
+            let nudge = uniform_vector(&mut rng, 5e-6);
             let nudged = Isometry3::from_parts((anchor.coords + nudge).into(), pose.rotation);
             let mut nearest = None;
             object.distance_within_from(hull, &nudged, reach, &mut nearest);
@@ -277,7 +271,7 @@ fn proximity_from_a_memo_is_the_searched_answer() {
     let mesh = mug();
     let object = ObjectShape::new(&mesh).unwrap();
     let robot = barrett();
-    let hulls: Vec<_> = robot.links.iter().filter_map(|l| l.hull.as_ref()).collect();
+    let hulls = hulls_of(&robot);
     let reach = 1e-3;
     let mut rng = common::TestRng::new(29);
     let mut seen = [0usize; 3];
@@ -316,11 +310,7 @@ fn proximity_from_a_memo_is_the_searched_answer() {
             );
             seen[expected as usize] += 1;
             let size = if step % 8 == 7 { 2e-3 } else { 2e-5 };
-            let shift = nalgebra::Vector3::new(
-                rng.range(-size, size),
-                rng.range(-size, size),
-                rng.range(-size, size),
-            );
+            let shift = uniform_vector(&mut rng, size);
             // A drift of 20 micrometres a step, out on odd walks and in on even ones, takes
             // the hull across the reach or into contact while the memo answers.
             let drift = out * if k % 2 == 1 { 2e-5 } else { -2e-5 };
@@ -376,13 +366,7 @@ fn the_face_plane_bound_is_a_lower_bound_of_the_distance() {
     let mut rng = common::TestRng::new(3);
     let mut positive = 0;
     for _ in 0..2000 {
-        let mut corner = || {
-            Point3::new(
-                rng.range(-0.04, 0.04),
-                rng.range(-0.04, 0.04),
-                rng.range(-0.04, 0.04),
-            )
-        };
+        let mut corner = || Point3::from(uniform_vector(&mut rng, 0.04));
         let corners = [corner(), corner(), corner()];
         let bound = hull.separation_bound(&corners);
         let distance = parry3d_f64::query::distance(
