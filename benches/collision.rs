@@ -14,9 +14,9 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
-use grasp_viz::rng::SplitMix64;
-use grasp_viz::scene::Scene;
-use grasp_viz::setup::Setup;
+use grasp_viz::model::scene::Scene;
+use grasp_viz::plan::setup::Setup;
+use grasp_viz::util::rng::SplitMix64;
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 use parry3d_f64::shape::{TriMesh as ParryTriMesh, TriMeshFlags};
 

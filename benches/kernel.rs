@@ -1,13 +1,13 @@
 //! `cargo bench --bench kernel -- [SCENE] [--densities 1,2,..] [--methods brute,grid,..]
-//! [--alpha A] [--csv FILE]`: the kernel benchmark of `grasp_viz::bench` (the same as
+//! [--alpha A] [--csv FILE]`: the kernel benchmark of `grasp_viz::commands::bench` (the same as
 //! `grasp-viz bench kernel`), printed as a table.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use grasp_viz::bench::{kernel_bench, to_csv, to_table};
-use grasp_viz::kernel::Method;
-use grasp_viz::scene::Scene;
+use grasp_viz::commands::bench::{kernel_bench, to_csv, to_table};
+use grasp_viz::model::scene::KernelMethod;
+use grasp_viz::model::scene::Scene;
 
 fn parse_list<T: std::str::FromStr>(text: &str) -> Result<Vec<T>, String>
 where
@@ -24,7 +24,7 @@ fn run() -> Result<(), String> {
         "/scenes/barrett_mug.toml"
     ));
     let mut densities: Vec<u32> = (1..=8).collect();
-    let mut methods: Vec<Method> = Method::ALL.to_vec();
+    let mut methods: Vec<KernelMethod> = KernelMethod::ALL.to_vec();
     let (mut alpha, mut csv) = (None, None);
     let mut args = std::env::args().skip(1);
     while let Some(arg) = args.next() {
@@ -52,7 +52,7 @@ fn run() -> Result<(), String> {
     let rows = kernel_bench(&scene, &densities, &methods).map_err(|e| e.to_string())?;
     print!("{}", to_table(&rows));
     if let Some(path) = csv {
-        grasp_viz::report::write_atomically(&path, &to_csv(&rows))
+        grasp_viz::util::atomic_write::write_atomically(&path, &to_csv(&rows))
             .map_err(|e| format!("{}: {e}", path.display()))?;
     }
     Ok(())

@@ -27,8 +27,8 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use grasp_viz::report::write_atomically;
-use grasp_viz::robot::Robot;
+use grasp_viz::model::robot::Robot;
+use grasp_viz::util::atomic_write::write_atomically;
 use nalgebra::Point3;
 use parry3d_f64::query::PointQuery;
 use parry3d_f64::shape::{ConvexPolyhedron, Shape};

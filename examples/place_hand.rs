@@ -22,13 +22,12 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::Parser;
-use grasp_viz::collision::ObjectShape;
-use grasp_viz::kinematics::{link_poses, Configuration};
-use grasp_viz::mesh::{self, TriMesh};
-use grasp_viz::metrics::GraspMetrics;
-use grasp_viz::robot::Robot;
-use grasp_viz::scene::Scene;
-use grasp_viz::setup::{initial_configuration, Setup};
+use grasp_viz::model::collision::ObjectShape;
+use grasp_viz::model::kinematics::{link_poses, Configuration};
+use grasp_viz::model::mesh::{self, TriMesh};
+use grasp_viz::model::robot::Robot;
+use grasp_viz::model::scene::Scene;
+use grasp_viz::plan::setup::{initial_configuration, Setup};
 use nalgebra::{Unit, Vector3};
 
 #[derive(Parser)]
@@ -82,7 +81,7 @@ fn report(path: &Path, args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     }
     let tolerance = scene.solver.contact_tolerance;
     let setup = Setup::load(scene)?;
-    let metrics = GraspMetrics::measure(&setup, &setup.initial, tolerance);
+    let metrics = setup.grasp_metrics(&setup.initial, tolerance);
     let (distance, link) = setup.initial_clearance;
     let (lo, hi) = setup.object.mesh.aabb();
     let e = hi - lo;

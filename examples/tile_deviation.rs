@@ -1,5 +1,5 @@
 //! How far the MJCF export's collision geometry of an object reaches outside its exact mesh:
-//! the convex tiles of `grasp_viz::export::tiles` (what `grasp-viz export mjcf` writes) against
+//! the convex tiles of `grasp_viz::judge::export::tiles` (what `grasp-viz export mjcf` writes) against
 //! the V-HACD convex decomposition it replaced.
 //!
 //! ```text
@@ -21,10 +21,10 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use grasp_viz::collision::ObjectShape;
-use grasp_viz::export::tiles::{face_samples, surface_tiles, winding_number, TileParams};
-use grasp_viz::mesh::{self, NormalizedMesh, TriMesh};
-use grasp_viz::scene::Scene;
+use grasp_viz::judge::export::tiles::{face_samples, surface_tiles, winding_number, TileParams};
+use grasp_viz::model::collision::ObjectShape;
+use grasp_viz::model::mesh::{self, NormalizedMesh, TriMesh};
+use grasp_viz::model::scene::Scene;
 use nalgebra::Point3;
 use parry3d_f64::transformation::vhacd::{VHACDParameters, VHACD};
 use rayon::prelude::*;

@@ -1,8 +1,8 @@
 use clap::Parser;
 
 fn main() -> std::process::ExitCode {
-    let cli = grasp_viz::cli::Cli::parse();
-    match grasp_viz::cli::run(cli) {
+    let cli = grasp_viz::commands::Cli::parse();
+    match grasp_viz::commands::run(cli) {
         Ok(code) => std::process::ExitCode::from(code),
         Err(e) => {
             eprintln!("error: {e}");

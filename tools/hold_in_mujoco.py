@@ -2,7 +2,7 @@
 """Do planned grasps hold their objects in MuJoCo?
 
 For every result file (`grasp-viz plan ... --out RESULT.json`, or one written by hand) the tool
-exports the grasp with `grasp-viz export mjcf RESULT.json SCENE.xml` (src/export/mjcf.rs: the
+exports the grasp with `grasp-viz export mjcf RESULT.json SCENE.xml` (src/judge/export/mjcf.rs: the
 hand's base fixed at the planned pose, position actuators at the planned joints, the object a
 free body colliding by convex tiles of its exact surface) and runs the test:
 
@@ -19,7 +19,7 @@ The physics is the exported scene's, unchanged but for the friction of every geo
 and the direction of gravity: no welds, no forces on the object but gravity and the contacts.
 The actuator gains (kp 50 N m/rad, so a 0.1 rad squeeze commands 5 N m, clamped to the URDF
 effort) and the contact parameters (condim 3, elliptic cones, impratio 10, solref 0.004 1, solimp
-0.95 0.99 0.001, time step 1 ms) are chosen and explained in src/export/mjcf.rs.
+0.95 0.99 0.001, time step 1 ms) are chosen and explained in src/judge/export/mjcf.rs.
 
 It prints per result the links in contact after settling with their normal force, a table
 (direction, held or dropped, largest displacement, drift over the last second) and the line

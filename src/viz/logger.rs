@@ -21,10 +21,10 @@ use nalgebra::{Point3, Vector3};
 
 use super::colormap::viridis;
 use super::scene_data::{plane_quad, SceneData};
-use crate::mesh::TriMesh;
-use crate::metrics::hold::gravity_directions;
-use crate::metrics::Evaluation;
-use crate::planner::Iterate;
+use crate::judge::hold::gravity_directions;
+use crate::judge::Evaluation;
+use crate::model::mesh::TriMesh;
+use crate::plan::planner::Iterate;
 
 /// The timeline of SQP iterations.
 pub const TIMELINE: &str = "iteration";

@@ -19,13 +19,16 @@ use crossbeam_channel::{bounded, unbounded, Receiver, Sender};
 
 pub use colormap::viridis;
 pub use logger::{Logger, METRICS, TIMELINE};
+/// The address `--connect` streams to when none is given.
+pub use rerun::DEFAULT_CONNECT_URL;
 pub use scene_data::{plane_quad, SceneData};
 
-use crate::metrics::Evaluation;
-use crate::pipeline;
-use crate::planner::Iterate;
-use crate::report::PlanReport;
-use crate::setup::Setup;
+use crate::baselines;
+use crate::judge::Evaluation;
+use crate::plan::pipeline::PlanError;
+use crate::plan::planner::Iterate;
+use crate::plan::report::PlanReport;
+use crate::plan::setup::Setup;
 
 /// Where the recording goes; several may be combined.
 #[derive(Clone, Debug, Default)]
@@ -318,7 +321,7 @@ fn log_events(
     warnings
 }
 
-/// Plans `setup` on a thread of rayon's pool ([`pipeline::plan_on_the_pool`]) while the viz
+/// Plans `setup` on a thread of rayon's pool ([`baselines::plan_on_the_pool`]) while the viz
 /// threads log every iterate to the streams (the planner never waits for them); `observer` sees
 /// the iterates too. At the end the summary and the evaluation are logged and a recording saved
 /// at `saved` is moved into place. Returns the plan's report and the viewer's warnings.
@@ -328,11 +331,11 @@ pub fn plan_with_recording(
     stop: &AtomicBool,
     observer: &mut (dyn FnMut(&Iterate) + Send),
     saved: Option<&Path>,
-) -> (Result<PlanReport, pipeline::Error>, Vec<String>) {
+) -> (Result<PlanReport, PlanError>, Vec<String>) {
     let viewer = Viewer::start(streams, SceneData::new(setup));
     let report = {
         let mut to_viewer = viewer.observer();
-        pipeline::plan_on_the_pool(setup, stop, &mut |it: &Iterate| {
+        baselines::plan_on_the_pool(setup, stop, &mut |it: &Iterate| {
             to_viewer(it);
             observer(it);
         })

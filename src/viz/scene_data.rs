@@ -3,10 +3,10 @@
 
 use nalgebra::{Point3, Vector3};
 
-use crate::barrier::LinkPair;
-use crate::mesh::TriMesh;
-use crate::robot::Shape;
-use crate::setup::Setup;
+use crate::ipcc::barrier::LinkPair;
+use crate::model::mesh::TriMesh;
+use crate::model::robot::Shape;
+use crate::plan::setup::Setup;
 
 /// A link as displayed: its hull and its visual meshes, in the link frame.
 #[derive(Clone)]

@@ -5,12 +5,13 @@ use crate::common;
 
 use std::sync::atomic::AtomicBool;
 
-use grasp_viz::approach::{approaches, MAX_APPROACHES};
-use grasp_viz::kinematics::link_poses;
-use grasp_viz::pipeline::plan;
-use grasp_viz::robot::{Fingers, Robot};
-use grasp_viz::scene::Scene;
-use grasp_viz::setup::Setup;
+use grasp_viz::baselines::plan;
+use grasp_viz::model::kinematics::link_poses;
+use grasp_viz::model::robot::{Fingers, Robot};
+use grasp_viz::model::scene::Scene;
+use grasp_viz::model::scene::MAX_APPROACHES;
+use grasp_viz::plan::approach::approaches;
+use grasp_viz::plan::setup::Setup;
 
 fn fingers_of(path: &std::path::Path) -> (Robot, Fingers) {
     let robot = Robot::load(path).unwrap_or_else(|e| panic!("{e}"));
@@ -212,7 +213,7 @@ fn an_exhaustive_search_goes_on_past_a_grasp_that_is_enough() {
     let all = plan(&setup, &AtomicBool::new(false), &mut |_| {}).unwrap();
     let all = all.search.expect("a search section");
     assert_eq!(all.approaches.len(), 2);
-    let json = |a: &grasp_viz::report::SearchApproach| serde_json::to_string(a).unwrap();
+    let json = |a: &grasp_viz::plan::report::SearchApproach| serde_json::to_string(a).unwrap();
     assert_eq!(json(&all.approaches[0]), json(&stopping.approaches[0]));
     let chosen = &all.approaches[all.chosen].judgement;
     assert_eq!(chosen.directions_held, 6);

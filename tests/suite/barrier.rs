@@ -6,12 +6,12 @@ use crate::common;
 
 use std::collections::HashSet;
 
-use grasp_viz::barrier::{
-    barrier, non_adjacent_pairs, BarrierValue, NeighbourLists, ObjectBarrier, SelfCollision,
-    NEIGHBOUR_SKIN,
+use grasp_viz::ipcc::barrier::{
+    barrier, BarrierValue, NeighbourLists, ObjectBarrier, SelfCollision, NEIGHBOUR_SKIN,
 };
-use grasp_viz::kinematics::{link_jacobians, link_poses, Configuration};
-use grasp_viz::robot::Robot;
+use grasp_viz::model::kinematics::{link_jacobians, link_poses, Configuration};
+use grasp_viz::model::robot::pairs::non_adjacent_pairs;
+use grasp_viz::model::robot::Robot;
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use parry3d_f64::query::PointQuery;
 
@@ -520,15 +520,16 @@ fn intersecting_links_are_reported_by_name() {
 /// differences, with a reach that puts many vertices in range.
 #[test]
 fn hull_vertex_barrier_gradient_matches_finite_differences() {
-    use grasp_viz::barrier::hull_vertex_barrier;
-    use grasp_viz::kinematics::link_jacobians;
+    use grasp_viz::ipcc::barrier::hull_vertex_barrier;
+    use grasp_viz::model::kinematics::link_jacobians;
     let mut scene =
-        grasp_viz::scene::Scene::load(&common::repo().join("scenes/barrett_bottle.toml")).unwrap();
+        grasp_viz::model::scene::Scene::load(&common::repo().join("scenes/barrett_bottle.toml"))
+            .unwrap();
     scene.sampling.radius = 0.02;
-    let setup = grasp_viz::setup::Setup::load(scene).unwrap();
+    let setup = grasp_viz::plan::setup::Setup::load(scene).unwrap();
     let d0 = 0.03;
     let all = vec![true; setup.robot.links.len()];
-    let eval = |cfg: &grasp_viz::kinematics::Configuration| {
+    let eval = |cfg: &grasp_viz::model::kinematics::Configuration| {
         let (poses, jac) = link_jacobians(&setup.robot, cfg);
         hull_vertex_barrier(
             &setup.object_shape,

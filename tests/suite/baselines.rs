@@ -7,20 +7,22 @@ use crate::common;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
-use grasp_viz::anneal::PostureSpace;
-use grasp_viz::collision::ObjectShape;
-use grasp_viz::kinematics::{link_jacobians, Configuration};
-use grasp_viz::pipeline::{plan, Overrides};
-use grasp_viz::problem::{Closeness, Objective};
-use grasp_viz::report::PlanReport;
-use grasp_viz::robot::Robot;
-use grasp_viz::scene::{PlanMethod, Scene};
-use grasp_viz::setup::Setup;
-use grasp_viz::summary;
+use grasp_viz::baselines::closeness::Closeness;
+use grasp_viz::baselines::plan;
+use grasp_viz::commands::summary;
+use grasp_viz::commands::Overrides;
+use grasp_viz::ipcc::problem::Objective;
+use grasp_viz::model::collision::ObjectShape;
+use grasp_viz::model::kinematics::{link_jacobians, Configuration};
+use grasp_viz::model::robot::posture::PostureSpace;
+use grasp_viz::model::robot::Robot;
+use grasp_viz::model::scene::{PlanMethod, Scene};
+use grasp_viz::plan::report::PlanReport;
+use grasp_viz::plan::setup::Setup;
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 
 /// A scene text beside the bundled scenes (so its relative paths resolve) with `extra` lines.
-fn parse(extra: &str) -> Result<Scene, grasp_viz::scene::SceneError> {
+fn parse(extra: &str) -> Result<Scene, grasp_viz::model::scene::SceneError> {
     let path = common::repo().join("scenes/barrett_mug.toml");
     let text = std::fs::read_to_string(&path).unwrap();
     // Top-level keys go before the first table.
@@ -268,7 +270,7 @@ fn a_batch_over_several_methods_writes_a_result_per_method() {
 
     // One method keeps the scene's own name (an earlier batch's results are found again),
     // and a result file from before the baselines, without `method`, counts as IPCC's.
-    let single = grasp_viz::batch::jobs(
+    let single = grasp_viz::commands::batch::jobs(
         std::slice::from_ref(&scene),
         &Overrides::default(),
         &[PlanMethod::Anneal],

@@ -5,9 +5,8 @@ use std::path::{Path, PathBuf};
 
 use crate::common;
 
-use grasp_viz::metrics::GraspMetrics;
-use grasp_viz::pipeline::{self, Overrides};
-use grasp_viz::scene::Scene;
+use grasp_viz::commands::{self, Overrides};
+use grasp_viz::model::scene::Scene;
 
 /// The `.toml` files of a folder, sorted.
 fn scenes_in(dir: &Path) -> Vec<PathBuf> {
@@ -29,9 +28,9 @@ fn file_names(paths: &[PathBuf]) -> Vec<String> {
 
 /// Loads `path` as the command line does and checks its initial pose: no link in the object, no
 /// two links in each other, the closest link 5 to 25 mm from the object mesh.
-fn check_initial_pose(path: &Path, overrides: &Overrides) -> grasp_viz::setup::Setup {
-    let setup = pipeline::load(path, overrides).unwrap_or_else(|e| panic!("{e}"));
-    let metrics = GraspMetrics::measure(&setup, &setup.initial, 1e-3);
+fn check_initial_pose(path: &Path, overrides: &Overrides) -> grasp_viz::plan::setup::Setup {
+    let setup = commands::load(path, overrides).unwrap_or_else(|e| panic!("{e}"));
+    let metrics = setup.grasp_metrics(&setup.initial, 1e-3);
     let (distance, link) = setup.initial_clearance;
     let name = path.display();
     assert_eq!(metrics.max_penetration, 0.0, "{name}");
@@ -143,7 +142,7 @@ fn a_bad_scene_exits_non_zero_with_a_message() {
         .args(["inspect".as_ref(), path.as_os_str()])
         .output()
         .unwrap();
-    // Exit code 2: bad input (see `grasp_viz::pipeline::exit`).
+    // Exit code 2: bad input (see `grasp_viz::plan::pipeline::exit`).
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("broken.toml") && err.contains("urdf"), "{err}");

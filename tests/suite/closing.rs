@@ -4,11 +4,10 @@
 
 use crate::common;
 
-use grasp_viz::closing::{Closer, ClosingSettings, Stop};
-use grasp_viz::metrics::GraspMetrics;
-use grasp_viz::robot::pairs::{meeting_pairs, MEETING_MARGIN};
-use grasp_viz::scene::Scene;
-use grasp_viz::setup::Setup;
+use grasp_viz::model::robot::pairs::{meeting_pairs, MEETING_MARGIN};
+use grasp_viz::model::scene::Scene;
+use grasp_viz::plan::closing::{Closer, ClosingSettings, Stop};
+use grasp_viz::plan::setup::Setup;
 
 fn setup(scene: &str) -> Setup {
     let mut scene = Scene::load(&common::repo().join(scene)).unwrap();
@@ -28,12 +27,12 @@ fn close_and_check(setup: &Setup) -> Vec<Stop> {
     assert!(!visited.is_empty(), "nothing moved");
     visited.push(closed.clone());
     for cfg in &visited {
-        let m = GraspMetrics::measure(setup, cfg, 1e-3);
+        let m = setup.grasp_metrics(cfg, 1e-3);
         assert_eq!(m.max_penetration, 0.0, "penetration at {:?}", cfg.q);
         assert!(!m.self_collision, "self-collision at {:?}", cfg.q);
         assert!(m.min_gap > 0.0, "contact at {:?}", cfg.q);
     }
-    let closed_metrics = GraspMetrics::measure(setup, &closed, 1e-3);
+    let closed_metrics = setup.grasp_metrics(&closed, 1e-3);
     for (k, r) in report.iter().enumerate() {
         let dof = &setup.robot.dofs[k];
         assert!(r.travel >= 0.0 && r.travel <= dof.upper - dof.lower + 1e-12);

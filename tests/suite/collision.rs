@@ -3,11 +3,11 @@
 
 use crate::common;
 
-use grasp_viz::collision::ObjectShape;
-use grasp_viz::mesh::TriMesh;
-use grasp_viz::robot::ConvexHull;
-use grasp_viz::scene::Scene;
-use grasp_viz::setup::{Setup, SetupError};
+use grasp_viz::model::collision::ObjectShape;
+use grasp_viz::model::mesh::TriMesh;
+use grasp_viz::model::robot::ConvexHull;
+use grasp_viz::model::scene::Scene;
+use grasp_viz::plan::setup::{Setup, SetupError};
 use nalgebra::{Isometry3, Point3};
 
 fn box_mesh(lo: [f64; 3], hi: [f64; 3]) -> TriMesh {
@@ -17,17 +17,22 @@ fn box_mesh(lo: [f64; 3], hi: [f64; 3]) -> TriMesh {
 /// The bundled wine glass at 16 cm: thin features and a fine mesh.
 fn wine_glass() -> TriMesh {
     let loaded = TriMesh::load(&common::repo().join("objects/wine_glass.obj")).unwrap();
-    grasp_viz::mesh::normalize(&loaded, 0.16).unwrap().mesh
+    grasp_viz::model::mesh::normalize(&loaded, 0.16)
+        .unwrap()
+        .mesh
 }
 
 /// The bundled mug at 12 cm, as the default scene has it.
 fn mug() -> TriMesh {
     let loaded = TriMesh::load(&common::repo().join("objects/mug.obj")).unwrap();
-    grasp_viz::mesh::normalize(&loaded, 0.12).unwrap().mesh
+    grasp_viz::model::mesh::normalize(&loaded, 0.12)
+        .unwrap()
+        .mesh
 }
 
-fn barrett() -> grasp_viz::robot::Robot {
-    grasp_viz::robot::Robot::load(&common::repo().join("robots/barrett/barrett.urdf")).unwrap()
+fn barrett() -> grasp_viz::model::robot::Robot {
+    grasp_viz::model::robot::Robot::load(&common::repo().join("robots/barrett/barrett.urdf"))
+        .unwrap()
 }
 
 /// A vector with each coordinate uniform in `[-half, half]`, drawn x, y, z.
@@ -40,7 +45,7 @@ fn uniform_vector(rng: &mut common::TestRng, half: f64) -> nalgebra::Vector3<f64
 }
 
 /// The links' hulls, in link order (links without one left out).
-fn hulls_of(robot: &grasp_viz::robot::Robot) -> Vec<&ConvexHull> {
+fn hulls_of(robot: &grasp_viz::model::robot::Robot) -> Vec<&ConvexHull> {
     robot.links.iter().filter_map(|l| l.hull.as_ref()).collect()
 }
 
@@ -267,7 +272,7 @@ fn tied_triangles_give_the_same_distance_from_any_start() {
 /// does: crossing at 0, within below the reach, beyond otherwise.
 #[test]
 fn proximity_from_a_memo_is_the_searched_answer() {
-    use grasp_viz::collision::{Proximity, ProximityMemo};
+    use grasp_viz::model::collision::{Proximity, ProximityMemo};
     let mesh = mug();
     let object = ObjectShape::new(&mesh).unwrap();
     let robot = barrett();

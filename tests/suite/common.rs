@@ -3,8 +3,8 @@
 
 use std::path::PathBuf;
 
-use grasp_viz::mesh::TriMesh;
-use grasp_viz::rng::SplitMix64;
+use grasp_viz::model::mesh::TriMesh;
+use grasp_viz::util::rng::SplitMix64;
 use nalgebra::Point3;
 
 /// The repository root.

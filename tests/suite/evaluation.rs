@@ -5,15 +5,15 @@ use crate::common;
 
 use std::path::{Path, PathBuf};
 
-use grasp_viz::collision::ObjectShape;
-use grasp_viz::kinematics::{link_poses, Configuration};
-use grasp_viz::mesh::{self, NormalizedMesh, TriMesh};
-use grasp_viz::metrics::contacts::Contact;
-use grasp_viz::metrics::hold::{HoldProblem, TorqueBound};
-use grasp_viz::metrics::q1::q1;
-use grasp_viz::metrics::result_file::{evaluate_result_file, GraspFile};
-use grasp_viz::metrics::{evaluate_grasp, Evaluation, EvaluationParams};
-use grasp_viz::robot::Robot;
+use grasp_viz::judge::contacts::Contact;
+use grasp_viz::judge::hold::{HoldProblem, TorqueBound};
+use grasp_viz::judge::q1::q1;
+use grasp_viz::judge::result_file::{evaluate_result_file, GraspFile};
+use grasp_viz::judge::{evaluate_grasp, Evaluation, EvaluationParams};
+use grasp_viz::model::collision::ObjectShape;
+use grasp_viz::model::kinematics::{link_poses, Configuration};
+use grasp_viz::model::mesh::{self, NormalizedMesh, TriMesh};
+use grasp_viz::model::robot::Robot;
 use nalgebra::{Isometry3, Point3, Unit, Vector3};
 
 fn contact(point: [f64; 3], normal: [f64; 3]) -> Contact {
@@ -417,7 +417,7 @@ fn write_result(
             "translation_m": [object.translation.x, object.translation.y, object.translation.z],
         },
         "base": { "translation_m": [t.x, t.y, t.z], "rotation_xyzw": [r.x, r.y, r.z, r.w] },
-        "joints": grasp_viz::report::joint_values(robot, &cfg.q),
+        "joints": grasp_viz::plan::report::joint_values(robot, &cfg.q),
         "parameters": { "torque_length_m": 0.08 },
         "evaluation": { "friction": 0.5, "density_kg_m3": 500.0 },
         "contact": { "tolerance_m": 0.001 },

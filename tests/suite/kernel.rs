@@ -2,7 +2,7 @@
 //! quality G_d with its Jacobian, on random and real scenes, for kernel widths from 1e-5 to
 //! 1e-2 m^2, with samples on cell boundaries and with a link out of reach.
 //!
-//! The bound checked is the contract of `grasp_viz::kernel`: for every sample and link with
+//! The bound checked is the contract of `grasp_viz::ipcc::kernel`: for every sample and link with
 //! `M` hand samples, `|da| <= tol M` and `|du| <= tol M sqrt(alpha)`, plus `1e-12 M` (resp.
 //! `1e-12 M sqrt(alpha)`) for floating-point rounding. For the quality it becomes
 //! `|dG_d| <= tol A_o sum_x g_d(x) sum_l A_l M_l` and, with `w = v + omega x x` the velocity
@@ -14,19 +14,23 @@ use crate::common;
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
 
-use grasp_viz::kernel::{
-    build, BruteForce, KernelEvaluator, KernelMoments, Method, SourceLink, DEFAULT_TOLERANCE,
-};
-use grasp_viz::kinematics::{link_jacobians, Configuration, LinkJacobian};
-use grasp_viz::pipeline;
-use grasp_viz::quality::{evaluate, world_samples};
-use grasp_viz::scene::Scene;
-use grasp_viz::setup::Setup;
-use grasp_viz::wrench::{support_table, SupportTable, WrenchDirections};
+use grasp_viz::baselines;
+use grasp_viz::ipcc::kernel::{build, BruteForce, KernelEvaluator, KernelMoments, SourceLink};
+use grasp_viz::ipcc::quality::{evaluate, world_samples};
+use grasp_viz::ipcc::wrench::{support_table, SupportTable, WrenchDirections};
+use grasp_viz::model::kinematics::{link_jacobians, Configuration, LinkJacobian};
+use grasp_viz::model::scene::Scene;
+use grasp_viz::model::scene::{KernelMethod, DEFAULT_TOLERANCE};
+use grasp_viz::plan::setup::Setup;
 use nalgebra::{Isometry3, Point3, Unit, Vector3};
 
 /// The fast methods under test.
-const FAST: [Method; 4] = [Method::Auto, Method::Grid, Method::Fgt, Method::Hybrid];
+const FAST: [KernelMethod; 4] = [
+    KernelMethod::Auto,
+    KernelMethod::Grid,
+    KernelMethod::Fgt,
+    KernelMethod::Hybrid,
+];
 
 /// Kernel widths from 1e-5 to 1e-2 m^2.
 const ALPHAS: [f64; 4] = [1e-5, 1e-4, 1e-3, 1e-2];
@@ -93,7 +97,7 @@ impl Problem {
     }
 
     /// Checks `method` against brute force at `alpha` and `tol`: moments and quality.
-    fn check(&self, method: Method, alpha: f64, tol: f64, what: &str) {
+    fn check(&self, method: KernelMethod, alpha: f64, tol: f64, what: &str) {
         let what = format!("{what}, {method}, alpha {alpha:e}, tol {tol:e}");
         let sources = self.sources();
         let exact = BruteForce::new(&self.targets, alpha).moments(&sources);
@@ -355,7 +359,7 @@ fn boundary_problem(side: f64, reach: f64) -> Problem {
 #[test]
 fn samples_on_cell_boundaries() {
     let alpha = 1e-4;
-    let reach = grasp_viz::kernel::cutoff_radius(alpha, DEFAULT_TOLERANCE);
+    let reach = grasp_viz::ipcc::kernel::cutoff_radius(alpha, DEFAULT_TOLERANCE);
     for method in FAST {
         // The cell side may depend on the samples: guess, read the cells used, and retry
         // until the samples lie on the boundaries of the cells the evaluator used.
@@ -473,7 +477,7 @@ fn structure_changes_only_with_the_cells() {
             finer.generation != none.generation,
             "{method}: new alpha, new cells"
         );
-        let side = |s: &grasp_viz::kernel::Structure| s.cells[0].half_extent.x;
+        let side = |s: &grasp_viz::ipcc::kernel::Structure| s.cells[0].half_extent.x;
         assert!(
             side(&finer) < side(&first),
             "{method}: cells shrink with alpha"
@@ -485,16 +489,16 @@ fn structure_changes_only_with_the_cells() {
 /// force's, and the result file names the method of every alpha stage.
 #[test]
 fn a_short_plan_with_auto_matches_brute_force() {
-    let plan = |method: Method| {
+    let plan = |method: KernelMethod| {
         let mut scene = Scene::load(&common::repo().join("scenes/barrett_mug.toml")).unwrap();
         scene.sampling.radius = 0.01;
         scene.solver.max_iterations = 12;
         scene.kernel.alpha_stage_iterations = 6;
         scene.kernel.method = method;
         let setup = Setup::load(scene).unwrap();
-        pipeline::plan(&setup, &AtomicBool::new(false), &mut |_| {}).unwrap()
+        baselines::plan(&setup, &AtomicBool::new(false), &mut |_| {}).unwrap()
     };
-    let (brute, auto) = (plan(Method::Brute), plan(Method::Auto));
+    let (brute, auto) = (plan(KernelMethod::Brute), plan(KernelMethod::Auto));
     let (q_brute, q_auto) = (brute.q_inf.final_, auto.q_inf.final_);
     assert!(
         (q_auto - q_brute).abs() <= 0.01 * q_brute.abs(),

@@ -13,6 +13,7 @@ mod closing;
 mod collision;
 mod evaluation;
 mod kernel;
+mod layout;
 mod mesh;
 mod mjcf;
 mod mutation;

@@ -1,4 +1,4 @@
-//! Tests of `grasp_viz::mesh`. Every mesh file is generated inside its test, in a temporary
+//! Tests of `grasp_viz::model::mesh`. Every mesh file is generated inside its test, in a temporary
 //! directory.
 
 use std::{
@@ -8,7 +8,7 @@ use std::{
     path::{Path, PathBuf},
 };
 
-use grasp_viz::mesh::{
+use grasp_viz::model::mesh::{
     normalize, poisson_disk, CentreKind, MeshError, SurfaceSamples, TriMesh,
     EXPECTED_AREA_PER_SAMPLE_FACTOR, IN_MEMORY,
 };

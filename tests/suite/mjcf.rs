@@ -9,11 +9,11 @@ use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
-use grasp_viz::export::mjcf::{export_mjcf_from_result, MjcfExport};
-use grasp_viz::export::tiles::TileParams;
-use grasp_viz::mesh::TriMesh;
-use grasp_viz::metrics::result_file::GraspFile;
-use grasp_viz::robot::{Drive, Robot};
+use grasp_viz::judge::export::mjcf::{export_mjcf_from_result, MjcfExport};
+use grasp_viz::judge::export::tiles::TileParams;
+use grasp_viz::judge::result_file::GraspFile;
+use grasp_viz::model::mesh::TriMesh;
+use grasp_viz::model::robot::{Drive, Robot};
 use nalgebra::{Point3, Vector3};
 
 fn validation(file: &str) -> PathBuf {
@@ -169,7 +169,7 @@ fn the_exported_wrap_has_the_hand_tree_and_a_free_object() {
             let element = body.children().find(|n| n.has_tag_name("joint"));
             assert_eq!(
                 element.is_some(),
-                joint.kind != grasp_viz::robot::JointKind::Fixed,
+                joint.kind != grasp_viz::model::robot::JointKind::Fixed,
                 "{}",
                 joint.name
             );
@@ -208,7 +208,7 @@ fn the_exported_wrap_has_the_hand_tree_and_a_free_object() {
     let moving = robot
         .joints
         .iter()
-        .filter(|j| j.kind != grasp_viz::robot::JointKind::Fixed)
+        .filter(|j| j.kind != grasp_viz::model::robot::JointKind::Fixed)
         .count();
     assert_eq!(qpos, moving + 7);
 }
@@ -318,11 +318,11 @@ fn write_the_validation_grasps() {
     for t in &mesh.triangles {
         obj += &format!("f {} {} {}\n", t[0] + 1, t[1] + 1, t[2] + 1);
     }
-    grasp_viz::report::write_atomically(&validation("cylinder.obj"), &obj).unwrap();
+    grasp_viz::util::atomic_write::write_atomically(&validation("cylinder.obj"), &obj).unwrap();
     let robot = Robot::load(&common::repo().join("robots/barrett/barrett.urdf")).unwrap();
     let object = cylinder_object();
     let wrap = barrett_wrap(&robot, &object);
-    let open = grasp_viz::kinematics::Configuration {
+    let open = grasp_viz::model::kinematics::Configuration {
         base: nalgebra::Isometry3::translation(0.0, 0.0, -0.2),
         q: robot.default_dofs(),
     };
@@ -338,13 +338,13 @@ fn write_the_validation_grasps() {
                 "translation_m": [object.translation.x, object.translation.y, object.translation.z],
             },
             "base": { "translation_m": [t.x, t.y, t.z], "rotation_xyzw": [q.x, q.y, q.z, q.w] },
-            "joints": grasp_viz::report::joint_values(&robot, &cfg.q),
+            "joints": grasp_viz::plan::report::joint_values(&robot, &cfg.q),
             "parameters": { "torque_length_m": 0.08 },
             "evaluation": { "friction": 0.5, "density_kg_m3": 500.0 },
             "contact": { "tolerance_m": 0.001 },
         });
         let path = validation(&format!("barrett_cylinder_{name}.result.json"));
         let text = serde_json::to_string_pretty(&result).unwrap() + "\n";
-        grasp_viz::report::write_atomically(&path, &text).unwrap();
+        grasp_viz::util::atomic_write::write_atomically(&path, &text).unwrap();
     }
 }

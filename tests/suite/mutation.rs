@@ -8,10 +8,10 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use grasp_viz::mesh::{normalize, TriMesh};
-use grasp_viz::rng::SplitMix64;
-use grasp_viz::robot::Robot;
-use grasp_viz::scene::Scene;
+use grasp_viz::model::mesh::{normalize, TriMesh};
+use grasp_viz::model::robot::Robot;
+use grasp_viz::model::scene::Scene;
+use grasp_viz::util::rng::SplitMix64;
 
 /// Mutants tried per input at most, and the time spent per input at most.
 const CASES: usize = 1500;
@@ -222,7 +222,7 @@ fn a_malformed_collada_file_prints_no_panic() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(
         out.status.code(),
-        Some(grasp_viz::pipeline::exit::BAD_INPUT as i32),
+        Some(grasp_viz::commands::exit::BAD_INPUT as i32),
         "{err}"
     );
     assert!(

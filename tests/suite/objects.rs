@@ -3,7 +3,7 @@
 
 use crate::common;
 
-use grasp_viz::mesh::TriMesh;
+use grasp_viz::model::mesh::TriMesh;
 
 #[path = "../../examples/generate_objects/generator/mod.rs"]
 #[allow(dead_code)] // the generator's helpers serve objects this test does not inspect one by one

@@ -5,12 +5,11 @@ use crate::common;
 
 use std::sync::atomic::AtomicBool;
 
-use grasp_viz::metrics::GraspMetrics;
-use grasp_viz::pipeline::plan;
-use grasp_viz::planner::Iterate;
-use grasp_viz::robot::Fingers;
-use grasp_viz::scene::{Scene, DEFAULT_APPROACHES};
-use grasp_viz::setup::Setup;
+use grasp_viz::baselines::plan;
+use grasp_viz::model::robot::Fingers;
+use grasp_viz::model::scene::{Scene, DEFAULT_APPROACHES};
+use grasp_viz::plan::planner::Iterate;
+use grasp_viz::plan::setup::Setup;
 
 fn setup(scene: &str, radius: f64, iterations: usize) -> Setup {
     let mut scene = Scene::load(&common::repo().join("scenes").join(scene)).unwrap();
@@ -29,7 +28,7 @@ fn check_every_iterate(name: &str, iterations: usize) {
     setup.scene.refine.states = 6;
     let mut checked = 0;
     let mut check = |it: &Iterate| {
-        let m = GraspMetrics::measure(&setup, &it.configuration, 1e-3);
+        let m = setup.grasp_metrics(&it.configuration, 1e-3);
         assert_eq!(m.max_penetration, 0.0, "{name} iteration {}", it.iteration);
         assert!(!m.self_collision, "{name} iteration {}", it.iteration);
         assert!(
@@ -282,7 +281,7 @@ fn a_bad_override_is_an_error() {
         .unwrap();
     assert_eq!(
         out.status.code(),
-        Some(grasp_viz::pipeline::exit::BAD_INPUT as i32)
+        Some(grasp_viz::commands::exit::BAD_INPUT as i32)
     );
     assert!(String::from_utf8_lossy(&out.stderr).contains("--alpha -1"));
 }
@@ -302,7 +301,7 @@ fn an_unwritable_result_path_fails_before_planning() {
         .unwrap();
     assert_eq!(
         out.status.code(),
-        Some(grasp_viz::pipeline::exit::OUTPUT as i32)
+        Some(grasp_viz::commands::exit::OUTPUT as i32)
     );
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("/nonexistent/dir/x.json"), "{err}");
@@ -338,7 +337,7 @@ fn ctrl_c_still_writes_the_result() {
     drain.join().unwrap();
     assert_eq!(
         status.code(),
-        Some(grasp_viz::pipeline::exit::INTERRUPTED as i32),
+        Some(grasp_viz::commands::exit::INTERRUPTED as i32),
         "{status:?}"
     );
     let v: serde_json::Value =

@@ -3,12 +3,12 @@
 
 use crate::common;
 
-use grasp_viz::kernel::{BruteForce, KernelEvaluator, SourceLink};
-use grasp_viz::kinematics::{link_jacobians, link_poses, Configuration};
-use grasp_viz::mesh::SurfaceSamples;
-use grasp_viz::quality::{evaluate, world_samples, Quality};
-use grasp_viz::robot::Robot;
-use grasp_viz::wrench::{support_table, SupportTable, WrenchDirections};
+use grasp_viz::ipcc::kernel::{BruteForce, KernelEvaluator, SourceLink};
+use grasp_viz::ipcc::quality::{evaluate, world_samples, Quality};
+use grasp_viz::ipcc::wrench::{support_table, SupportTable, WrenchDirections};
+use grasp_viz::model::kinematics::{link_jacobians, link_poses, Configuration};
+use grasp_viz::model::mesh::SurfaceSamples;
+use grasp_viz::model::robot::Robot;
 use nalgebra::{Isometry3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
 
 /// Points on a sphere of radius `r` (Fibonacci lattice) with outward normals.

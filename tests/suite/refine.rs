@@ -1,4 +1,4 @@
-//! The refinement stage (`[refine]`, [`grasp_viz::refine`]): its scene fields, and a short
+//! The refinement stage (`[refine]`, [`grasp_viz::plan::refine`]): its scene fields, and a short
 //! refinement of a coarse plan, which is deterministic, collision-free and never ranks below
 //! the planned grasp.
 
@@ -6,10 +6,10 @@ use crate::common;
 
 use std::sync::atomic::AtomicBool;
 
-use grasp_viz::pipeline::{plan, plan_on_the_pool};
-use grasp_viz::report::PlanReport;
-use grasp_viz::scene::Scene;
-use grasp_viz::setup::Setup;
+use grasp_viz::baselines::{plan, plan_on_the_pool};
+use grasp_viz::model::scene::Scene;
+use grasp_viz::plan::report::PlanReport;
+use grasp_viz::plan::setup::Setup;
 
 #[test]
 fn the_refine_table_sets_the_budget_and_names_a_bad_step() {

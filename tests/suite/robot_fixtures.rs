@@ -4,8 +4,8 @@
 use crate::common;
 
 use crate::common::{fixture, TestRng};
-use grasp_viz::kinematics::{link_jacobians, link_poses, Configuration, BASE_DOFS};
-use grasp_viz::robot::{Drive, Robot};
+use grasp_viz::model::kinematics::{link_jacobians, link_poses, Configuration, BASE_DOFS};
+use grasp_viz::model::robot::{Drive, Robot};
 use nalgebra::{Isometry3, Matrix3, Point3, Translation3, UnitQuaternion, Vector3};
 
 fn load(relative: &str) -> Option<Robot> {

@@ -6,8 +6,8 @@ use crate::common;
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
-use grasp_viz::kinematics::{link_poses, Configuration};
-use grasp_viz::robot::{Drive, JointKind, Robot};
+use grasp_viz::model::kinematics::{link_poses, Configuration};
+use grasp_viz::model::robot::{Drive, JointKind, Robot};
 use nalgebra::{Isometry3, Point3, Vector3};
 
 fn write(dir: &Path, name: &str, text: &str) -> PathBuf {

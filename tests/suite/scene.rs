@@ -3,8 +3,8 @@
 
 use std::path::{Path, PathBuf};
 
-use grasp_viz::scene::{DirectionSet, Scene};
-use grasp_viz::setup::{initial_configuration, Setup};
+use grasp_viz::model::scene::{DirectionSet, Scene};
+use grasp_viz::plan::setup::{initial_configuration, Setup};
 
 /// A folder with `hand.urdf` (two box links, one mimic pair) and `cube.obj`.
 fn workspace() -> tempfile::TempDir {
@@ -78,7 +78,10 @@ fn defaults_and_paths() {
     assert!(scene.robot.urdf.is_absolute() && scene.robot.urdf.ends_with("hand.urdf"));
     assert_eq!(scene.sampling.radius, 0.005);
     assert_eq!(scene.kernel.alpha, 1e-3);
-    assert_eq!(scene.kernel.method, grasp_viz::kernel::Method::Auto);
+    assert_eq!(
+        scene.kernel.method,
+        grasp_viz::model::scene::KernelMethod::Auto
+    );
     assert_eq!(scene.kernel.tolerance, 1e-6);
     assert_eq!(scene.wrench.friction, 0.1);
     assert_eq!(scene.wrench.directions, DirectionSet::Sphere);
@@ -199,7 +202,7 @@ fn bad_joint_entries_are_named() {
         let msg = match Scene::load(&path) {
             Err(e) => e.to_string(),
             Ok(scene) => {
-                let robot = grasp_viz::robot::Robot::load(&scene.robot.urdf).unwrap();
+                let robot = grasp_viz::model::robot::Robot::load(&scene.robot.urdf).unwrap();
                 initial_configuration(&scene, &robot)
                     .expect_err("should be rejected")
                     .to_string()

@@ -4,10 +4,11 @@ use crate::common;
 
 use std::sync::atomic::AtomicBool;
 
-use grasp_viz::pipeline::plan;
-use grasp_viz::scene::Scene;
-use grasp_viz::selection::{best, Candidate, Judgement, AMPLE_MULTIPLE, MULTIPLE_TIE};
-use grasp_viz::setup::Setup;
+use grasp_viz::baselines::plan;
+use grasp_viz::judge::{Judgement, AMPLE_MULTIPLE, MULTIPLE_TIE};
+use grasp_viz::model::scene::Scene;
+use grasp_viz::plan::selection::{best, Candidate};
+use grasp_viz::plan::setup::Setup;
 
 /// A judgement of a grasp in form closure on all three of three fingers.
 fn judgement(directions_held: usize, weakest_multiple: f64, q1: f64) -> Judgement {
@@ -30,7 +31,7 @@ fn on_fingers(fingers_touching: usize, fingers: usize, judgement: Judgement) -> 
 }
 
 fn candidates(judgements: &[Judgement]) -> Vec<Candidate> {
-    let pose = grasp_viz::kinematics::Configuration {
+    let pose = grasp_viz::model::kinematics::Configuration {
         base: nalgebra::Isometry3::identity(),
         q: Vec::new(),
     };
@@ -145,7 +146,7 @@ fn a_plan_reports_the_best_judged_stage_end() {
     let selection = report.selection.as_ref().expect("a selection section");
     assert!(selection.candidates.len() >= 3, "one candidate per stage");
     let evaluation = report.evaluation.as_ref().unwrap();
-    let judged = |c: &grasp_viz::report::SelectionCandidate| Judgement {
+    let judged = |c: &grasp_viz::plan::report::SelectionCandidate| Judgement {
         directions_held: c.judgement.directions_held,
         form_closure: c.judgement.form_closure,
         fingers_touching: c.judgement.fingers_touching,

@@ -1,15 +1,16 @@
 //! The project's Shadow Dexterous Hand (`robots/shadow/`): kinematics against the dex-urdf
 //! fixture, the shipped files, the hulls, and the self-collision pairs derived from the model
-//! (`grasp_viz::robot::pairs`), which are also checked on the Barrett.
+//! (`grasp_viz::model::robot::pairs`), which are also checked on the Barrett.
 
 use std::collections::HashSet;
 use std::path::PathBuf;
 
 use crate::common::{fixture, repo, TestRng};
-use grasp_viz::barrier::{non_adjacent_pairs, SelfCollision};
-use grasp_viz::kinematics::{link_poses, Configuration};
-use grasp_viz::robot::pairs::{meeting_pairs, verdict, Verdict, MEETING_MARGIN};
-use grasp_viz::robot::{Drive, Robot};
+use grasp_viz::ipcc::barrier::SelfCollision;
+use grasp_viz::model::kinematics::{link_poses, Configuration};
+use grasp_viz::model::robot::pairs::non_adjacent_pairs;
+use grasp_viz::model::robot::pairs::{meeting_pairs, verdict, Verdict, MEETING_MARGIN};
+use grasp_viz::model::robot::{Drive, Robot};
 use nalgebra::Isometry3;
 
 const FIXTURE: &str = "shadow_hand_dexurdf/shadow_hand_right.urdf";

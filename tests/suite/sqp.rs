@@ -1,7 +1,7 @@
 //! The SQP pieces: the QP subproblem against a hand-solved case, the eigenvalue clamp, the
 //! damped BFGS update and the merit-weight rule of Eq. 17.
 
-use grasp_viz::sqp::{
+use grasp_viz::ipcc::sqp::{
     damped_bfgs_update, make_positive_definite, merit, merit_slope, update_rho, violation,
     Subproblem,
 };
@@ -80,7 +80,7 @@ fn rho_makes_the_merit_slope_negative() {
     let g = [0.2, 0.3];
     let q = 0.5; // violates both constraints
     let grad = [1.0];
-    let step = grasp_viz::sqp::Step {
+    let step = grasp_viz::ipcc::sqp::Step {
         theta: vec![0.4],
         slack: -0.1,
         multipliers: vec![0.5, 0.5],
@@ -117,7 +117,11 @@ fn random_subproblem(
 /// The two solutions agree to the interior-point solver's accuracy: the step and the slack to
 /// 1e-6, the multipliers to 1e-4 (they are less well determined where constraints nearly
 /// coincide).
-fn assert_same_step(fast: &grasp_viz::sqp::Step, all: &grasp_viz::sqp::Step, case: &str) {
+fn assert_same_step(
+    fast: &grasp_viz::ipcc::sqp::Step,
+    all: &grasp_viz::ipcc::sqp::Step,
+    case: &str,
+) {
     let largest_difference = |a: &[f64], b: &[f64]| {
         a.iter()
             .zip(b)

@@ -8,9 +8,9 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
 
-use grasp_viz::pipeline::plan;
-use grasp_viz::scene::Scene;
-use grasp_viz::setup::Setup;
+use grasp_viz::baselines::plan;
+use grasp_viz::model::scene::Scene;
+use grasp_viz::plan::setup::Setup;
 use grasp_viz::viz::{SceneData, Stream, Viewer, METRICS};
 
 fn setup(iterations: usize) -> Setup {

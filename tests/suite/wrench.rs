@@ -1,9 +1,9 @@
-//! Tests of `grasp_viz::wrench`: the closed-form friction-cone support against brute force, the
+//! Tests of `grasp_viz::ipcc::wrench`: the closed-form friction-cone support against brute force, the
 //! support table, and the direction sets.
 
 use std::f64::consts::PI;
 
-use grasp_viz::wrench::{
+use grasp_viz::ipcc::wrench::{
     force_weight, optimal_force, scaled_wrench, support, support_table, WrenchDirections,
 };
 use nalgebra::{Point3, Unit, Vector3, Vector6};

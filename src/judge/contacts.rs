@@ -1,0 +1,375 @@
+//! The contact set of a grasp, measured on the exact object mesh.
+//!
+//! A link touches the object where the object surface comes within `tolerance` (m) of the link's
+//! convex hull. The rule that turns those surface patches into a small set of point contacts:
+//!
+//! 1. **Near triangles.** Every object triangle whose bounding box overlaps the hull's world box
+//!    (grown by `tolerance`) is split by longest-edge bisection into pieces no longer than
+//!    `4 × sample_spacing`; a piece is kept when parry's contact query finds it within
+//!    `tolerance` of the hull (or penetrating it).
+//! 2. **Dense samples.** The kept pieces are Poisson-disk sampled at `sample_spacing` (m, default
+//!    2 mm: every point of the patch lies within 2 mm of a sample), and a sample is kept when its
+//!    distance to the solid hull is at most `tolerance`. The closest object point to the hull is
+//!    always added, so a link within `tolerance` has at least one contact even when its patch is
+//!    smaller than the sample spacing (a rounded fingertip grazing a face).
+//! 3. **Patch cells.** The samples of a link are binned into cubic cells of side `cell_size` (m,
+//!    default 5 mm, world frame); within a cell, samples whose outward normals differ by at most
+//!    `max_normal_angle` (rad, default 30°) form one group, so a patch folding over an edge keeps
+//!    both faces. Each group becomes one contact: the sample nearest to the group's mean, with the
+//!    mesh normal of the triangle it lies on.
+//! 4. **Size bound.** When the whole set has more than `max_contacts` contacts (default 48), the
+//!    cells grow by a factor 1.5 and step 3 is repeated: Q1's 6-D hull costs about 1 s for 48
+//!    contacts of 8 cone edges, and grows steeply with more (a palm flat on a face would give a
+//!    few hundred 5 mm cells).
+//!
+//! Each contact thus stands for about `cell_size²` of touching surface (the cell size used is
+//! reported). The set is deterministic: the sampling seed is fixed per link, cells are visited
+//! in key order.
+
+use std::collections::BTreeMap;
+
+use nalgebra::{Isometry3, Point3, Unit, Vector3};
+use parry3d_f64::query::{self, PointQuery};
+use parry3d_f64::shape::Triangle;
+
+use crate::model::mesh::{poisson_disk, MeshError, TriMesh};
+use crate::model::robot::{ConvexHull, Robot};
+
+/// One point contact between a link and the object.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Contact {
+    /// Index into `robot.links` of the touching link.
+    pub link: usize,
+    /// The contact point on the object surface, planning frame (m).
+    pub point: Point3<f64>,
+    /// The object's outward unit normal there (the hand pushes along `-normal`).
+    pub normal: Unit<Vector3<f64>>,
+}
+
+/// How patches of touching surface become point contacts (see the module documentation).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactRule {
+    /// Object-surface points within this distance of a hull touch it, m.
+    pub tolerance: f64,
+    /// Poisson-disk radius of the surface samples near each hull, m.
+    pub sample_spacing: f64,
+    /// Side of the cubic cells that merge samples into one contact, m.
+    pub cell_size: f64,
+    /// Samples of one cell whose normals differ by more than this are separate contacts, rad.
+    pub max_normal_angle: f64,
+    /// The cells grow until the set has at most this many contacts (≥ 1).
+    pub max_contacts: usize,
+}
+
+/// The contacts of a grasp and the cell size that made them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ContactSet {
+    /// In link order.
+    pub contacts: Vec<Contact>,
+    /// The side of the patch cells used, m (`cell_size`, or larger to respect `max_contacts`).
+    pub cell_size: f64,
+}
+
+impl ContactRule {
+    /// The default rule (2 mm samples, 5 mm cells, 30°, at most 48 contacts) at the given
+    /// tolerance (m).
+    pub fn with_tolerance(tolerance: f64) -> ContactRule {
+        ContactRule {
+            tolerance,
+            sample_spacing: 0.002,
+            cell_size: 0.005,
+            max_normal_angle: 30f64.to_radians(),
+            max_contacts: 48,
+        }
+    }
+}
+
+impl Default for ContactRule {
+    /// [`ContactRule::with_tolerance`] at 1 mm (the scene's default `solver.contact_tolerance`).
+    fn default() -> Self {
+        ContactRule::with_tolerance(0.001)
+    }
+}
+
+/// A contact rule that cannot be used, or a hull patch that cannot be sampled.
+#[derive(Debug, thiserror::Error)]
+pub enum ContactError {
+    #[error("contact rule: {name} = {value} must be finite and > 0")]
+    Length { name: &'static str, value: f64 },
+    #[error("contact rule: tolerance = {0} m must be finite and >= 0")]
+    Tolerance(f64),
+    #[error("contact rule: max_contacts must be at least 1")]
+    NoContacts,
+    #[error("{0}")]
+    Sampling(#[from] MeshError),
+}
+
+/// The contacts of every link of `robot` at the link `poses` (indexed like `robot.links`) with
+/// the outward-oriented `object` mesh (planning frame), in link order.
+///
+/// Errors only when the rule's lengths are not finite and > 0 (the tolerance may be 0) or
+/// `max_contacts` is 0.
+pub fn contact_set(
+    robot: &Robot,
+    poses: &[Isometry3<f64>],
+    object: &TriMesh,
+    rule: &ContactRule,
+) -> Result<ContactSet, ContactError> {
+    let positive = |name: &'static str, value: f64| {
+        if value.is_finite() && value > 0.0 {
+            Ok(())
+        } else {
+            Err(ContactError::Length { name, value })
+        }
+    };
+    positive("sample_spacing", rule.sample_spacing)?;
+    positive("cell_size", rule.cell_size)?;
+    if !(rule.tolerance.is_finite() && rule.tolerance >= 0.0) {
+        return Err(ContactError::Tolerance(rule.tolerance));
+    }
+    if rule.max_contacts == 0 {
+        return Err(ContactError::NoContacts);
+    }
+    let mut touching = Vec::new();
+    for (index, (link, pose)) in robot.links.iter().zip(poses).enumerate() {
+        if let Some(hull) = &link.hull {
+            let samples = touching_samples(hull, pose, object, rule, index as u64)?;
+            if !samples.is_empty() {
+                touching.push((index, samples));
+            }
+        }
+    }
+    // Cells beyond a few times the extent of all samples merge nothing more (each link keeps
+    // one contact per normal group): stop growing there.
+    let all: Vec<Point3<f64>> = touching
+        .iter()
+        .flat_map(|(_, s)| s.iter().map(|x| x.0))
+        .collect();
+    let (lo, hi) = bounds(&all);
+    let largest = 4.0 * (hi - lo).norm();
+    let mut cell_size = rule.cell_size;
+    loop {
+        let contacts: Vec<Contact> = touching
+            .iter()
+            .flat_map(|(index, samples)| merge_into_cells(*index, samples, rule, cell_size))
+            .collect();
+        if contacts.len() <= rule.max_contacts
+            || cell_size.partial_cmp(&largest) != Some(std::cmp::Ordering::Less)
+        {
+            return Ok(ContactSet {
+                contacts,
+                cell_size,
+            });
+        }
+        cell_size *= 1.5;
+    }
+}
+
+/// A touching surface point with its outward normal.
+type Sample = (Point3<f64>, Unit<Vector3<f64>>);
+
+/// Steps 1 and 2: the object-surface samples within `tolerance` of the hull at `pose`, the
+/// closest object point first.
+fn touching_samples(
+    hull: &ConvexHull,
+    pose: &Isometry3<f64>,
+    object: &TriMesh,
+    rule: &ContactRule,
+    seed: u64,
+) -> Result<Vec<Sample>, ContactError> {
+    let world: Vec<Point3<f64>> = hull.mesh.vertices.iter().map(|v| pose * v).collect();
+    let (lo, hi) = bounds(&world);
+    let grow = Vector3::repeat(rule.tolerance);
+    let (lo, hi) = (lo - grow, hi + grow);
+    let split_length = 4.0 * rule.sample_spacing;
+
+    let mut pieces: Vec<[Point3<f64>; 3]> = Vec::new();
+    let mut closest: Option<(f64, Sample)> = None;
+    let mut stack: Vec<[Point3<f64>; 3]> = (0..object.triangles.len())
+        .filter_map(|i| object.triangle(i))
+        .collect();
+    while let Some(tri) = stack.pop() {
+        let (tlo, thi) = bounds(&tri);
+        if tlo.iter().zip(hi.iter()).any(|(a, b)| a > b)
+            || thi.iter().zip(lo.iter()).any(|(a, b)| a < b)
+        {
+            continue;
+        }
+        if longest_edge(&tri) > split_length {
+            stack.extend(bisect(tri));
+            continue;
+        }
+        let [a, b, c] = tri;
+        let Some(normal) = Unit::try_new((b - a).cross(&(c - a)), 0.0) else {
+            continue;
+        };
+        let shape = Triangle::new(a, b, c);
+        let found = query::contact(
+            &Isometry3::identity(),
+            &shape,
+            pose,
+            &hull.polyhedron,
+            rule.tolerance,
+        );
+        if let Ok(Some(contact)) = found {
+            if closest.as_ref().is_none_or(|(d, _)| contact.dist < *d) {
+                closest = Some((contact.dist, (contact.point1, normal)));
+            }
+            pieces.push(tri);
+        }
+    }
+    let Some((_, nearest)) = closest else {
+        return Ok(Vec::new());
+    };
+    let patch = TriMesh {
+        vertices: pieces.iter().flatten().copied().collect(),
+        triangles: (0..pieces.len() as u32)
+            .map(|i| [3 * i, 3 * i + 1, 3 * i + 2])
+            .collect(),
+    };
+    let dense = poisson_disk(&patch, rule.sample_spacing, seed)?;
+    let inverse = pose.inverse();
+    let mut samples = vec![nearest];
+    samples.extend(
+        dense
+            .points
+            .into_iter()
+            .zip(dense.normals)
+            .filter(|(p, _)| {
+                hull.polyhedron
+                    .distance_to_local_point(&(inverse * p), true)
+                    <= rule.tolerance
+            }),
+    );
+    Ok(samples)
+}
+
+/// Step 3: one contact per cell and normal group.
+fn merge_into_cells(
+    link: usize,
+    samples: &[Sample],
+    rule: &ContactRule,
+    cell_size: f64,
+) -> Vec<Contact> {
+    let cos_max = rule.max_normal_angle.cos();
+    // Per cell, groups of sample indices, each led by its first sample's normal.
+    let mut cells: BTreeMap<[i64; 3], Vec<Vec<usize>>> = BTreeMap::new();
+    for (i, (p, n)) in samples.iter().enumerate() {
+        let key = [p.x, p.y, p.z].map(|c| (c / cell_size).floor() as i64);
+        let groups = cells.entry(key).or_default();
+        match groups
+            .iter_mut()
+            .find(|g| samples[g[0]].1.dot(n) >= cos_max)
+        {
+            Some(group) => group.push(i),
+            None => groups.push(vec![i]),
+        }
+    }
+    cells
+        .into_values()
+        .flatten()
+        .map(|group| {
+            let mean = group
+                .iter()
+                .map(|&i| samples[i].0.coords)
+                .sum::<Vector3<f64>>()
+                / group.len() as f64;
+            let representative = group
+                .iter()
+                .copied()
+                .min_by(|&a, &b| {
+                    let da = (samples[a].0.coords - mean).norm_squared();
+                    let db = (samples[b].0.coords - mean).norm_squared();
+                    da.total_cmp(&db)
+                })
+                .expect("a group has a member");
+            let (point, normal) = samples[representative];
+            Contact {
+                link,
+                point,
+                normal,
+            }
+        })
+        .collect()
+}
+
+fn bounds(points: &[Point3<f64>]) -> (Point3<f64>, Point3<f64>) {
+    points.iter().fold(
+        (
+            Point3::from(Vector3::repeat(f64::INFINITY)),
+            Point3::from(Vector3::repeat(f64::NEG_INFINITY)),
+        ),
+        |(lo, hi), p| (lo.inf(p), hi.sup(p)),
+    )
+}
+
+fn longest_edge([a, b, c]: &[Point3<f64>; 3]) -> f64 {
+    (b - a).norm().max((c - b).norm()).max((a - c).norm())
+}
+
+/// Splits a triangle at the midpoint of its longest edge; both halves keep its orientation.
+fn bisect(tri: [Point3<f64>; 3]) -> [[Point3<f64>; 3]; 2] {
+    let edge = |k: usize| (tri[(k + 1) % 3] - tri[k]).norm_squared();
+    let k = (0..3)
+        .max_by(|&i, &j| edge(i).total_cmp(&edge(j)))
+        .unwrap_or(0);
+    // Rotate so the longest edge is (p, q); rotations keep the winding.
+    let (p, q, r) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
+    let m = nalgebra::center(&p, &q);
+    [[p, m, r], [m, q, r]]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bisection_keeps_orientation_and_area() {
+        let tri = [
+            Point3::new(0.0, 0.0, 0.0),
+            Point3::new(3.0, 0.0, 0.0),
+            Point3::new(0.0, 1.0, 0.0),
+        ];
+        let normal = |[a, b, c]: &[Point3<f64>; 3]| (b - a).cross(&(c - a));
+        let whole = normal(&tri);
+        let halves = bisect(tri);
+        let sum: Vector3<f64> = halves.iter().map(normal).sum();
+        assert!(
+            (sum - whole).norm() < 1e-12,
+            "areas add up, same orientation"
+        );
+        for h in &halves {
+            assert!(normal(h).dot(&whole) > 0.0);
+            assert!(longest_edge(h) < longest_edge(&tri));
+        }
+    }
+
+    #[test]
+    fn a_cell_splits_samples_by_normal() {
+        // Four samples in one 5 mm cell: two on a top face, two on a side face (90° apart).
+        let up = Vector3::z_axis();
+        let side = Vector3::x_axis();
+        let samples = vec![
+            (Point3::new(0.001, 0.001, 0.004), up),
+            (Point3::new(0.003, 0.001, 0.004), up),
+            (Point3::new(0.004, 0.002, 0.001), side),
+            (Point3::new(0.004, 0.002, 0.003), side),
+        ];
+        let contacts = merge_into_cells(3, &samples, &ContactRule::default(), 0.005);
+        assert_eq!(contacts.len(), 2);
+        assert_eq!(contacts[0].normal, up);
+        assert_eq!(contacts[1].normal, side);
+        assert!(contacts.iter().all(|c| c.link == 3));
+        // Samples in another cell make another contact.
+        let far = vec![samples[0], (Point3::new(0.011, 0.001, 0.004), up)];
+        assert_eq!(
+            merge_into_cells(0, &far, &ContactRule::default(), 0.005).len(),
+            2
+        );
+        // Cells of 2 cm hold both.
+        assert_eq!(
+            merge_into_cells(0, &far, &ContactRule::default(), 0.02).len(),
+            1
+        );
+    }
+}

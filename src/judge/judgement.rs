@@ -1,0 +1,81 @@
+//! How a judge ranks grasps: the [`Judgement`] of an [`Evaluation`](super::Evaluation), the
+//! order the planner's stage selection, multi-start search and refinement keep grasps by.
+
+/// How well a closed grasp holds the object, as a judge ranks it: first the number of gravity
+/// directions it holds against, then whether it is in form closure, then whether it
+/// [envelops](Judgement::envelops) the object, then the weight multiple it carries in its
+/// weakest direction (up to [`AMPLE_MULTIPLE`]), then the Ferrari-Canny Q1.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Judgement {
+    pub directions_held: usize,
+    /// The contacts hold the object without friction
+    /// ([`super::Evaluation::form_closure`]).
+    pub form_closure: bool,
+    /// Fingers with a link in contact, and the hand's fingers ([`crate::model::robot::Fingers`]).
+    pub fingers_touching: usize,
+    pub fingers: usize,
+    /// The smallest weight multiple over the gravity directions (0: drops the object).
+    pub weakest_multiple: f64,
+    pub q1: f64,
+}
+
+impl Judgement {
+    /// The judgement of a grasp that cannot be evaluated: it holds nothing.
+    pub const NOTHING: Judgement = Judgement {
+        directions_held: 0,
+        form_closure: false,
+        fingers_touching: 0,
+        fingers: 0,
+        weakest_multiple: 0.0,
+        q1: 0.0,
+    };
+
+    /// A power grasp wraps the hand round the object: every finger but at most one touches it
+    /// (two of the Barrett's three; four of the Shadow's five). Of two grasps that hold alike,
+    /// the enveloping one is kept even when the other carries more weight in its weakest
+    /// direction: a grasp on fewer fingers rests on fewer contacts and loses the object sooner
+    /// when a contact slips (in a physics simulation as on a real hand).
+    pub fn envelops(&self) -> bool {
+        self.fingers > 0 && self.fingers_touching + 1 >= self.fingers
+    }
+
+    /// Whether the search for a grasp can stop here: it holds in all six directions, in form
+    /// closure, and envelops the object.
+    pub fn is_enough(&self) -> bool {
+        self.directions_held == 6 && self.form_closure && self.envelops()
+    }
+
+    /// Whether `self` ranks strictly above `other`. Weight multiples count up to
+    /// [`AMPLE_MULTIPLE`]; multiples within [`MULTIPLE_TIE`] of each other are a tie, which Q1
+    /// decides.
+    pub fn better_than(&self, other: &Judgement) -> bool {
+        let key = |j: &Judgement| (j.directions_held, j.form_closure, j.envelops());
+        match key(self).cmp(&key(other)) {
+            std::cmp::Ordering::Equal => {
+                // `clamp` keeps a NaN a NaN, which then ranks above nothing.
+                let counted = |j: &Judgement| j.weakest_multiple.clamp(0.0, AMPLE_MULTIPLE);
+                let (mine, theirs) = (counted(self), counted(other));
+                if (mine - theirs).abs() <= MULTIPLE_TIE * mine.max(theirs) {
+                    self.q1 > other.q1
+                } else {
+                    mine > theirs
+                }
+            }
+            order => order.is_gt(),
+        }
+    }
+}
+
+/// The weight multiple (in the weakest gravity direction) beyond which more does not rank a
+/// grasp higher. A grasp that carries ten times the object's weight in every direction has
+/// margin for the accelerations of a moving hand many times over; between two such grasps,
+/// the one that resists every disturbing wrench better (Q1) is the better grasp. Below it a
+/// larger multiple is a real margin and ranks first.
+pub const AMPLE_MULTIPLE: f64 = 10.0;
+
+/// The relative difference below which two weight multiples rank alike. The hold test's conic
+/// solver resolves a multiple to about 1e-8 of itself, and many grasps carry the test's cap
+/// (1000 times the weight) in every direction: compared exactly, the solver's last digits
+/// would choose between them rather than Q1. A thousandth of the weight is no difference a
+/// hand could tell.
+pub const MULTIPLE_TIE: f64 = 1e-3;

@@ -1,0 +1,325 @@
+//! Independent evaluation of a grasp, measured against the exact object mesh and link hulls
+//! (not the planner's samples, kernels or barriers):
+//!
+//! - [`GraspMetrics`]: distances, penetration, self-collision, links in contact;
+//! - [`evaluate_grasp`]: does the grasp hold the object? The contact set on the mesh
+//!   ([`contacts`]), the Ferrari-Canny epsilon metric Q1 ([`q1`]) and the static hold test under
+//!   gravity along the six axis directions with exact friction cones and the URDF's effort
+//!   limits ([`hold`]), and form closure: whether the contacts hold the object without
+//!   friction. "A grasp is worth what it holds."
+//! - [`result_file`]: the same from a result file, written by the planner or by hand.
+
+mod clearance;
+pub mod contacts;
+pub mod export;
+pub mod hold;
+mod judgement;
+pub mod mass;
+pub mod q1;
+pub mod result_file;
+
+pub use clearance::GraspMetrics;
+
+use serde::{Deserialize, Serialize};
+
+use crate::model::kinematics::{link_poses, Configuration};
+use crate::model::mesh::NormalizedMesh;
+use crate::model::robot::{Fingers, Robot};
+use crate::model::scene::Scene;
+use contacts::{contact_set, Contact, ContactError, ContactRule};
+use hold::{gravity_directions, torque_bounds, HoldError, HoldProblem, GRAVITY};
+pub use judgement::{Judgement, AMPLE_MULTIPLE, MULTIPLE_TIE};
+use mass::ObjectMass;
+use q1::Q1Error;
+
+/// The parameters of an evaluation.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EvaluationParams {
+    /// Coulomb friction coefficient μ (≥ 0) of every contact.
+    pub friction: f64,
+    /// Density of the object, kg/m³ (> 0); its mass is density × volume.
+    pub density: f64,
+    /// Object-surface points within this distance of a link hull touch it, m (≥ 0).
+    pub contact_tolerance: f64,
+    /// The length L that makes torque comparable with force in Q1, m (> 0).
+    pub torque_length: f64,
+    /// Edges k of the linearised friction cones of Q1 (≥ 3).
+    pub cone_edges: usize,
+    /// The largest weight multiple the hold test reports (> 0; a force-closure grasp without
+    /// effort limits carries any weight).
+    pub hold_cap: f64,
+}
+
+impl Default for EvaluationParams {
+    /// μ 0.5, 500 kg/m³, 1 mm, L 0.15 m (half the Barrett scenes' object size), 8 edges, cap 1000.
+    fn default() -> Self {
+        EvaluationParams {
+            friction: 0.5,
+            density: 500.0,
+            contact_tolerance: 0.001,
+            torque_length: 0.15,
+            cone_edges: 8,
+            hold_cap: 1000.0,
+        }
+    }
+}
+
+impl EvaluationParams {
+    /// The scene's evaluation friction and density (`evaluation.friction`,
+    /// `evaluation.density`), torque length (`wrench.torque_length`) and contact tolerance
+    /// (`solver.contact_tolerance`), the defaults otherwise.
+    pub fn from_scene(scene: &Scene) -> EvaluationParams {
+        EvaluationParams {
+            friction: scene.evaluation.friction,
+            density: scene.evaluation.density,
+            torque_length: scene.wrench.torque_length,
+            contact_tolerance: scene.solver.contact_tolerance,
+            ..EvaluationParams::default()
+        }
+    }
+
+    fn validate(&self) -> Result<(), EvaluationError> {
+        let check = |name: &'static str, value: f64, ok: bool, allowed: &'static str| {
+            if ok && value.is_finite() {
+                Ok(())
+            } else {
+                Err(EvaluationError::Parameter {
+                    name,
+                    value,
+                    allowed,
+                })
+            }
+        };
+        check(
+            "friction",
+            self.friction,
+            self.friction >= 0.0,
+            "a number >= 0",
+        )?;
+        check("density", self.density, self.density > 0.0, "kg/m^3, > 0")?;
+        check(
+            "contact_tolerance",
+            self.contact_tolerance,
+            self.contact_tolerance >= 0.0,
+            "m, >= 0",
+        )?;
+        check(
+            "torque_length",
+            self.torque_length,
+            self.torque_length > 0.0,
+            "m, > 0",
+        )?;
+        check(
+            "cone_edges",
+            self.cone_edges as f64,
+            self.cone_edges >= 3,
+            "an integer >= 3",
+        )?;
+        check("hold_cap", self.hold_cap, self.hold_cap > 0.0, "> 0")
+    }
+}
+
+/// Why a grasp could not be evaluated.
+#[derive(Debug, thiserror::Error)]
+pub enum EvaluationError {
+    #[error("evaluation parameter `{name}` = {value} is not allowed: {allowed}")]
+    Parameter {
+        name: &'static str,
+        value: f64,
+        allowed: &'static str,
+    },
+    #[error("the object mesh encloses no volume: its mass cannot be computed")]
+    NoVolume,
+    #[error("contact set: {0}")]
+    Contacts(#[from] ContactError),
+    #[error("Q1: {0}")]
+    Q1(#[from] Q1Error),
+    #[error("{0}")]
+    Hold(#[from] HoldError),
+}
+
+/// One contact of the evaluation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ContactPoint {
+    pub link: String,
+    /// On the object surface, planning frame, m.
+    pub point_m: [f64; 3],
+    /// The object's outward unit normal.
+    pub normal: [f64; 3],
+}
+
+/// The hold test's answer for one gravity direction.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct HoldMargin {
+    /// `+x`, `-x`, `+y`, `-y`, `+z` or `-z` (object frame).
+    pub gravity: String,
+    /// The largest multiple of the weight the grasp carries (capped at `hold_cap`).
+    pub weight_multiple: f64,
+    /// `weight_multiple >= 1`.
+    pub holds: bool,
+}
+
+/// Does the grasp hold the object? (Serialisable; the result file's `evaluation` section.)
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Evaluation {
+    /// The contact set on the exact mesh ([`contacts`]), in link order.
+    pub contacts: Vec<ContactPoint>,
+    /// Links with at least one contact, in link order.
+    pub links_in_contact: Vec<String>,
+    /// Fingers with a link in contact ([`crate::model::robot::Fingers`]: each named by its first link
+    /// below the palm), and how many fingers the hand has.
+    pub fingers_in_contact: Vec<String>,
+    pub fingers: usize,
+    /// The side of the patch cells that merged touching surface into contacts, m
+    /// ([`contacts`]: 5 mm, larger when the set would exceed 48 contacts).
+    pub contact_cell_m: f64,
+    /// The Ferrari-Canny epsilon metric ([`q1`]), N in the scaled wrench norm.
+    pub q1: f64,
+    /// `q1 > 0`: the contacts resist every wrench.
+    pub force_closure: bool,
+    /// Q1 without friction (μ = 0: one wrench per contact, along its normal).
+    pub q1_frictionless: f64,
+    /// `q1_frictionless > 0` (first-order form closure): the contact normals alone resist every
+    /// wrench, so the object cannot move at all, not even infinitesimally, without pushing into
+    /// the hand. Such a grasp does not rely on friction or on forces that happen to balance; it
+    /// cages the object, which keeps it in the hand while the fingers squeeze and their forces
+    /// build up unevenly (in MuJoCo, 14 of the 17 form-closed grasps of the bundled scenes held
+    /// in all six directions, 1 of the 3 that hold only by friction did; README, *Benchmark*).
+    pub form_closure: bool,
+    /// The hold test per gravity direction ([`hold`]).
+    pub hold: Vec<HoldMargin>,
+    /// The grasp carries its weight in all six directions.
+    pub holds: bool,
+    pub mass_kg: f64,
+    pub volume_m3: f64,
+    /// Whether the volume is that of the convex hull (the mesh is open).
+    pub volume_from_hull: bool,
+    pub centre_of_mass_m: [f64; 3],
+    pub friction: f64,
+    pub density_kg_m3: f64,
+    pub contact_tolerance_m: f64,
+    pub torque_length_m: f64,
+    pub cone_edges: usize,
+    pub hold_cap: f64,
+}
+
+impl Evaluation {
+    /// How the planner ranks this grasp among its stage ends, approaches and refined states.
+    pub fn judgement(&self) -> Judgement {
+        Judgement {
+            directions_held: self.hold.iter().filter(|h| h.holds).count(),
+            form_closure: self.form_closure,
+            fingers_touching: self.fingers_in_contact.len(),
+            fingers: self.fingers,
+            weakest_multiple: self
+                .hold
+                .iter()
+                .map(|h| h.weight_multiple)
+                .fold(f64::INFINITY, f64::min)
+                .min(self.hold_cap),
+            q1: self.q1,
+        }
+    }
+}
+
+/// Evaluates the grasp of `robot` at `cfg` on `object` (the normalised mesh, planning frame):
+/// contacts, Q1 about the centre of mass and the hold test with the object's mass
+/// `density × volume`.
+pub fn evaluate_grasp(
+    robot: &Robot,
+    object: &NormalizedMesh,
+    cfg: &Configuration,
+    params: &EvaluationParams,
+) -> Result<Evaluation, EvaluationError> {
+    params.validate()?;
+    let mass = ObjectMass::of(object).ok_or(EvaluationError::NoVolume)?;
+    let poses = link_poses(robot, cfg);
+    let rule = ContactRule::with_tolerance(params.contact_tolerance);
+    let set = contact_set(robot, &poses, &object.mesh, &rule).map_err(EvaluationError::Contacts)?;
+    let contacts = set.contacts;
+
+    let q1 = q1::q1(
+        &contacts,
+        &mass.centre,
+        params.friction,
+        params.cone_edges,
+        params.torque_length,
+    )
+    .map_err(EvaluationError::Q1)?;
+    let q1_frictionless = q1::q1(
+        &contacts,
+        &mass.centre,
+        0.0,
+        params.cone_edges,
+        params.torque_length,
+    )
+    .map_err(EvaluationError::Q1)?;
+
+    let mass_kg = params.density * mass.volume;
+    let bounds = torque_bounds(robot, cfg, &contacts);
+    let problem = HoldProblem {
+        contacts: &contacts,
+        bounds: &bounds,
+        centre: mass.centre,
+        weight: mass_kg * GRAVITY,
+        friction: params.friction,
+        cap: params.hold_cap,
+    };
+    let margins = problem.margins().map_err(EvaluationError::Hold)?;
+    let hold: Vec<HoldMargin> = gravity_directions()
+        .iter()
+        .zip(margins)
+        .map(|((name, _), s)| HoldMargin {
+            gravity: name.to_string(),
+            weight_multiple: s,
+            holds: s >= 1.0,
+        })
+        .collect();
+
+    let fingers = Fingers::of(robot);
+    Ok(Evaluation {
+        contacts: contacts.iter().map(|c| contact_point(robot, c)).collect(),
+        links_in_contact: links_in_contact(robot, &contacts),
+        fingers_in_contact: fingers.touching(contacts.iter().map(|c| c.link)),
+        fingers: fingers.names.len(),
+        contact_cell_m: set.cell_size,
+        q1,
+        force_closure: q1 > 0.0,
+        q1_frictionless,
+        form_closure: q1_frictionless > 0.0,
+        holds: hold.iter().all(|h| h.holds),
+        hold,
+        mass_kg,
+        volume_m3: mass.volume,
+        volume_from_hull: mass.from_hull,
+        centre_of_mass_m: mass.centre.coords.into(),
+        friction: params.friction,
+        density_kg_m3: params.density,
+        contact_tolerance_m: params.contact_tolerance,
+        torque_length_m: params.torque_length,
+        cone_edges: params.cone_edges,
+        hold_cap: params.hold_cap,
+    })
+}
+
+fn contact_point(robot: &Robot, c: &Contact) -> ContactPoint {
+    ContactPoint {
+        link: robot.links[c.link].name.clone(),
+        point_m: c.point.coords.into(),
+        normal: c.normal.into_inner().into(),
+    }
+}
+
+fn links_in_contact(robot: &Robot, contacts: &[Contact]) -> Vec<String> {
+    let mut touching = vec![false; robot.links.len()];
+    for c in contacts {
+        touching[c.link] = true;
+    }
+    robot
+        .links
+        .iter()
+        .zip(touching)
+        .filter(|(_, t)| *t)
+        .map(|(l, _)| l.name.clone())
+        .collect()
+}

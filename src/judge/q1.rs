@@ -1,0 +1,173 @@
+//! The Ferrari-Canny epsilon metric Q1 of a contact set.
+//!
+//! Each contact's friction cone is linearised by `k` edges with unit normal force,
+//! `f_e = -n + μ (cos φ_e t₁ + sin φ_e t₂)`, `φ_e = 2π e / k` (`t₁, t₂` a tangent basis of the
+//! outward normal `n`); an edge gives the scaled wrench `w_e = (f_e, (x - c) × f_e / L)` (N, both
+//! parts; `c` the centre of mass, `L` the torque length, see [`crate::ipcc::wrench::scaled_wrench`]).
+//! With the union of all edge wrenches `W`, Q1 is the radius of the largest ball about the origin
+//! inside `conv(W)`: the smallest wrench (in this norm) that the grasp cannot resist when the
+//! normal forces sum to 1 N. It is 0 when the origin is not inside the hull, and 0 for
+//! degenerate sets (fewer than 7 wrenches, or all in a hyperplane): such grasps cannot resist
+//! some wrench. The hull is computed by Qhull (the `qhull` crate).
+
+use nalgebra::{Matrix6, Point3, Unit, Vector3, Vector6};
+
+use super::contacts::Contact;
+use crate::ipcc::wrench::scaled_wrench;
+
+/// Relative size of the smallest principal extent (square root of the covariance eigenvalue
+/// ratio) below which a wrench set counts as flat: its hull has no interior in 6-D. Well above
+/// the eigen-solver's rounding (about 1e-8 in this ratio for an exactly flat set).
+const FLAT_RATIO: f64 = 1e-7;
+
+/// Q1 below this share of the largest wrench counts as 0: the origin is on the boundary up to
+/// the joggle (about 1e-11) and rounding.
+const ZERO_RATIO: f64 = 1e-9;
+
+/// An orthonormal tangent basis `(t₁, t₂)` of the unit normal `n` with `t₁ × t₂ = n`.
+pub fn tangent_basis(n: &Unit<Vector3<f64>>) -> (Vector3<f64>, Vector3<f64>) {
+    // Cross with the axis least aligned with n: the result is never small.
+    let axis = n.iamin();
+    let t1 = n.cross(&Vector3::ith(axis, 1.0)).normalize();
+    let t2 = n.cross(&t1);
+    (t1, t2)
+}
+
+/// The edge wrenches of every contact (see the module documentation): `edges` per contact, or
+/// one (`-n`) per contact when `mu == 0`, where all edges coincide.
+pub fn edge_wrenches(
+    contacts: &[Contact],
+    centre: &Point3<f64>,
+    mu: f64,
+    edges: usize,
+    torque_length: f64,
+) -> Vec<Vector6<f64>> {
+    let per_contact = if mu == 0.0 { 1 } else { edges };
+    let mut wrenches = Vec::with_capacity(contacts.len() * per_contact);
+    for contact in contacts {
+        let (t1, t2) = tangent_basis(&contact.normal);
+        let arm = Point3::from(contact.point - centre);
+        for e in 0..per_contact {
+            let phi = std::f64::consts::TAU * e as f64 / per_contact as f64;
+            let force = -contact.normal.into_inner() + (t1 * phi.cos() + t2 * phi.sin()) * mu;
+            wrenches.push(scaled_wrench(&arm, &force, torque_length));
+        }
+    }
+    wrenches
+}
+
+/// Qhull failed on a wrench set that is not flat (Qhull's own message inside).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum Q1Error {
+    #[error("{0}")]
+    Options(String),
+    #[error("Qhull could not build the 6-D wrench hull: {0}")]
+    Hull(String),
+}
+
+/// Q1 of a wrench set: the distance from the origin to the boundary of `conv(wrenches)` when
+/// the origin is inside, else 0; 0 for degenerate sets. Errors only when Qhull fails on a set
+/// that is not flat.
+///
+/// Qhull runs with joggled input (`QJ`): the points are perturbed by about 1e-11 of their
+/// extent, so every facet is a simplex and the many nearly coplanar wrenches of a contact
+/// patch cannot stop it with a precision error (without it, a Barrett wrap round a cylinder
+/// fails with a wide-merge error); Q1 moves by that much at most. It is also the faster option
+/// here (1.06 s against 1.33 s for 384 wrenches of a mug grasp). The joggle's random seed is
+/// Qhull's fixed default, so the result is deterministic.
+pub fn epsilon(wrenches: &[Vector6<f64>]) -> Result<f64, Q1Error> {
+    if wrenches.len() < 7 || is_flat(wrenches) {
+        return Ok(0.0);
+    }
+    let coords: Vec<f64> = wrenches.iter().flat_map(|w| w.iter().copied()).collect();
+    let qh = qhull::Qh::builder()
+        .qhull_args(["QJ"])
+        .map_err(|e| Q1Error::Options(e.to_string()))?
+        .compute(true)
+        .build_managed(6, coords)
+        .map_err(|e| Q1Error::Hull(e.to_string()))?;
+    // Qhull's facet planes are `normal · w + offset = 0` with unit outward normals, so the
+    // origin is inside a facet's half-space when `offset < 0`, at distance `-offset`.
+    let mut radius = f64::INFINITY;
+    for facet in qh.facets() {
+        radius = radius.min(-facet.offset());
+    }
+    let largest = wrenches.iter().map(|w| w.norm()).fold(0.0, f64::max);
+    Ok(if radius.is_finite() && radius > ZERO_RATIO * largest {
+        radius
+    } else {
+        0.0
+    })
+}
+
+/// Q1 of a contact set (see the module documentation).
+pub fn q1(
+    contacts: &[Contact],
+    centre: &Point3<f64>,
+    mu: f64,
+    edges: usize,
+    torque_length: f64,
+) -> Result<f64, Q1Error> {
+    epsilon(&edge_wrenches(contacts, centre, mu, edges, torque_length))
+}
+
+/// Whether the wrenches span less than a 6-D affine subspace: the smallest eigenvalue of their
+/// covariance is below `FLAT_RATIO²` times the largest.
+fn is_flat(wrenches: &[Vector6<f64>]) -> bool {
+    let mean = wrenches.iter().sum::<Vector6<f64>>() / wrenches.len() as f64;
+    let covariance: Matrix6<f64> = wrenches
+        .iter()
+        .map(|w| (w - mean) * (w - mean).transpose())
+        .sum();
+    let eigenvalues = covariance.symmetric_eigenvalues();
+    let largest = eigenvalues.max();
+    largest <= 0.0 || eigenvalues.min() <= FLAT_RATIO * FLAT_RATIO * largest
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tangent_basis_is_orthonormal_and_right_handed() {
+        for n in [
+            Vector3::new(0.0, 0.0, 1.0),
+            Vector3::new(1.0, -2.0, 0.5),
+            Vector3::new(-1e-9, 1.0, 0.0),
+        ] {
+            let n = Unit::new_normalize(n);
+            let (t1, t2) = tangent_basis(&n);
+            assert!((t1.norm() - 1.0).abs() < 1e-12 && (t2.norm() - 1.0).abs() < 1e-12);
+            assert!(t1.dot(&n).abs() < 1e-12 && t2.dot(&n).abs() < 1e-12);
+            assert!((t1.cross(&t2) - n.into_inner()).norm() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn cross_polytope_inradius() {
+        // ±r e_i: the facets are Σ ±w_i = r, at distance r / √6 from the origin.
+        let r = 2.0;
+        let wrenches: Vec<Vector6<f64>> = (0..12)
+            .map(|i| Vector6::ith(i / 2, if i % 2 == 0 { r } else { -r }))
+            .collect();
+        let q = epsilon(&wrenches).unwrap();
+        assert!((q - r / 6f64.sqrt()).abs() < 1e-9, "{q}");
+    }
+
+    #[test]
+    fn degenerate_sets_give_zero() {
+        // Too few points, a flat set (torque part zero), and a set not around the origin.
+        assert_eq!(epsilon(&[Vector6::ith(0, 1.0); 5]).unwrap(), 0.0);
+        let flat: Vec<Vector6<f64>> = (0..6)
+            .map(|i| Vector6::ith(i / 2, if i % 2 == 0 { 1.0 } else { -1.0 }))
+            .chain([Vector6::new(0.2, 0.1, 0.3, 0.0, 0.0, 0.0)])
+            .collect();
+        assert_eq!(epsilon(&flat).unwrap(), 0.0);
+        let shifted: Vec<Vector6<f64>> = (0..12)
+            .map(|i| {
+                Vector6::ith(i / 2, if i % 2 == 0 { 1.0 } else { -1.0 }) + Vector6::ith(0, 1.5)
+            })
+            .collect();
+        assert_eq!(epsilon(&shifted).unwrap(), 0.0);
+    }
+}

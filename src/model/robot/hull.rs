@@ -1,0 +1,127 @@
+//! One convex hull per link: the paper assumes convex links (Sec. IV-A), so a link's
+//! collision geometry, however many elements it has, is replaced by their common hull.
+
+use nalgebra::{Isometry3, Point3, Vector3};
+use parry3d_f64::shape::ConvexPolyhedron;
+
+use crate::model::mesh::TriMesh;
+
+/// Why a link's geometry has no usable convex hull.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum HullError {
+    #[error("its geometry is flat or degenerate: it has no convex hull ({0})")]
+    NoHull(String),
+    #[error(
+        "its geometry is flat or degenerate (hull volume {volume:.3e} m^3 for an extent of \
+         {extent:.3e} m): a link must enclose a volume"
+    )]
+    Flat { volume: f64, extent: f64 },
+    #[error("parry could not build a polyhedron from its hull")]
+    Polyhedron,
+}
+
+/// The convex hull of a link's geometry, in the link frame.
+#[derive(Clone, Debug)]
+pub struct ConvexHull {
+    /// The hull as an outward-wound triangle mesh (for sampling and display).
+    pub mesh: TriMesh,
+    /// The hull as parry's polyhedron (for distances and collision queries).
+    pub polyhedron: ConvexPolyhedron,
+    /// Enclosed volume, m^3.
+    pub volume: f64,
+    /// The distinct face planes in the link frame (coplanar triangles merged): unit outward
+    /// normal `n` and offset `o`, the hull being `{x : n . x <= o}` over all of them.
+    pub planes: Vec<(Vector3<f64>, f64)>,
+}
+
+impl ConvexHull {
+    /// The hull of `points`; an error when the points span no volume.
+    pub fn from_points(points: &[Point3<f64>]) -> Result<ConvexHull, HullError> {
+        let (vertices, triangles) = parry3d_f64::transformation::try_convex_hull(points)
+            .map_err(|e| HullError::NoHull(format!("{e:?}")))?;
+        let mesh = TriMesh {
+            vertices,
+            triangles,
+        };
+        let volume = mesh.signed_volume();
+        let (lo, hi) = mesh.aabb();
+        let extent = (hi - lo).max();
+        // A flat or degenerate point set: its "hull" has (almost) no volume.
+        if volume.is_nan() || volume <= 1e-9 * extent.powi(3) || extent <= 0.0 {
+            return Err(HullError::Flat { volume, extent });
+        }
+        let polyhedron = ConvexPolyhedron::from_convex_mesh(mesh.vertices.clone(), &mesh.triangles)
+            .ok_or(HullError::Polyhedron)?;
+        let planes = face_planes(&mesh);
+        Ok(ConvexHull {
+            mesh,
+            polyhedron,
+            volume,
+            planes,
+        })
+    }
+
+    /// A lower bound of the distance (m) from the convex hull of `points` (link frame) to the
+    /// hull: the largest over the face planes of the points' smallest signed distance to it
+    /// (every point of their hull lies at least that far outside that plane). Negative or zero
+    /// when it proves nothing.
+    pub fn separation_bound(&self, points: &[Point3<f64>]) -> f64 {
+        self.planes
+            .iter()
+            .map(|(n, offset)| {
+                points
+                    .iter()
+                    .map(|p| n.dot(&p.coords) - offset)
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    /// The farthest any point of the hull moves (m) when the link goes from pose `from` to
+    /// pose `to`: its farthest moving vertex's distance, since the displacement
+    /// `|T' x - T x|` is convex in `x`. Nothing comes nearer to or farther from the hull by
+    /// more than this.
+    pub fn displacement(&self, from: &Isometry3<f64>, to: &Isometry3<f64>) -> f64 {
+        max_displacement(&self.mesh.vertices, from, to)
+    }
+
+    /// Number of hull vertices (the points of the self-collision barrier, Sec. IV-A).
+    pub fn vertex_count(&self) -> usize {
+        self.mesh.vertices.len()
+    }
+}
+
+/// The farthest any of `points` (link frame) moves between the poses `from` and `to`, m.
+pub(crate) fn max_displacement(
+    points: &[Point3<f64>],
+    from: &Isometry3<f64>,
+    to: &Isometry3<f64>,
+) -> f64 {
+    points
+        .iter()
+        .map(|p| (to * p - from * p).norm_squared())
+        .fold(0.0, f64::max)
+        .sqrt()
+}
+
+/// The distinct planes of an outward-wound convex mesh's faces (see [`ConvexHull::planes`]).
+fn face_planes(mesh: &TriMesh) -> Vec<(Vector3<f64>, f64)> {
+    let v = &mesh.vertices;
+    let mut planes: Vec<(Vector3<f64>, f64)> = Vec::new();
+    for t in &mesh.triangles {
+        let [a, b, c] = t.map(|i| v[i as usize]);
+        let n = (b - a).cross(&(c - a));
+        let len = n.norm();
+        if len == 0.0 {
+            continue;
+        }
+        let (n, offset) = (n / len, (n / len).dot(&a.coords));
+        let same = |(m, o): &(Vector3<f64>, f64)| {
+            (m - n).norm_squared() <= 1e-24 && (o - offset).abs() <= 1e-12
+        };
+        if !planes.iter().any(same) {
+            planes.push((n, offset));
+        }
+    }
+    planes
+}

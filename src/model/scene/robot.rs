@@ -1,0 +1,101 @@
+//! `[robot]`: the hand's URDF and its initial pose and joint values.
+
+use std::path::PathBuf;
+
+use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
+use serde::Deserialize;
+
+use super::check::{Check, SceneError};
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct RobotSpec {
+    pub urdf: PathBuf,
+    /// Initial pose of the hand's root link in the object frame (the object's centroid is the origin).
+    pub base_pose: Isometry3<f64>,
+    /// Initial joint values (rad or m) by joint name, in file order. Joints not named start at
+    /// the value nearest to zero inside their limits.
+    pub joints: Vec<(String, f64)>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RobotFile {
+    urdf: PathBuf,
+    #[serde(default)]
+    base_translation: [f64; 3],
+    base_rpy: Option<[f64; 3]>,
+    base_rotation_xyzw: Option<[f64; 4]>,
+    #[serde(default)]
+    joints: toml::Table,
+}
+
+impl Check<'_> {
+    pub(super) fn robot(&self, robot: RobotFile) -> Result<RobotSpec, SceneError> {
+        let urdf = self.existing_file("robot.urdf", &robot.urdf)?;
+        for (i, v) in robot.base_translation.iter().enumerate() {
+            self.finite(&format!("robot.base_translation[{i}]"), *v, "m")?;
+        }
+        let rotation = self.base_rotation(robot.base_rpy, robot.base_rotation_xyzw)?;
+        let base_pose = Isometry3::from_parts(
+            Translation3::from(nalgebra::Vector3::from(robot.base_translation)),
+            rotation,
+        );
+        let mut joints = Vec::with_capacity(robot.joints.len());
+        for (name, value) in robot.joints {
+            let field = format!("robot.joints.{name}");
+            let v = value.as_float().or(value.as_integer().map(|i| i as f64));
+            let Some(v) = v else {
+                return Err(self.fail(
+                    field,
+                    format!(
+                        "= {value} is not a number: give the joint value in radians (revolute) \
+                         or metres (prismatic)"
+                    ),
+                ));
+            };
+            self.finite(&field, v, "rad or m")?;
+            joints.push((name, v));
+        }
+        Ok(RobotSpec {
+            urdf,
+            base_pose,
+            joints,
+        })
+    }
+
+    pub(super) fn base_rotation(
+        &self,
+        rpy: Option<[f64; 3]>,
+        xyzw: Option<[f64; 4]>,
+    ) -> Result<UnitQuaternion<f64>, SceneError> {
+        match (rpy, xyzw) {
+            (Some(_), Some(_)) => Err(self.fail(
+                "robot.base_rpy",
+                "and `robot.base_rotation_xyzw` are both given: give one of them (roll-pitch-yaw \
+                 in radians, or a unit quaternion x y z w)"
+                    .into(),
+            )),
+            (None, None) => Ok(UnitQuaternion::identity()),
+            (Some(rpy), None) => {
+                for (i, v) in rpy.iter().enumerate() {
+                    self.finite(&format!("robot.base_rpy[{i}]"), *v, "rad")?;
+                }
+                Ok(UnitQuaternion::from_euler_angles(rpy[0], rpy[1], rpy[2]))
+            }
+            (None, Some([x, y, z, w])) => {
+                let q = Quaternion::new(w, x, y, z);
+                let norm = q.norm();
+                if !norm.is_finite() || (norm - 1.0).abs() > 1e-3 {
+                    return Err(self.fail(
+                        "robot.base_rotation_xyzw",
+                        format!(
+                            "= [{x}, {y}, {z}, {w}] is not a unit quaternion (norm {norm}): give \
+                             x y z w with x^2+y^2+z^2+w^2 = 1, e.g. [0, 0, 0, 1] for no rotation"
+                        ),
+                    ));
+                }
+                Ok(UnitQuaternion::from_quaternion(q))
+            }
+        }
+    }
+}

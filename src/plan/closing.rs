@@ -1,0 +1,421 @@
+//! The closing stage: after the SQP, every finger that can close toward the object is flexed
+//! until one of its links touches the object (or another link, or its joint limit), as
+//! GraspIt!'s auto-grasp does. The kernel-integral objective (Eq. 6) attracts links only within
+//! a few kernel widths, and the continuation shrinks that width to the contact scale, so a
+//! finger the SQP left a few centimetres off the object would stay there; closing it puts the
+//! grasp's contacts where a real hand, squeezing, would put them.
+//!
+//! Every configuration the stage visits is collision-free by the exact check (object mesh
+//! against hulls, and hull against hull for the self-collision pairs): a step that would
+//! collide is shortened by bisection until it stops short of contact.
+
+use std::cell::Cell;
+
+use nalgebra::Isometry3;
+
+use crate::model::collision::ObjectShape;
+use crate::model::kinematics::{link_poses, Configuration};
+use crate::model::robot::{Drive, JointKind, Robot};
+
+/// How the fingers close.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClosingSettings {
+    /// Largest step of a joint per round, rad or m.
+    pub step: f64,
+    /// A finger stops once one of its links is within this distance of the object, m.
+    pub contact_gap: f64,
+}
+
+/// Why a joint variable stopped closing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stop {
+    /// It does not move its links toward the object (e.g. a spread joint).
+    NotClosing,
+    /// One of its links touches the object.
+    Contact,
+    /// One of its links would meet another link.
+    SelfContact,
+    /// It reached its joint limit.
+    Limit,
+}
+
+/// What the stage did to one joint variable.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DofClosing {
+    /// +1 or -1: the direction that closes; 0 when it does not close.
+    pub direction: f64,
+    /// How far it moved (rad or m, in the closing direction).
+    pub travel: f64,
+    pub stop: Stop,
+    /// The variable it waited for, when it curls after its parallel neighbour (see
+    /// [`Closer::close`]).
+    pub after: Option<usize>,
+}
+
+/// Where a joint variable is in the closing stage.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum State {
+    /// It closes but waits for its parallel neighbour to stop.
+    Waiting,
+    /// It closes and starts at the next round.
+    Ready,
+    Moving,
+    Done,
+}
+
+/// The fingers of a robot and how to test a configuration.
+pub struct Closer<'a> {
+    robot: &'a Robot,
+    object: &'a ObjectShape,
+    /// Pairs of links that must stay apart.
+    pairs: &'a [(usize, usize)],
+    /// Per joint variable, the links with hulls it moves.
+    moved: Vec<Vec<usize>>,
+    settings: ClosingSettings,
+    /// Per link, the object triangle nearest to its hull at the last round's check: the next
+    /// check starts from it ([`ObjectShape::distance_within_from`]; the same distances).
+    nearest: Vec<Cell<Option<u32>>>,
+}
+
+/// A joint variable moves its links at least this share of their speed toward the object to
+/// count as closing.
+const CLOSING_SHARE: f64 = 0.3;
+/// Two joint axes at most about 10 degrees apart count as parallel: the flexion joints of one
+/// planar finger.
+const PARALLEL_COS: f64 = 0.985;
+/// Bisection steps when a step would collide: the stop lands within `step / 2^n` of contact.
+const BISECTIONS: usize = 8;
+/// Rounds at most: every active variable moves one step per round.
+const MAX_ROUNDS: usize = 400;
+
+impl<'a> Closer<'a> {
+    pub fn new(
+        robot: &'a Robot,
+        object: &'a ObjectShape,
+        pairs: &'a [(usize, usize)],
+        settings: ClosingSettings,
+    ) -> Closer<'a> {
+        Closer {
+            moved: moved_links(robot),
+            nearest: vec![Cell::new(None); robot.links.len()],
+            robot,
+            object,
+            pairs,
+            settings,
+        }
+    }
+
+    /// Closes the fingers from `cfg`; `observer` sees the configuration after every round in
+    /// which something moved. Returns the closed configuration and what each variable did.
+    ///
+    /// A variable closes when moving it brings its links toward the object (judged at `cfg`,
+    /// see [`closing_direction`](Self::closing_direction)). A revolute variable judged otherwise
+    /// whose nearest revolute neighbour up the chain turns about a parallel axis and closes is a
+    /// further flexion of the same finger (a middle or distal joint whose links, at the open
+    /// pose, lie past the object's edge): it curls the same way once that neighbour has stopped,
+    /// so a finger wraps from its base outward, as a squeezing hand does.
+    pub fn close(
+        &self,
+        cfg: &Configuration,
+        observer: &mut dyn FnMut(&Configuration),
+    ) -> (Configuration, Vec<DofClosing>) {
+        let mut cfg = cfg.clone();
+        let own: Vec<f64> = (0..self.robot.dofs.len())
+            .map(|k| self.closing_direction(&cfg, k))
+            .collect();
+        let neighbour = parallel_neighbours(self.robot, &link_poses(self.robot, &cfg));
+        let mut report: Vec<DofClosing> = Vec::with_capacity(own.len());
+        for k in 0..own.len() {
+            let (direction, after) = Self::resolve(k, &own, &neighbour);
+            report.push(DofClosing {
+                direction,
+                travel: 0.0,
+                // Provisional for a moving variable: replaced when it stops.
+                stop: if direction == 0.0 {
+                    Stop::NotClosing
+                } else {
+                    Stop::Limit
+                },
+                after,
+            });
+        }
+        let mut state: Vec<State> = report
+            .iter()
+            .map(|r| match (r.direction, r.after) {
+                (0.0, _) => State::Done,
+                (_, Some(_)) => State::Waiting,
+                (_, None) => State::Ready,
+            })
+            .collect();
+        for _ in 0..MAX_ROUNDS {
+            // Start the variables that are ready (a chain of them in one round when the
+            // neighbours' stops are already in place); one that already touches is done.
+            let mut changed = true;
+            while changed {
+                changed = false;
+                for k in 0..state.len() {
+                    let ready = match (state[k], report[k].after) {
+                        (State::Ready, _) => true,
+                        (State::Waiting, Some(a)) => state[a] == State::Done,
+                        _ => false,
+                    };
+                    if ready {
+                        changed = true;
+                        state[k] = if self.touches(&cfg, k) {
+                            report[k].stop = Stop::Contact;
+                            State::Done
+                        } else {
+                            State::Moving
+                        };
+                    }
+                }
+            }
+            if !state.contains(&State::Moving) {
+                break;
+            }
+            for k in 0..state.len() {
+                if state[k] == State::Moving {
+                    let (moved, stop) = self.advance(&mut cfg, k, report[k].direction);
+                    report[k].travel += moved;
+                    if let Some(stop) = stop {
+                        report[k].stop = stop;
+                        state[k] = State::Done;
+                    }
+                }
+            }
+            observer(&cfg);
+        }
+        (cfg, report)
+    }
+
+    /// The closing direction of variable `k` and the variable it waits for: its own direction
+    /// when it has one, else its parallel neighbour's (turned by their axes' relative sense)
+    /// once that one is resolved to close.
+    fn resolve(k: usize, own: &[f64], neighbour: &[Option<(usize, f64)>]) -> (f64, Option<usize>) {
+        if own[k] != 0.0 {
+            return (own[k], None);
+        }
+        match neighbour[k] {
+            Some((a, sense)) => match Self::resolve(a, own, neighbour) {
+                (0.0, _) => (0.0, None),
+                (direction, _) => (sense * direction, Some(a)),
+            },
+            None => (0.0, None),
+        }
+    }
+
+    /// Moves variable `k` one step in `direction` (shorter when it would come closer than half
+    /// the contact gap to the object, meet another link, or pass its limit); returns the
+    /// distance moved and why it stopped, if it did.
+    fn advance(&self, cfg: &mut Configuration, k: usize, direction: f64) -> (f64, Option<Stop>) {
+        let dof = &self.robot.dofs[k];
+        let bound = if direction > 0.0 {
+            dof.upper
+        } else {
+            dof.lower
+        };
+        let room = (bound - cfg.q[k]) * direction;
+        let full = self.settings.step.min(room.max(0.0));
+        let at_limit = full < self.settings.step;
+        let trial = |t: f64| {
+            let mut c = cfg.clone();
+            c.q[k] += direction * t;
+            c
+        };
+        let distance = match self.check(&trial(full), k) {
+            Ok(distance) => distance,
+            Err(stop) => {
+                // Bisect for the longest part of the step that keeps its distance.
+                let (mut lo, mut hi) = (0.0, full);
+                for _ in 0..BISECTIONS {
+                    let mid = 0.5 * (lo + hi);
+                    if self.check(&trial(mid), k).is_err() {
+                        hi = mid;
+                    } else {
+                        lo = mid;
+                    }
+                }
+                *cfg = trial(lo);
+                return (lo, Some(stop));
+            }
+        };
+        *cfg = trial(full);
+        if distance <= self.settings.contact_gap {
+            return (full, Some(Stop::Contact));
+        }
+        (full, at_limit.then_some(Stop::Limit))
+    }
+
+    /// The distance (m) between the object and the links moved by `k` at `cfg` (infinite beyond
+    /// twice the contact gap, see [`distance`](Self::distance)), or why `cfg` is blocked: a
+    /// link comes closer to the object than half the contact gap (`Contact`), or intersects
+    /// another link (`SelfContact`). Keeping that small distance leaves every stop
+    /// strictly collision-free for the planner's barriers too.
+    fn check(&self, cfg: &Configuration, k: usize) -> Result<f64, Stop> {
+        let poses = link_poses(self.robot, cfg);
+        let distance = self.distance(&poses, k);
+        if distance < 0.5 * self.settings.contact_gap {
+            return Err(Stop::Contact);
+        }
+        let moved = &self.moved[k];
+        let meets = self
+            .pairs
+            .iter()
+            .filter(|(p, q)| moved.contains(p) || moved.contains(q))
+            .any(|&(p, q)| self.hulls_intersect(&poses, p, q));
+        if meets {
+            Err(Stop::SelfContact)
+        } else {
+            Ok(distance)
+        }
+    }
+
+    /// Whether `cfg` is collision-free by the exact check: no hull meets the object and no
+    /// two links of the pairs meet (the check every state of a search starts with).
+    pub fn is_free(&self, cfg: &Configuration) -> bool {
+        self.is_clear(cfg, f64::MIN_POSITIVE)
+    }
+
+    /// Whether `cfg` keeps every hull farther than `margin` (m) from the object, and no two
+    /// links of the pairs meet.
+    pub fn is_clear(&self, cfg: &Configuration, margin: f64) -> bool {
+        let poses = link_poses(self.robot, cfg);
+        !self.object.hand_within(self.robot, &poses, margin)
+            && !self
+                .pairs
+                .iter()
+                .any(|&(p, q)| self.hulls_intersect(&poses, p, q))
+    }
+
+    fn hulls_intersect(&self, poses: &[Isometry3<f64>], p: usize, q: usize) -> bool {
+        let links = &self.robot.links;
+        match (&links[p].hull, &links[q].hull) {
+            (Some(a), Some(b)) => parry3d_f64::query::intersection_test(
+                &poses[p],
+                &a.polyhedron,
+                &poses[q],
+                &b.polyhedron,
+            )
+            .unwrap_or(true),
+            _ => false,
+        }
+    }
+
+    /// Whether a link moved by `k` is within the contact gap of the object at `cfg`.
+    fn touches(&self, cfg: &Configuration, k: usize) -> bool {
+        self.distance(&link_poses(self.robot, cfg), k) <= self.settings.contact_gap
+    }
+
+    /// The smallest distance between the object and the links moved by `k`, m, when it is
+    /// within twice the contact gap; infinite when it is farther (the stage only compares it
+    /// with the gap).
+    fn distance(&self, poses: &[Isometry3<f64>], k: usize) -> f64 {
+        let reach = 2.0 * self.settings.contact_gap;
+        self.moved[k]
+            .iter()
+            .filter_map(|&l| {
+                let hull = self.robot.links[l].hull.as_ref()?;
+                let mut nearest = self.nearest[l].get();
+                let distance =
+                    self.object
+                        .distance_within_from(hull, &poses[l], reach, &mut nearest);
+                self.nearest[l].set(nearest);
+                distance
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// +1 or -1 when moving variable `k` that way moves the point of its links closest to the
+    /// object toward the object, at least [`CLOSING_SHARE`] of that point's speed (a flexion
+    /// toward the object); 0 when it moves it mostly sideways (a spread) or away, or when a
+    /// link already touches.
+    fn closing_direction(&self, cfg: &Configuration, k: usize) -> f64 {
+        let here = link_poses(self.robot, cfg);
+        let closest = self.moved[k]
+            .iter()
+            .filter_map(|&l| {
+                let hull = self.robot.links[l].hull.as_ref()?;
+                let (on_object, on_hull) = self.object.closest_points(hull, &here[l])?;
+                Some((l, on_object, on_hull))
+            })
+            .min_by(|a, b| (a.2 - a.1).norm().total_cmp(&(b.2 - b.1).norm()));
+        let Some((l, on_object, on_hull)) = closest else {
+            return 0.0;
+        };
+        let away = (on_hull - on_object).normalize();
+        let local = here[l].inverse_transform_point(&on_hull);
+        let dof = &self.robot.dofs[k];
+        let h = 1e-4;
+        for direction in [1.0, -1.0] {
+            let mut c = cfg.clone();
+            c.q[k] = (c.q[k] + direction * h).clamp(dof.lower, dof.upper);
+            let moved = link_poses(self.robot, &c)[l] * local - on_hull;
+            let approach = -away.dot(&moved);
+            if moved.norm() > 0.0 && approach >= CLOSING_SHARE * moved.norm() {
+                return direction;
+            }
+        }
+        0.0
+    }
+}
+
+/// Per joint variable, the links with hulls whose root path has a joint it drives.
+fn moved_links(robot: &Robot) -> Vec<Vec<usize>> {
+    let mut moved = vec![Vec::new(); robot.dofs.len()];
+    for (l, link) in robot.links.iter().enumerate() {
+        if link.hull.is_none() {
+            continue;
+        }
+        let mut drivers = Vec::new();
+        let mut joint = link.parent_joint;
+        while let Some(j) = joint {
+            if let Drive::Dof { dof, .. } = robot.joints[j].drive {
+                drivers.push(dof);
+            }
+            joint = robot.links[robot.joints[j].parent].parent_joint;
+        }
+        drivers.sort_unstable();
+        drivers.dedup();
+        for k in drivers {
+            moved[k].push(l);
+        }
+    }
+    moved
+}
+
+/// Per joint variable, its parallel neighbour: the nearest revolute joint variable up its chain
+/// when that one turns about a parallel axis at `poses` (the next flexion joint toward the palm
+/// in a planar finger), with +1 when increasing both turns the same way, -1 when opposite.
+fn parallel_neighbours(robot: &Robot, poses: &[Isometry3<f64>]) -> Vec<Option<(usize, f64)>> {
+    // A joint's axis in the world: the child frame turns about it, so it is fixed in that frame.
+    let world_axis = |j: usize| poses[robot.joints[j].child].rotation * robot.joints[j].axis;
+    robot
+        .dofs
+        .iter()
+        .enumerate()
+        .map(|(k, dof)| {
+            let joint = &robot.joints[dof.joint];
+            if joint.kind != JointKind::Revolute {
+                return None;
+            }
+            let mut up = robot.links[joint.parent].parent_joint;
+            while let Some(j) = up {
+                let above = &robot.joints[j];
+                if let (
+                    JointKind::Revolute,
+                    Drive::Dof {
+                        dof: a, multiplier, ..
+                    },
+                ) = (above.kind, above.drive)
+                {
+                    if a != k {
+                        let cos = world_axis(dof.joint).dot(&world_axis(j)) * multiplier.signum();
+                        return (cos.abs() >= PARALLEL_COS).then_some((a, cos.signum()));
+                    }
+                }
+                up = robot.links[above.parent].parent_joint;
+            }
+            None
+        })
+        .collect()
+}

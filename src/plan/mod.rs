@@ -1,0 +1,14 @@
+//! From a scene to a chosen grasp: everything prepared once ([`setup`]), the approaches of the
+//! multi-start search ([`approach`]), the driver of the SQP through the continuation
+//! ([`planner`]), the closing of the fingers ([`closing`]), which stage's grasp to keep
+//! ([`selection`]), the local search after the plan ([`refine`]), the whole run
+//! ([`pipeline`]) and the result file it writes ([`report`]).
+
+pub mod approach;
+pub mod closing;
+pub mod pipeline;
+pub mod planner;
+pub mod refine;
+pub mod report;
+pub mod selection;
+pub mod setup;

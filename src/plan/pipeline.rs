@@ -1,0 +1,360 @@
+//! One plan from a prepared scene to its result: the planner ([`Driver`]: IPCC's [`Ipcc`], or a
+//! baseline's), then the refinement, the collision figures and the evaluation of the kept
+//! grasp, gathered in the result file's [`PlanReport`]. The command line, the viewer, the
+//! batch and the benchmarks all go through it.
+
+use std::sync::atomic::AtomicBool;
+use std::sync::Mutex;
+use std::time::Duration;
+
+use crate::ipcc::kernel;
+use crate::ipcc::problem::{GraspProblem, Objective, ProblemError, QInf};
+use crate::ipcc::sqp::min;
+use crate::judge::{evaluate_grasp, Evaluation, EvaluationError, EvaluationParams, Judgement};
+use crate::model::kinematics::{link_poses, Configuration};
+use crate::model::robot::posture::PostureError;
+use crate::plan::approach::{self, Attempt};
+use crate::plan::planner::{Iterate, Outcome, PlanInput, Planner, Status};
+use crate::plan::refine::refine;
+use crate::plan::report::PlanReport;
+use crate::plan::selection::Judge;
+use crate::plan::setup::Setup;
+
+/// A planner: from a prepared scene to a planned grasp. `judge` ranks closed grasps (the
+/// stage ends, the approaches' grasps); `observer` sees every accepted iterate; `stop` ends the
+/// run at the end of an iteration (the outcome is then marked interrupted).
+pub trait Driver: Sync {
+    fn plan(
+        &self,
+        setup: &Setup,
+        judge: Judge,
+        stop: &AtomicBool,
+        observer: &mut dyn FnMut(&Iterate),
+    ) -> Result<Outcome, PlanError>;
+}
+
+/// The paper's planner: the SQP on Q_inf through the continuation, closing and stage
+/// selection, from each approach of the scene's search ([`plan_sqp`]).
+pub struct Ipcc;
+
+impl Driver for Ipcc {
+    fn plan(
+        &self,
+        setup: &Setup,
+        judge: Judge,
+        stop: &AtomicBool,
+        observer: &mut dyn FnMut(&Iterate),
+    ) -> Result<Outcome, PlanError> {
+        plan_sqp(setup, || q_inf_objective(setup), judge, stop, observer)
+    }
+}
+
+/// Why a plan could not be made.
+#[derive(Debug, thiserror::Error)]
+pub enum PlanError {
+    #[error("scene {scene}: {source}; open the hand or change `robot.joints`")]
+    Problem {
+        scene: String,
+        #[source]
+        source: ProblemError,
+    },
+    /// The annealing's posture space (`eigengrasps.toml` beside the URDF) cannot be used.
+    #[error(transparent)]
+    Posture(#[from] PostureError),
+}
+
+/// [`plan`] on a thread of rayon's pool, for a plan that has the machine to itself (the default
+/// command, `plan`, the viewer's planner, `bench plan`): its parallel sums then start on the
+/// planner's own thread while the other workers steal parts, instead of waiting for sleeping
+/// workers to wake. On the default plan 6.73 against 6.12 ms per iteration (means of twelve
+/// alternating runs of one binary, 9 of the 12 pairs in its favour; the kernel sums 3.85
+/// against 3.37 ms). The result is the same: no sum depends on the threads. Batch and sweep run
+/// their plans on `--jobs` threads of their own, which the pool's workers would limit.
+pub fn plan_on_the_pool(
+    setup: &Setup,
+    driver: &dyn Driver,
+    stop: &AtomicBool,
+    observer: &mut (dyn FnMut(&Iterate) + Send),
+) -> Result<PlanReport, PlanError> {
+    rayon::join(|| plan(setup, driver, stop, observer), || ()).0
+}
+
+/// Plans `setup` with `driver` and measures the result: the refinement about the planned grasp
+/// ([`refine`]), the collision figures and the evaluation of the kept grasp. `observer` sees
+/// every accepted iterate and `stop` ends the run at the end of an iteration.
+pub fn plan(
+    setup: &Setup,
+    driver: &dyn Driver,
+    stop: &AtomicBool,
+    observer: &mut dyn FnMut(&Iterate),
+) -> Result<PlanReport, PlanError> {
+    let judged = Judged::default();
+    // The refinement's iterates are numbered on from the plan's last one.
+    let mut last_iteration = 0;
+    let mut planning = |it: &Iterate| {
+        last_iteration = it.iteration;
+        observer(it)
+    };
+    // A stage that ends where the last one did (closeness, whose energy does not depend on
+    // alpha, ends most stages so) closes to the grasp judged before: its evaluation is reused.
+    let judge = |cfg: &Configuration| judged.judgement(setup, cfg);
+    let mut outcome = driver.plan(setup, &judge, stop, &mut planning)?;
+    if setup.scene.refine.states > 0 && outcome.status.is_finished() {
+        let planned = judge(&outcome.configuration);
+        let refinement = refine(
+            setup,
+            &mut outcome,
+            planned,
+            &judge,
+            stop,
+            &mut |it: &Iterate| {
+                let mut it = it.clone();
+                it.iteration += last_iteration;
+                observer(&it)
+            },
+        );
+        if refinement.improved > 0 {
+            measure_q_inf_final(setup, &mut outcome);
+        }
+        outcome.refinement = Some(refinement);
+    }
+    let tolerance = setup.scene.solver.contact_tolerance;
+    let metrics = setup.grasp_metrics(&outcome.configuration, tolerance);
+    let evaluation = match judged.take(&outcome.configuration) {
+        Some(evaluation) => Ok(evaluation),
+        None => evaluate_grasp(
+            &setup.robot,
+            &setup.object,
+            &outcome.configuration,
+            &EvaluationParams::from_scene(&setup.scene),
+        ),
+    };
+    Ok(PlanReport::new(setup, &outcome, &metrics, evaluation))
+}
+
+/// The evaluations a plan's judge made ([`evaluate_grasp`], with the scene's parameters), kept
+/// so that the kept grasp, which was judged already (as a stage end, or as an approach's final
+/// grasp), is not evaluated a second time for the result (Q1's 6-D hull and the hold test's
+/// conic programs: about 0.15 s on the default scene). Shared with the thread that
+/// judges the stage ends.
+#[derive(Default)]
+struct Judged(Mutex<Vec<(Configuration, Evaluation)>>);
+
+impl Judged {
+    /// Evaluates the grasp at `cfg`, and keeps the evaluation.
+    fn evaluate(&self, setup: &Setup, cfg: &Configuration) -> Result<Evaluation, EvaluationError> {
+        let params = EvaluationParams::from_scene(&setup.scene);
+        let evaluation = evaluate_grasp(&setup.robot, &setup.object, cfg, &params)?;
+        self.lock().push((cfg.clone(), evaluation.clone()));
+        Ok(evaluation)
+    }
+
+    /// The judgement of the grasp at `cfg`: from its evaluation when one was made, else
+    /// evaluated (and kept); a grasp that cannot be evaluated holds nothing.
+    fn judgement(&self, setup: &Setup, cfg: &Configuration) -> Judgement {
+        let made = self
+            .lock()
+            .iter()
+            .find(|(c, _)| c == cfg)
+            .map(|(_, e)| e.judgement());
+        made.unwrap_or_else(|| {
+            self.evaluate(setup, cfg)
+                .as_ref()
+                .map_or(Judgement::NOTHING, |e| e.judgement())
+        })
+    }
+
+    /// The evaluation made at exactly `cfg`, if any.
+    fn take(&self, cfg: &Configuration) -> Option<Evaluation> {
+        let mut kept = self.lock();
+        let at = kept.iter().position(|(c, _)| c == cfg)?;
+        Some(kept.swap_remove(at).1)
+    }
+
+    fn lock(&self) -> std::sync::MutexGuard<'_, Vec<(Configuration, Evaluation)>> {
+        // A judging thread that panicked has left whole entries or none.
+        self.0
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner())
+    }
+}
+
+/// The paper's objective for `setup`, at the scene's initial alpha.
+fn q_inf_objective(setup: &Setup) -> QInf<'_> {
+    let kernel = &setup.scene.kernel;
+    let evaluator = kernel::build(
+        kernel.method,
+        &setup.object_samples.points,
+        setup.params.continuation.alpha,
+        kernel.tolerance,
+    );
+    QInf::new(
+        evaluator,
+        &setup.hand_samples,
+        &setup.support,
+        setup.object_samples.area_per_sample(),
+    )
+}
+
+/// The SQP through the continuation, then the closing stage, on the objective `objective`
+/// makes; from each approach of the scene's search ([`crate::plan::approach`]) in turn until a grasp
+/// is enough ([`Judgement::is_enough`]: it holds in all six directions, in form closure, and
+/// envelops the object), or from every approach when the search is exhaustive, keeping the
+/// best judged. An interrupted approach ends the search, and the result is marked interrupted.
+pub fn plan_sqp<O: Objective>(
+    setup: &Setup,
+    objective: impl Fn() -> O,
+    judge: Judge,
+    stop: &AtomicBool,
+    observer: &mut dyn FnMut(&Iterate),
+) -> Result<Outcome, PlanError> {
+    let count = setup.scene.search.approaches;
+    if count <= 1 {
+        return plan_from(setup, &setup.initial, objective(), judge, stop, observer);
+    }
+    let approaches = approach::approaches(
+        &setup.robot,
+        &setup.object_shape,
+        setup.scene.object.size,
+        &setup.initial,
+        count,
+    );
+    let mut attempts: Vec<Attempt> = Vec::new();
+    let mut best: Option<(usize, Outcome)> = None;
+    let mut interrupted = false;
+    let (mut reported, mut iterations, mut total_time, mut kernel_time) =
+        (0, 0, Duration::ZERO, Duration::ZERO);
+    for (k, approach) in approaches.iter().enumerate() {
+        let mut opening = best.as_ref().map(|&(b, _)| {
+            let j = &attempts[b].judgement;
+            format!(
+                "approach {} of {} ({}): the best grasp so far holds in {} of 6 directions on {} \
+                 of {} fingers, {}",
+                k + 1,
+                approaches.len(),
+                approach.label,
+                j.directions_held,
+                j.fingers_touching,
+                j.fingers,
+                if j.form_closure {
+                    "in form closure"
+                } else {
+                    "by friction only"
+                }
+            )
+        });
+        // The viewer's timeline runs on through the approaches.
+        let offset = reported;
+        let mut numbered = |it: &Iterate| {
+            let mut it = it.clone();
+            it.iteration += offset;
+            if let Some(note) = opening.take() {
+                it.notes.insert(0, note);
+            }
+            reported = it.iteration;
+            observer(&it);
+        };
+        let outcome = plan_from(
+            setup,
+            &approach.initial,
+            objective(),
+            judge,
+            stop,
+            &mut numbered,
+        )?;
+        let judgement = match outcome.chosen {
+            Some(c) => outcome.candidates[c].judgement,
+            None => judge(&outcome.configuration),
+        };
+        iterations += outcome.iterations;
+        total_time += outcome.total_time;
+        kernel_time += outcome.kernel_time;
+        attempts.push(Attempt {
+            label: approach.label,
+            initial: approach.initial.clone(),
+            iterations: outcome.iterations,
+            judgement,
+        });
+        interrupted = outcome.status == Status::Interrupted;
+        if best
+            .as_ref()
+            .is_none_or(|&(b, _)| judgement.better_than(&attempts[b].judgement))
+        {
+            best = Some((k, outcome));
+        }
+        if interrupted || (judgement.is_enough() && !setup.scene.search.exhaustive) {
+            break;
+        }
+    }
+    let (chosen, mut outcome) = best.expect("the scene's own pose is always the first approach");
+    if interrupted {
+        outcome.status = Status::Interrupted;
+    }
+    outcome.chosen_approach = Some(chosen);
+    outcome.approaches = attempts;
+    outcome.iterations = iterations;
+    outcome.total_time = total_time;
+    outcome.kernel_time = kernel_time;
+    Ok(outcome)
+}
+
+/// One plan from `initial`: the SQP through the continuation, then the closing stage.
+fn plan_from<O: Objective>(
+    setup: &Setup,
+    initial: &Configuration,
+    objective: O,
+    judge: Judge,
+    stop: &AtomicBool,
+    observer: &mut dyn FnMut(&Iterate),
+) -> Result<Outcome, PlanError> {
+    let params = &setup.params;
+    let problem = GraspProblem::new(
+        &setup.robot,
+        &setup.object_shape,
+        &setup.barrier_points,
+        objective,
+        params.barrier,
+        initial,
+    )
+    .map_err(|source| PlanError::Problem {
+        scene: setup.scene.path.display().to_string(),
+        source,
+    })?;
+    let input = PlanInput {
+        initial,
+        directions: &setup.directions,
+        object_points: &setup.object_samples.points,
+        object_normals: &setup.object_samples.normals,
+        judge: setup.scene.closing.keep_best.then_some(judge),
+    };
+    Ok(Planner::new(input, params.clone(), problem).run(stop, observer))
+}
+
+/// The Q_inf fields of an outcome whose objective was not Q_inf, measured at its initial and
+/// final configurations as IPCC's are (the scene's alpha, and the outcome's last alpha): the
+/// paper compares the methods "in terms of the Q_inf metric for fairness".
+pub fn measure_q_inf(setup: &Setup, outcome: &mut Outcome) {
+    let mut objective = q_inf_objective(setup);
+    let alpha = setup.params.continuation.alpha;
+    outcome.q_inf_initial = q_inf_at(setup, &mut objective, &outcome.initial, alpha);
+    measure_q_inf_final_with(setup, &mut objective, outcome);
+}
+
+/// The final Q_inf fields of an outcome, measured at its configuration (after the refinement
+/// moved it, say).
+fn measure_q_inf_final(setup: &Setup, outcome: &mut Outcome) {
+    measure_q_inf_final_with(setup, &mut q_inf_objective(setup), outcome);
+}
+
+fn measure_q_inf_final_with(setup: &Setup, objective: &mut QInf, outcome: &mut Outcome) {
+    let cfg = &outcome.configuration;
+    outcome.q_inf_final = q_inf_at(setup, objective, cfg, setup.params.continuation.alpha);
+    outcome.q_inf_final_alpha = q_inf_at(setup, objective, cfg, outcome.alpha_final);
+}
+
+/// Q_inf (paper units) of the grasp at `cfg` with kernel width `alpha`, m^2.
+fn q_inf_at(setup: &Setup, objective: &mut QInf, cfg: &Configuration, alpha: f64) -> f64 {
+    objective.set_alpha(alpha);
+    let (g, _) = objective.evaluate(&link_poses(&setup.robot, cfg));
+    min(&g).0 * objective.scale()
+}

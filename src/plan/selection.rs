@@ -1,0 +1,48 @@
+//! Which grasp of a plan to keep: the end of every alpha stage, closed and judged.
+//!
+//! Each stage of the continuation ends where the SQP cannot improve `Q_inf` at that kernel
+//! width. A wide kernel rewards reaching round the object, a narrow one the contacts
+//! themselves; which stage's grasp, once the fingers close onto the object
+//! ([`crate::plan::closing`]), holds the object best differs from object to object (on the bundled
+//! scenes the last stage is not always the best). So the planner closes the fingers at the end
+//! of every stage and keeps the grasp its [`Judge`] ranks highest, the last stage on a tie. The
+//! judge is the project's evaluation of a grasp ([`crate::judge::evaluate_grasp`]: the static
+//! hold test, whether the hand envelops the object, then the weight margin and Q1); the planner
+//! core only sees its ranking. The multi-start search ([`crate::plan::approach`]) ranks its
+//! approaches' grasps the same way.
+
+use crate::judge::Judgement;
+use crate::model::kinematics::Configuration;
+use crate::plan::closing::DofClosing;
+
+/// Judges the grasp at a closed configuration (from another thread too: the planner judges
+/// its stage ends while the SQP goes on).
+pub type Judge<'a> = &'a (dyn Fn(&Configuration) -> Judgement + Sync);
+
+/// A stage end after closing, with its judgement.
+#[derive(Clone, Debug)]
+pub struct Candidate {
+    /// The kernel width of the stage, m^2.
+    pub alpha: f64,
+    /// Accepted SQP iterations when the stage ended.
+    pub iteration: usize,
+    pub judgement: Judgement,
+    /// The closed grasp and what the closing did per joint variable.
+    pub configuration: Configuration,
+    pub closing: Vec<DofClosing>,
+}
+
+/// The index of the candidate to keep: the best judged, the later one on a tie; `None` for no
+/// candidates.
+pub fn best(candidates: &[Candidate]) -> Option<usize> {
+    (0..candidates.len()).reduce(|kept, i| {
+        if candidates[kept]
+            .judgement
+            .better_than(&candidates[i].judgement)
+        {
+            kept
+        } else {
+            i
+        }
+    })
+}

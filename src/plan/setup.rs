@@ -1,0 +1,280 @@
+//! Everything a run needs, prepared once from a scene: the robot with its link hulls and
+//! samples, the normalised object with its samples (for the objective and, denser, for the
+//! barrier), the wrench directions and their support table, the initial configuration, and the
+//! planner's parameters. The planner reads only what is prepared here.
+
+use std::time::{Duration, Instant};
+
+use nalgebra::Point3;
+
+use crate::ipcc::continuation::Schedule;
+use crate::ipcc::problem::BarrierSettings;
+use crate::ipcc::sqp::{SqpSettings, TrustBox};
+use crate::ipcc::wrench::{support_table, SupportTable, WrenchDirections};
+use crate::judge::GraspMetrics;
+use crate::model::collision::ObjectShape;
+use crate::model::kinematics::{link_poses, Configuration};
+use crate::model::mesh::{self, MeshError, NormalizedMesh, SurfaceSamples, TriMesh};
+use crate::model::robot::{Robot, RobotError};
+use crate::model::scene::{DirectionSet, Scene, SceneError};
+use crate::plan::closing::ClosingSettings;
+use crate::plan::planner::{PlanParams, Stall};
+
+/// A scene with its files loaded and its surfaces sampled.
+pub struct Setup {
+    pub scene: Scene,
+    pub robot: Robot,
+    /// Per link (indexed like `robot.links`), the hull's Poisson-disk samples in the link frame.
+    pub hand_samples: Vec<Option<SurfaceSamples>>,
+    /// The object mesh in the planning frame (centred, scaled to `object.size`, outward).
+    pub object: NormalizedMesh,
+    /// Poisson-disk samples of the object surface in the planning frame.
+    pub object_samples: SurfaceSamples,
+    /// The object barrier's own, denser samples (spacing `max(d0, r / 2)`), planning frame.
+    pub barrier_points: Vec<Point3<f64>>,
+    /// The wrench directions `w_o^d` (Eq. 1).
+    pub directions: WrenchDirections,
+    /// `g_d(x)` of every direction at every object sample (Eq. 5).
+    pub support: SupportTable,
+    pub initial: Configuration,
+    /// The planner's parameters, from the scene.
+    pub params: PlanParams,
+    /// The object mesh prepared for the independent collision check.
+    pub object_shape: ObjectShape,
+    /// The smallest distance (m) between the object mesh and a link hull at the initial pose,
+    /// and that link's index.
+    pub initial_clearance: (f64, usize),
+    pub timing: SetupTiming,
+}
+
+/// Wall-clock time of each loading step.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct SetupTiming {
+    pub robot_load: Duration,
+    pub robot_sampling: Duration,
+    pub object_load: Duration,
+    pub object_sampling: Duration,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum SetupError {
+    #[error(transparent)]
+    Scene(#[from] SceneError),
+    #[error(transparent)]
+    Robot(#[from] RobotError),
+    #[error("object mesh (scene field `object.mesh`): {0}")]
+    Object(#[from] MeshError),
+    #[error("scene {scene}: the initial pose is in collision: {links}; move the hand away from the object (`robot.base_translation`) or open it (`robot.joints`)")]
+    InitialCollision { scene: String, links: String },
+}
+
+impl Setup {
+    /// Loads the scene's robot and object and samples both at the scene's radius and seed.
+    pub fn load(scene: Scene) -> Result<Setup, SetupError> {
+        let mut timing = SetupTiming::default();
+        let clock = Instant::now();
+        let robot = Robot::load(&scene.robot.urdf)?;
+        timing.robot_load = clock.elapsed();
+
+        let initial = initial_configuration(&scene, &robot)?;
+
+        let clock = Instant::now();
+        let hand_samples = robot.sample_hulls(scene.sampling.radius, scene.seed)?;
+        timing.robot_sampling = clock.elapsed();
+
+        let clock = Instant::now();
+        let mesh_path = scene.object.mesh.display().to_string();
+        let object = mesh::normalize(&TriMesh::load(&scene.object.mesh)?, scene.object.size)
+            .map_err(|e| e.with_origin(&mesh_path))?;
+        timing.object_load = clock.elapsed();
+
+        let clock = Instant::now();
+        let object_samples = mesh::poisson_disk(&object.mesh, scene.sampling.radius, scene.seed)
+            .map_err(|e| e.with_origin(&mesh_path))?;
+        // The barrier's samples are denser: between two of them a surface of curvature radius
+        // R bulges by about spacing^2 / (2 R), far less than d0 for any part a hand can hold,
+        // so the barrier sees the surface the exact check tests.
+        let spacing = scene.object_d0().max(scene.sampling.radius / 2.0);
+        let barrier_points = mesh::poisson_disk(&object.mesh, spacing, scene.seed)
+            .map_err(|e| e.with_origin(format!("{mesh_path} (barrier samples)")))?
+            .points;
+        timing.object_sampling = clock.elapsed();
+        let directions = match scene.wrench.directions {
+            DirectionSet::Sphere => WrenchDirections::sphere(scene.wrench.count),
+            DirectionSet::Force98 => WrenchDirections::force98(),
+        };
+        let support = support_table(
+            &directions,
+            &object_samples.points,
+            &object_samples.normals,
+            scene.wrench.friction,
+            scene.wrench.torque_length,
+        );
+        let object_shape = ObjectShape::new(&object.mesh)
+            .map_err(|e| SetupError::Object(e.with_origin(&mesh_path)))?;
+        let initial_clearance = initial_clearance(&scene, &robot, &object_shape, &initial)?;
+
+        Ok(Setup {
+            params: plan_params(&scene),
+            scene,
+            robot,
+            hand_samples,
+            object,
+            object_samples,
+            barrier_points,
+            directions,
+            support,
+            initial,
+            object_shape,
+            initial_clearance,
+            timing,
+        })
+    }
+
+    /// The collision and contact figures of the grasp at `cfg` ([`GraspMetrics::measure`]
+    /// against this scene's object and samples); links within `tolerance` (m) touch.
+    pub fn grasp_metrics(&self, cfg: &Configuration, tolerance: f64) -> GraspMetrics {
+        GraspMetrics::measure(
+            &self.robot,
+            &self.object_shape,
+            &self.object_samples.points,
+            cfg,
+            tolerance,
+        )
+    }
+
+    /// Total number of hand samples over all links.
+    pub fn hand_sample_count(&self) -> usize {
+        self.hand_samples
+            .iter()
+            .flatten()
+            .map(SurfaceSamples::len)
+            .sum()
+    }
+}
+
+/// The smallest distance between the object mesh and a link hull at the initial pose, and that
+/// link; an error naming every link that already penetrates the object.
+fn initial_clearance(
+    scene: &Scene,
+    robot: &Robot,
+    object: &ObjectShape,
+    initial: &Configuration,
+) -> Result<(f64, usize), SetupError> {
+    let clearance = object.hand_clearance(robot, &link_poses(robot, initial));
+    let colliding: Vec<String> = robot
+        .links
+        .iter()
+        .zip(&clearance)
+        .filter_map(|(link, c)| {
+            c.filter(|c| c.intersects).map(|c| {
+                format!(
+                    "link `{}` penetrates the object by {:.1} mm",
+                    link.name,
+                    c.penetration * 1e3
+                )
+            })
+        })
+        .collect();
+    if !colliding.is_empty() {
+        return Err(SetupError::InitialCollision {
+            scene: scene.path.display().to_string(),
+            links: colliding.join(", "),
+        });
+    }
+    Ok(clearance
+        .iter()
+        .enumerate()
+        .filter_map(|(i, c)| c.map(|c| (c.distance, i)))
+        .fold((f64::INFINITY, 0), |a, b| if b.0 < a.0 { b } else { a }))
+}
+
+/// The planner's parameters from the scene's fields.
+pub fn plan_params(scene: &Scene) -> PlanParams {
+    let s = &scene.solver;
+    PlanParams {
+        continuation: Schedule {
+            alpha: scene.kernel.alpha,
+            alpha_min: scene.alpha_min(),
+            shrink: scene.kernel.alpha_shrink,
+            stage_iterations: scene.kernel.alpha_stage_iterations,
+        },
+        barrier: BarrierSettings {
+            object_d0: scene.object_d0(),
+            self_d0: scene.barrier.self_d0,
+            weight: scene.barrier.weight,
+        },
+        sqp: SqpSettings {
+            armijo: s.armijo,
+            backtrack: s.backtrack,
+            merit_gamma: s.merit_gamma,
+            tolerance: s.tolerance,
+            max_hessian_condition: s.max_hessian_condition,
+            trust: TrustBox {
+                translation: s.max_step_translation,
+                rotation: s.max_step_rotation,
+                joint: s.max_step_joint,
+            },
+        },
+        max_iterations: s.max_iterations,
+        friction: scene.wrench.friction,
+        torque_length: scene.wrench.torque_length,
+        stall: (s.stall_window > 0).then_some(Stall {
+            window: s.stall_window,
+            tolerance: s.stall_tolerance,
+        }),
+        closing: scene.closing.enabled.then_some(ClosingSettings {
+            step: scene.closing.step,
+            contact_gap: scene.closing.contact_gap,
+        }),
+    }
+}
+
+/// The scene's initial base pose and joint values; joints it does not name start at their
+/// default ([`crate::model::robot::Dof::default_value`]). Names must be independent joints of the
+/// robot and values inside their bounds.
+pub fn initial_configuration(scene: &Scene, robot: &Robot) -> Result<Configuration, SceneError> {
+    let mut q = robot.default_dofs();
+    for (name, value) in &scene.robot.joints {
+        let field = format!("robot.joints.{name}");
+        let Some(joint) = robot.joint_index(name) else {
+            let names: Vec<&str> = robot.dofs.iter().map(|d| d.name.as_str()).collect();
+            return Err(scene.field_error(
+                field,
+                format!(
+                    "names no joint of the robot `{}`: it has no joint `{name}`; its independent \
+                     joints are: {}",
+                    robot.name,
+                    names.join(", ")
+                ),
+            ));
+        };
+        let Some(dof) = robot.dofs.iter().position(|d| d.joint == joint) else {
+            let j = &robot.joints[joint];
+            let why = match &j.mimics {
+                Some(leader) => format!("it mimics `{leader}`: set `{leader}` instead"),
+                None => "it does not move (fixed, or its limits leave no range)".to_string(),
+            };
+            return Err(scene.field_error(
+                field,
+                format!("names joint `{name}`, which is not an independent joint: {why}"),
+            ));
+        };
+        let d = &robot.dofs[dof];
+        if *value < d.lower || *value > d.upper {
+            return Err(scene.field_error(
+                field,
+                format!(
+                    "= {value} is outside the joint's bounds [{}, {}] (rad or m; mimic joints \
+                     narrow a joint's own limits)",
+                    d.lower, d.upper
+                ),
+            ));
+        }
+        q[dof] = *value;
+    }
+    Ok(Configuration {
+        base: scene.robot.base_pose,
+        q,
+    })
+}
