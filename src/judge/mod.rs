@@ -7,7 +7,10 @@
 //!   gravity along the six axis directions with exact friction cones and the URDF's effort
 //!   limits ([`hold`]), and form closure: whether the contacts hold the object without
 //!   friction. "A grasp is worth what it holds."
-//! - [`result_file`]: the same from a result file, written by the planner or by hand.
+//! - [`result_file`]: the same from a result file, written by the planner or by hand;
+//! - [`Judgement`]: how a judge ranks grasps (directions held, form closure, envelopment,
+//!   weight margin, Q1), the order the planner keeps its grasps by;
+//! - [`export`]: the grasp as a MuJoCo scene, for a physics simulation to judge.
 
 mod clearance;
 pub mod contacts;

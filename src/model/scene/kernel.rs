@@ -90,7 +90,10 @@ impl fmt::Display for KernelMethod {
 
 /// A kernel method name that is none of [`KernelMethod::ALL`].
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
-#[error("unknown kernel method `{0}`; the methods are: auto, brute, grid, fgt, hybrid")]
+#[error(
+    "unknown kernel method `{0}`; the methods are: {names}",
+    names = KernelMethod::ALL.map(KernelMethod::name).join(", ")
+)]
 pub struct UnknownKernelMethod(pub String);
 
 impl FromStr for KernelMethod {

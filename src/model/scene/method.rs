@@ -41,7 +41,10 @@ impl std::fmt::Display for PlanMethod {
 
 /// A planner name that is none of [`PlanMethod::ALL`].
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
-#[error("unknown method `{0}`: use one of ipcc, closeness, anneal")]
+#[error(
+    "unknown method `{0}`: use one of {names}",
+    names = PlanMethod::ALL.map(PlanMethod::name).join(", ")
+)]
 pub struct UnknownPlanMethod(pub String);
 
 impl std::str::FromStr for PlanMethod {
