@@ -8,8 +8,9 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Mutex;
 
 use super::output::{check_writable, create_folder, write_report};
+use super::overrides::count_flag;
 use super::summary::{self, write_summary, ErrorRecord, SummaryRow, ERROR_SUFFIX, RESULT_SUFFIX};
-use super::{catch_interrupts, exit, load, Error, Overrides, INTERRUPTED};
+use super::{catch_interrupts, exit, load, Error, OverrideError, Overrides, INTERRUPTED};
 use crate::baselines;
 use crate::model::scene::PlanMethod;
 use crate::util::atomic_write::write_atomically;
@@ -262,7 +263,7 @@ fn plan_job(
     options: &BatchOptions,
     stop: &AtomicBool,
 ) -> Result<(), Error> {
-    let mut setup = load(&job.scene, &job.overrides)?;
+    let mut setup = load(&job.scene, &job.overrides, options.jobs)?;
     setup.scene.name = job.name.clone();
     check_writable(result_path)?;
     let report = if options.save_rrd {
@@ -316,6 +317,9 @@ pub struct BatchArgs {
     pub overrides: Overrides,
 }
 
+/// The most plans `--jobs` runs at once.
+pub const MAX_JOBS: usize = 256;
+
 /// How the runs of `batch` and `sweep` go.
 #[derive(clap::Args, Debug)]
 pub struct RunFlags {
@@ -333,21 +337,24 @@ pub struct RunFlags {
 
 impl RunFlags {
     /// The batch options of these flags, into the folder `out`.
-    pub fn options(self, out: PathBuf) -> BatchOptions {
-        BatchOptions {
+    pub fn options(self, out: PathBuf) -> Result<BatchOptions, OverrideError> {
+        let jobs = match self.jobs {
+            Some(n) => count_flag("--jobs", n, (1, MAX_JOBS), "plans at once, each in memory")?,
+            None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+        };
+        Ok(BatchOptions {
             out,
-            jobs: self
-                .jobs
-                .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
+            jobs,
             save_rrd: self.save_rrd,
             force: self.force,
-        }
+        })
     }
 }
 
 /// Plans the (sharded) scene list with each method and writes the summary.
 pub fn run(args: BatchArgs) -> Result<u8, Error> {
-    let options = args.runs.options(args.out);
+    args.overrides.check()?;
+    let options = args.runs.options(args.out)?;
     let scenes = match args.shard {
         Some(text) => Shard::parse(&text, |v| std::env::var(v).ok())?.select(&args.scenes),
         None => args.scenes,

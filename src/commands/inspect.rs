@@ -41,7 +41,7 @@ pub fn run(args: InspectArgs) -> Result<u8, Error> {
         };
         inspect_urdf(&path, radius, seed.unwrap_or(0))?
     } else {
-        describe_setup(&load(&path, &overrides)?)
+        describe_setup(&load(&path, &overrides, 1)?)
     };
     print!("{report}");
     Ok(exit::SUCCESS)

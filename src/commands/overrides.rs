@@ -3,7 +3,8 @@
 use std::path::Path;
 
 use super::Error;
-use crate::model::scene::{KernelMethod, PlanMethod, Scene};
+use crate::model::scene::{KernelMethod, PlanMethod, Scene, MAX_ITERATIONS, MAX_REFINE_STATES};
+use crate::plan::memory::{MemoryBudget, DEFAULT_MEMORY_BUDGET_GIB};
 use crate::plan::setup::Setup;
 
 /// Command-line values that win over the scene's, for tuning.
@@ -36,15 +37,34 @@ pub struct Overrides {
     /// the first that is enough (sets `search.exhaustive`).
     #[arg(long = "search-all")]
     pub search_all: bool,
+    /// The memory one plan may take, GiB (default 8; a batch shares it among its --jobs): a
+    /// scene whose samples, support table or meshes would take more is refused before they
+    /// are allocated.
+    #[arg(
+        long = "memory-budget",
+        value_name = "GIB",
+        allow_negative_numbers = true
+    )]
+    pub memory_budget: Option<f64>,
 }
 
 /// A command-line value that cannot be used.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{flag} {value}: give a finite value > 0 in {unit}")]
-pub struct OverrideError {
-    pub flag: &'static str,
-    pub value: f64,
-    pub unit: &'static str,
+pub enum OverrideError {
+    #[error("{flag} {value}: give a finite value > 0 in {unit}")]
+    NotPositive {
+        flag: &'static str,
+        value: f64,
+        unit: &'static str,
+    },
+    #[error("{flag} {value}: give a whole number from {min} to {max} ({why})")]
+    OutOfRange {
+        flag: &'static str,
+        value: usize,
+        min: usize,
+        max: usize,
+        why: &'static str,
+    },
 }
 
 /// `value` if it is finite and positive, else the error naming the flag and its unit.
@@ -56,22 +76,72 @@ pub fn positive_flag(
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
-        Err(OverrideError { flag, value, unit })
+        Err(OverrideError::NotPositive { flag, value, unit })
+    }
+}
+
+/// `value` if it lies in `min..=max`, else the error naming the flag, the range and `why`.
+pub fn count_flag(
+    flag: &'static str,
+    value: usize,
+    (min, max): (usize, usize),
+    why: &'static str,
+) -> Result<usize, OverrideError> {
+    if (min..=max).contains(&value) {
+        Ok(value)
+    } else {
+        Err(OverrideError::OutOfRange {
+            flag,
+            value,
+            min,
+            max,
+            why,
+        })
     }
 }
 
 impl Overrides {
+    /// Checks every value against its range; a batch or sweep checks before its first plan,
+    /// not once per scene.
+    pub fn check(&self) -> Result<(), OverrideError> {
+        self.memory_budget()?;
+        if let Some(n) = self.max_iterations {
+            let why = "a bound on the planning time";
+            count_flag("--max-iters", n, (0, MAX_ITERATIONS), why)?;
+        }
+        if let Some(a) = self.alpha {
+            positive_flag("--alpha", a, "m^2")?;
+        }
+        if let Some(r) = self.radius {
+            positive_flag("--radius", r, "m")?;
+        }
+        if let Some(states) = self.refine_states {
+            let why = "a bound on the refinement's time; 0 switches it off";
+            count_flag("--refine-states", states, (0, MAX_REFINE_STATES), why)?;
+        }
+        Ok(())
+    }
+
+    /// The memory budget of one plan ([`MemoryBudget`], `--memory-budget`).
+    pub fn memory_budget(&self) -> Result<MemoryBudget, OverrideError> {
+        let gib = match self.memory_budget {
+            Some(g) => positive_flag("--memory-budget", g, "GiB")?,
+            None => DEFAULT_MEMORY_BUDGET_GIB,
+        };
+        Ok(MemoryBudget::gib(gib))
+    }
+
     /// Applies the overrides to a loaded scene; a bad value is an error naming the flag.
     pub fn apply(&self, scene: &mut Scene) -> Result<(), OverrideError> {
-        let positive = positive_flag;
+        self.check()?;
         if let Some(n) = self.max_iterations {
             scene.solver.max_iterations = n;
         }
         if let Some(a) = self.alpha {
-            scene.kernel.alpha = positive("--alpha", a, "m^2")?;
+            scene.kernel.alpha = a;
         }
         if let Some(r) = self.radius {
-            scene.sampling.radius = positive("--radius", r, "m")?;
+            scene.sampling.radius = r;
         }
         if let Some(s) = self.seed {
             scene.seed = s;
@@ -92,9 +162,11 @@ impl Overrides {
     }
 }
 
-/// Loads and prepares the scene file `path` with the overrides applied.
-pub fn load(path: &Path, overrides: &Overrides) -> Result<Setup, Error> {
+/// Loads and prepares the scene file `path` with the overrides applied, within the
+/// `--memory-budget` shared by `plans_at_once` plans.
+pub fn load(path: &Path, overrides: &Overrides, plans_at_once: usize) -> Result<Setup, Error> {
     let mut scene = Scene::load(path)?;
     overrides.apply(&mut scene)?;
-    Ok(Setup::load(scene)?)
+    let budget = overrides.memory_budget()?.share(plans_at_once);
+    Ok(Setup::load_within(scene, budget)?)
 }

@@ -57,7 +57,7 @@ pub(super) fn load_for_planning(
     out: Option<PathBuf>,
     overrides: &Overrides,
 ) -> Result<(Setup, PathBuf), Error> {
-    let setup = load(scene, overrides)?;
+    let setup = load(scene, overrides, 1)?;
     let out = match out {
         Some(path) => path,
         None => default_output(&setup.scene.name, ".result.json")?,

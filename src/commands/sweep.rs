@@ -15,6 +15,9 @@ use super::{Error, Overrides};
 use crate::model::scene::PlanMethod;
 use crate::util::atomic_write::write_atomically;
 
+/// The most runs one sweep plans (alpha values times radii).
+pub const MAX_SWEEP_RUNS: usize = 1000;
+
 /// The radius of relative density 1 (the paper's `r = 0.01 / k` m).
 pub const UNIT_DENSITY_RADIUS: f64 = 0.01;
 
@@ -62,6 +65,13 @@ pub struct SweepArgs {
     /// `search.exhaustive`).
     #[arg(long = "search-all")]
     pub search_all: bool,
+    /// The memory the sweep's plans at once may take together, GiB (default 8).
+    #[arg(
+        long = "memory-budget",
+        value_name = "GIB",
+        allow_negative_numbers = true
+    )]
+    pub memory_budget: Option<f64>,
 }
 
 /// Plans the grid of runs as a batch, writes the summary and the plots.
@@ -73,13 +83,15 @@ pub fn run(args: SweepArgs) -> Result<u8, Error> {
         method: args.method,
         refine_states: args.refine_states,
         search_all: args.search_all,
+        memory_budget: args.memory_budget,
         ..Overrides::default()
     };
+    base.check()?;
     let runs = grid.jobs(&args.scene, &base);
     let out = args.out.unwrap_or_else(|| {
         Path::new(OUTPUT_FOLDER).join(format!("sweep-{}", scene_name(&args.scene)))
     });
-    let options = args.runs.options(out);
+    let options = args.runs.options(out)?;
     let rows = batch::run_with_progress(&runs, &options)?;
     for path in plot(&rows, &grid, &options.out)? {
         println!("plot: {}", path.display());
@@ -102,6 +114,10 @@ pub enum SweepError {
     Value(#[from] OverrideError),
     #[error("--alpha and --radius need at least one value each")]
     Empty,
+    #[error(
+        "--alpha and --radius give {runs} runs: give at most {MAX_SWEEP_RUNS} (each is a plan)"
+    )]
+    TooManyRuns { runs: usize },
     #[error("cannot draw {}: {message}", path.display())]
     Plot { path: PathBuf, message: String },
     #[error("cannot write {}: {source}", path.display())]
@@ -116,6 +132,10 @@ impl Grid {
     pub fn new(alphas: &[f64], radii: &[f64]) -> Result<Grid, SweepError> {
         if alphas.is_empty() || radii.is_empty() {
             return Err(SweepError::Empty);
+        }
+        let runs = alphas.len().saturating_mul(radii.len());
+        if runs > MAX_SWEEP_RUNS {
+            return Err(SweepError::TooManyRuns { runs });
         }
         let alphas = alphas
             .iter()

@@ -1,4 +1,5 @@
-//! From a scene to a chosen grasp: everything prepared once ([`setup`]), the approaches of the
+//! From a scene to a chosen grasp: everything prepared once ([`setup`]) within a memory
+//! budget ([`memory`]), the approaches of the
 //! multi-start search ([`approach`]), the driver of the SQP through the continuation
 //! ([`planner`]), the closing of the fingers ([`closing`]), which stage's grasp to keep
 //! ([`selection`]), the local search after the plan ([`refine`]), the whole run
@@ -6,6 +7,7 @@
 
 pub mod approach;
 pub mod closing;
+pub mod memory;
 pub mod pipeline;
 pub mod planner;
 pub mod refine;

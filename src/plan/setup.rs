@@ -14,10 +14,13 @@ use crate::ipcc::wrench::{support_table, SupportTable, WrenchDirections};
 use crate::judge::GraspMetrics;
 use crate::model::collision::ObjectShape;
 use crate::model::kinematics::{link_poses, Configuration};
-use crate::model::mesh::{self, MeshError, NormalizedMesh, SurfaceSamples, TriMesh};
+use crate::model::mesh::{
+    self, expected_samples, MeshError, NormalizedMesh, SurfaceSamples, TriMesh,
+};
 use crate::model::robot::{Robot, RobotError};
 use crate::model::scene::{DirectionSet, Scene, SceneError};
 use crate::plan::closing::ClosingSettings;
+use crate::plan::memory::{MemoryBudget, MemoryError, SampleCounts};
 use crate::plan::planner::{PlanParams, Stall};
 
 /// A scene with its files loaded and its surfaces sampled.
@@ -64,13 +67,34 @@ pub enum SetupError {
     Robot(#[from] RobotError),
     #[error("object mesh (scene field `object.mesh`): {0}")]
     Object(#[from] MeshError),
+    #[error("scene {scene}: {source}")]
+    Memory {
+        scene: String,
+        #[source]
+        source: MemoryError,
+    },
     #[error("scene {scene}: the initial pose is in collision: {links}; move the hand away from the object (`robot.base_translation`) or open it (`robot.joints`)")]
     InitialCollision { scene: String, links: String },
 }
 
 impl Setup {
-    /// Loads the scene's robot and object and samples both at the scene's radius and seed.
+    /// Loads the scene's robot and object and samples both at the scene's radius and seed,
+    /// within the default memory budget.
     pub fn load(scene: Scene) -> Result<Setup, SetupError> {
+        Setup::load_within(scene, MemoryBudget::default())
+    }
+
+    /// [`Setup::load`] within `budget`: the files and the samples, support table and kernel
+    /// moments they will make are estimated before they are read or allocated.
+    pub fn load_within(scene: Scene, budget: MemoryBudget) -> Result<Setup, SetupError> {
+        let over = |source| SetupError::Memory {
+            scene: scene.path.display().to_string(),
+            source,
+        };
+        budget
+            .check_file(&scene.robot.urdf, "robot.urdf")
+            .and_then(|()| budget.check_file(&scene.object.mesh, "object.mesh"))
+            .map_err(over)?;
         let mut timing = SetupTiming::default();
         let clock = Instant::now();
         let robot = Robot::load(&scene.robot.urdf)?;
@@ -87,6 +111,7 @@ impl Setup {
         let object = mesh::normalize(&TriMesh::load(&scene.object.mesh)?, scene.object.size)
             .map_err(|e| e.with_origin(&mesh_path))?;
         timing.object_load = clock.elapsed();
+        check_sample_memory(&scene, &robot, &object, budget).map_err(over)?;
 
         let clock = Instant::now();
         let object_samples = mesh::poisson_disk(&object.mesh, scene.sampling.radius, scene.seed)
@@ -94,7 +119,7 @@ impl Setup {
         // The barrier's samples are denser: between two of them a surface of curvature radius
         // R bulges by about spacing^2 / (2 R), far less than d0 for any part a hand can hold,
         // so the barrier sees the surface the exact check tests.
-        let spacing = scene.object_d0().max(scene.sampling.radius / 2.0);
+        let spacing = barrier_spacing(&scene);
         let barrier_points = mesh::poisson_disk(&object.mesh, spacing, scene.seed)
             .map_err(|e| e.with_origin(format!("{mesh_path} (barrier samples)")))?
             .points;
@@ -228,6 +253,50 @@ pub fn plan_params(scene: &Scene) -> PlanParams {
             contact_gap: scene.closing.contact_gap,
         }),
     }
+}
+
+/// The spacing of the object barrier's samples, m: `max(d0, r / 2)`.
+fn barrier_spacing(scene: &Scene) -> f64 {
+    scene.object_d0().max(scene.sampling.radius / 2.0)
+}
+
+/// Checks the samples, support table and kernel moments the scene will make against
+/// `budget`, from the expected sample counts, before any is allocated.
+fn check_sample_memory(
+    scene: &Scene,
+    robot: &Robot,
+    object: &NormalizedMesh,
+    budget: MemoryBudget,
+) -> Result<(), MemoryError> {
+    let r = scene.sampling.radius;
+    let area = object.mesh.area();
+    let hulls: Vec<f64> = robot
+        .links
+        .iter()
+        .filter_map(|l| l.hull.as_ref().map(|h| h.mesh.area()))
+        .collect();
+    let counts = SampleCounts {
+        object: expected_samples(area, r),
+        barrier: expected_samples(area, barrier_spacing(scene)),
+        hand: hulls.iter().map(|&a| expected_samples(a, r)).sum(),
+        links: hulls.len(),
+    };
+    let directions = scene.wrench.count;
+    let (samples, support, moments) = counts.bytes(directions);
+    let what = format!(
+        "sampling the object at r = {r} m (about {:.3e} samples, {:.3e} for the barrier) and \
+         the hand ({:.3e}), with a support table of {directions} directions and the kernel \
+         moments of {} links",
+        counts.object, counts.barrier, counts.hand, counts.links
+    );
+    let mut fix = format!(
+        "raise `sampling.radius` (now {r} m) or lower `object.size` (now {} m)",
+        scene.object.size
+    );
+    if support >= samples.max(moments) {
+        fix = format!("lower `wrench.count` (now {directions}), {fix}");
+    }
+    budget.check(samples + support + moments, &what, &fix)
 }
 
 /// The scene's initial base pose and joint values; joints it does not name start at their

@@ -29,7 +29,7 @@ fn file_names(paths: &[PathBuf]) -> Vec<String> {
 /// Loads `path` as the command line does and checks its initial pose: no link in the object, no
 /// two links in each other, the closest link 5 to 25 mm from the object mesh.
 fn check_initial_pose(path: &Path, overrides: &Overrides) -> grasp_viz::plan::setup::Setup {
-    let setup = commands::load(path, overrides).unwrap_or_else(|e| panic!("{e}"));
+    let setup = commands::load(path, overrides, 1).unwrap_or_else(|e| panic!("{e}"));
     let metrics = setup.grasp_metrics(&setup.initial, 1e-3);
     let (distance, link) = setup.initial_clearance;
     let name = path.display();

@@ -8,6 +8,7 @@ mod approach;
 mod barrier;
 mod baselines;
 mod batch;
+mod budgets;
 mod bundled;
 mod closing;
 mod collision;

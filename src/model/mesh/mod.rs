@@ -12,7 +12,9 @@ mod poisson;
 
 pub use error::MeshError;
 pub use normalize::{normalize, CentreKind, NormalizedMesh};
-pub use poisson::{poisson_disk, SurfaceSamples, EXPECTED_AREA_PER_SAMPLE_FACTOR};
+pub use poisson::{
+    expected_samples, poisson_disk, SurfaceSamples, EXPECTED_AREA_PER_SAMPLE_FACTOR,
+};
 
 use nalgebra::{Isometry3, Point3, Unit, Vector3};
 

@@ -27,6 +27,12 @@ const DARTS_PER_R2: f64 = 5.0;
 /// Gaps smaller than this times `r²` are dropped.
 const MIN_GAP_AREA_R2: f64 = 1e-12;
 
+/// The expected number of samples at radius `r` (m) on a surface of `area` (m^2): the count
+/// that [`poisson_disk`] checks against [`MAX_SAMPLES`], and a plan's memory estimate uses.
+pub fn expected_samples(area: f64, r: f64) -> f64 {
+    area / (EXPECTED_AREA_PER_SAMPLE_FACTOR * r * r)
+}
+
 /// The largest expected number of samples [`poisson_disk`] accepts to produce.
 const MAX_SAMPLES: f64 = 1e6;
 
@@ -109,7 +115,7 @@ pub fn poisson_disk(mesh: &TriMesh, radius: f64, seed: u64) -> Result<SurfaceSam
         });
     }
     let r2 = radius * radius;
-    let expected = area / (EXPECTED_AREA_PER_SAMPLE_FACTOR * r2);
+    let expected = expected_samples(area, radius);
     if !expected.is_finite() || expected > MAX_SAMPLES {
         return Err(MeshError::RadiusTooSmall {
             origin: IN_MEMORY.to_owned(),

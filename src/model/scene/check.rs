@@ -1,6 +1,7 @@
 //! What every section's validation shares: the error of a scene, and the checks of one value
 //! that name the field and what is allowed.
 
+use std::ops::RangeInclusive;
 use std::path::{Path, PathBuf};
 
 /// A scene that could not be read; the message names the file, the field and the fix.
@@ -59,6 +60,23 @@ impl Check<'_> {
             Ok(v)
         } else {
             let why = format!("= {v} must be a finite number > 0{}", unit_suffix(unit));
+            Err(self.fail(field, why))
+        }
+    }
+
+    /// `value` if it lies in `range`, else an error that gives the range and `why` it is bounded.
+    pub(super) fn count(
+        &self,
+        field: &str,
+        value: usize,
+        range: RangeInclusive<usize>,
+        why: &str,
+    ) -> Result<usize, SceneError> {
+        if range.contains(&value) {
+            Ok(value)
+        } else {
+            let (lo, hi) = (range.start(), range.end());
+            let why = format!("= {value}: give a whole number from {lo} to {hi} ({why})");
             Err(self.fail(field, why))
         }
     }

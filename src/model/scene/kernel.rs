@@ -6,6 +6,7 @@ use std::str::FromStr;
 use serde::Deserialize;
 
 use super::check::{Check, SceneError};
+use super::solver::{ITERATIONS_WHY, MAX_ITERATIONS};
 
 /// Kernel width alpha of `K(d) = exp(-d^2 / alpha)`, m^2 (paper, Sec. VI).
 pub const DEFAULT_ALPHA: f64 = 1e-3;
@@ -160,9 +161,13 @@ impl Check<'_> {
                 "kernel.alpha_shrink",
                 file.alpha_shrink.unwrap_or(DEFAULT_ALPHA_SHRINK),
             )?,
-            alpha_stage_iterations: file
-                .alpha_stage_iterations
-                .unwrap_or(DEFAULT_ALPHA_STAGE_ITERATIONS),
+            alpha_stage_iterations: self.count(
+                "kernel.alpha_stage_iterations",
+                file.alpha_stage_iterations
+                    .unwrap_or(DEFAULT_ALPHA_STAGE_ITERATIONS),
+                1..=MAX_ITERATIONS,
+                ITERATIONS_WHY,
+            )?,
             method: match file.method {
                 Some(name) => name.parse().map_err(|e: UnknownKernelMethod| {
                     self.fail("kernel.method", format!("= \"{name}\": {e}"))

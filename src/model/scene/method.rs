@@ -59,6 +59,10 @@ impl std::str::FromStr for PlanMethod {
     }
 }
 
+/// The most states the annealing may try (`anneal.states`): a state costs 0.5 to 1 s, so this
+/// is at most about three hours.
+pub const MAX_ANNEAL_STATES: usize = 10_000;
+
 /// The simulated annealing of `method = "anneal"` (`baselines::anneal`): a fixed budget of
 /// states with a geometric temperature schedule `T_k = initial_temperature * cooling^k`. The
 /// default budget, 40 states, takes about 25 s on the default scene (a state costs 0.5 to 1 s,
@@ -115,16 +119,12 @@ impl Check<'_> {
 
     pub(super) fn anneal(&self, a: AnnealFile) -> Result<AnnealSpec, SceneError> {
         let d = AnnealSpec::default();
-        let states = a.states.unwrap_or(d.states);
-        if states == 0 {
-            return Err(self.fail(
-                "anneal.states",
-                format!(
-                    "= 0: the annealing needs at least 1 state (default {})",
-                    d.states
-                ),
-            ));
-        }
+        let states = self.count(
+            "anneal.states",
+            a.states.unwrap_or(d.states),
+            1..=MAX_ANNEAL_STATES,
+            "a bound on the annealing's time",
+        )?;
         Ok(AnnealSpec {
             states,
             initial_temperature: self.positive(

@@ -31,20 +31,24 @@ pub use kernel::{
     DEFAULT_TOLERANCE, TOLERANCE_RANGE,
 };
 use method::AnnealFile;
-pub use method::{AnnealSpec, PlanMethod, UnknownPlanMethod};
+pub use method::{AnnealSpec, PlanMethod, UnknownPlanMethod, MAX_ANNEAL_STATES};
 use object::{ObjectFile, SamplingFile};
 pub use object::{ObjectSpec, Sampling, DEFAULT_RADIUS};
 use robot::RobotFile;
 pub use robot::RobotSpec;
-pub use solver::Solver;
 use solver::SolverFile;
+pub use solver::{Solver, MAX_ITERATIONS};
 use stages::{ClosingFile, EvaluationFile, RefineFile, SearchFile};
 pub use stages::{
     ClosingSpec, EvaluationSpec, RefineSpec, SearchSpec, DEFAULT_APPROACHES, DEFAULT_CLOSING_GAP,
     DEFAULT_CLOSING_STEP, DEFAULT_DENSITY, DEFAULT_EVALUATION_FRICTION, MAX_APPROACHES,
+    MAX_REFINE_STATES,
 };
 use wrench::WrenchFile;
-pub use wrench::{DirectionSet, Wrench, DEFAULT_DIRECTION_COUNT, DEFAULT_FRICTION};
+pub use wrench::{
+    DirectionSet, Wrench, DEFAULT_DIRECTION_COUNT, DEFAULT_FRICTION, MAX_DIRECTION_COUNT,
+    MIN_DIRECTION_COUNT,
+};
 
 /// A validated scene. Paths are absolute (resolved against the scene file's folder).
 #[derive(Clone, Debug, PartialEq)]
@@ -140,7 +144,7 @@ impl Scene {
             kernel: check.kernel(file.kernel)?,
             barrier: check.barrier(file.barrier)?,
             wrench: check.wrench(file.wrench, &object)?,
-            solver: check.solver(file.solver)?,
+            solver: check.solver(file.solver, &object)?,
             evaluation: check.evaluation(file.evaluation)?,
             closing: check.closing(file.closing)?,
             search: check.search(file.search)?,

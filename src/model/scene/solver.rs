@@ -3,6 +3,15 @@
 use serde::Deserialize;
 
 use super::check::{Check, SceneError};
+use super::object::ObjectSpec;
+
+/// The most SQP iterations a run may take (`solver.max_iterations`, `--max-iters`), and the
+/// longest stage and stall window: the bundled scenes take at most about 4000, and at 5 to 50 ms
+/// an iteration this bound is 8 minutes to 1.4 hours of planning, not days.
+pub const MAX_ITERATIONS: usize = 100_000;
+
+/// Why iteration counts are bounded, for the error.
+pub(super) const ITERATIONS_WHY: &str = "a bound on the planning time";
 
 /// Settings of the line-search SQP (Appendix, Algorithm 2).
 #[derive(Clone, Debug, PartialEq)]
@@ -68,10 +77,15 @@ pub(super) struct SolverFile {
 }
 
 impl Check<'_> {
-    pub(super) fn solver(&self, s: SolverFile) -> Result<Solver, SceneError> {
+    pub(super) fn solver(&self, s: SolverFile, object: &ObjectSpec) -> Result<Solver, SceneError> {
         let d = Solver::default();
         let solver = Solver {
-            max_iterations: s.max_iterations.unwrap_or(d.max_iterations),
+            max_iterations: self.count(
+                "solver.max_iterations",
+                s.max_iterations.unwrap_or(d.max_iterations),
+                0..=MAX_ITERATIONS,
+                ITERATIONS_WHY,
+            )?,
             armijo: self.open_unit("solver.armijo", s.armijo.unwrap_or(d.armijo))?,
             backtrack: self.open_unit("solver.backtrack", s.backtrack.unwrap_or(d.backtrack))?,
             merit_gamma: self
@@ -102,13 +116,30 @@ impl Check<'_> {
                 s.contact_tolerance.unwrap_or(d.contact_tolerance),
                 "m",
             )?,
-            stall_window: s.stall_window.unwrap_or(d.stall_window),
+            stall_window: self.count(
+                "solver.stall_window",
+                s.stall_window.unwrap_or(d.stall_window),
+                0..=MAX_ITERATIONS,
+                "0 switches the stall test off",
+            )?,
             stall_tolerance: self.positive(
                 "solver.stall_tolerance",
                 s.stall_tolerance.unwrap_or(d.stall_tolerance),
                 "",
             )?,
         };
+        // The contact set of the evaluation samples the object within this distance of every
+        // link: a tolerance the size of the object would sample all of it, for every link.
+        if solver.contact_tolerance > object.size / 10.0 {
+            return Err(self.fail(
+                "solver.contact_tolerance",
+                format!(
+                    "= {} m is more than a tenth of `object.size` = {} m: a link that far away \
+                     does not touch the object; the default is 0.001",
+                    solver.contact_tolerance, object.size
+                ),
+            ));
+        }
         if solver.max_hessian_condition < 1.0 {
             return Err(self.fail(
                 "solver.max_hessian_condition",

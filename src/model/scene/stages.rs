@@ -17,6 +17,10 @@ pub const DEFAULT_DENSITY: f64 = 500.0;
 /// scene's pose, its rolls and the other sides).
 pub const MAX_APPROACHES: usize = 9;
 
+/// The most states the refinement may try (`refine.states`, `--refine-states`): a state
+/// costs a closing and an evaluation, 0.05 to 0.3 s, so this is at most about an hour.
+pub const MAX_REFINE_STATES: usize = 10_000;
+
 /// Default number of approaches: all of them (the search stops at the first grasp that is enough).
 pub const DEFAULT_APPROACHES: usize = MAX_APPROACHES;
 
@@ -152,7 +156,12 @@ impl Check<'_> {
     pub(super) fn refine(&self, r: RefineFile) -> Result<RefineSpec, SceneError> {
         let d = RefineSpec::default();
         Ok(RefineSpec {
-            states: r.states.unwrap_or(d.states),
+            states: self.count(
+                "refine.states",
+                r.states.unwrap_or(d.states),
+                0..=MAX_REFINE_STATES,
+                "a bound on the refinement's time; 0 switches it off",
+            )?,
             step_translation: self.positive(
                 "refine.step_translation",
                 r.step_translation.unwrap_or(d.step_translation),

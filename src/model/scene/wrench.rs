@@ -9,6 +9,10 @@ use super::object::ObjectSpec;
 pub const DEFAULT_FRICTION: f64 = 0.1;
 /// Number of wrench directions D of the paper.
 pub const DEFAULT_DIRECTION_COUNT: usize = 128;
+/// The fewest directions of `wrench.directions = "sphere"`.
+pub const MIN_DIRECTION_COUNT: usize = 12;
+/// The most: 32 times the paper's, and a support table of 4096 x N object samples.
+pub const MAX_DIRECTION_COUNT: usize = 4096;
 
 /// Which unit wrench directions w_o^d sample the sphere of Eq. 1.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
@@ -68,15 +72,21 @@ impl Check<'_> {
                 ),
             ));
         }
-        if directions == DirectionSet::Sphere && count < 12 {
+        if directions == DirectionSet::Sphere && count < MIN_DIRECTION_COUNT {
             return Err(self.fail(
                 "wrench.count",
                 format!(
                     "= {count} is too small: Q_inf needs directions all over the 6-D wrench \
-                     sphere; use at least 12 (the paper uses 128)"
+                     sphere; use at least {MIN_DIRECTION_COUNT} (the paper uses 128)"
                 ),
             ));
         }
+        self.count(
+            "wrench.count",
+            count,
+            MIN_DIRECTION_COUNT..=MAX_DIRECTION_COUNT,
+            "each direction is a constraint of the SQP and a row of the support table",
+        )?;
         Ok(Wrench {
             friction,
             directions,
