@@ -18,7 +18,7 @@ use crate::model::mesh::{
     self, expected_samples, MeshError, NormalizedMesh, SurfaceSamples, TriMesh,
 };
 use crate::model::robot::{Robot, RobotError};
-use crate::model::scene::{DirectionSet, Scene, SceneError};
+use crate::model::scene::{DirectionSet, KernelMethod, Scene, SceneError};
 use crate::plan::closing::ClosingSettings;
 use crate::plan::memory::{MemoryBudget, MemoryError, SampleCounts};
 use crate::plan::planner::{PlanParams, Stall};
@@ -67,6 +67,17 @@ pub enum SetupError {
     Robot(#[from] RobotError),
     #[error("object mesh (scene field `object.mesh`): {0}")]
     Object(#[from] MeshError),
+    #[error(
+        "scene {scene}: `kernel.method = \"brute\"` sums every pair: about {pairs:.2e} per \
+         evaluation ({object:.0} object samples x {hand:.0} hand samples), hours per iteration; \
+         use `kernel.method = \"auto\"` or raise `sampling.radius`"
+    )]
+    BrutePairs {
+        scene: String,
+        pairs: f64,
+        object: f64,
+        hand: f64,
+    },
     #[error("scene {scene}: {source}")]
     Memory {
         scene: String,
@@ -111,7 +122,7 @@ impl Setup {
         let object = mesh::normalize(&TriMesh::load(&scene.object.mesh)?, scene.object.size)
             .map_err(|e| e.with_origin(&mesh_path))?;
         timing.object_load = clock.elapsed();
-        check_sample_memory(&scene, &robot, &object, budget).map_err(over)?;
+        check_sample_budgets(&scene, &robot, &object, budget)?;
 
         let clock = Instant::now();
         let object_samples = mesh::poisson_disk(&object.mesh, scene.sampling.radius, scene.seed)
@@ -255,19 +266,24 @@ pub fn plan_params(scene: &Scene) -> PlanParams {
     }
 }
 
+/// The most pairs brute force may sum per evaluation: at the 1.4e8 pairs per second it reaches
+/// here, a minute an iteration.
+pub const BRUTE_MAX_PAIRS: f64 = 1e10;
+
 /// The spacing of the object barrier's samples, m: `max(d0, r / 2)`.
 fn barrier_spacing(scene: &Scene) -> f64 {
     scene.object_d0().max(scene.sampling.radius / 2.0)
 }
 
 /// Checks the samples, support table and kernel moments the scene will make against
-/// `budget`, from the expected sample counts, before any is allocated.
-fn check_sample_memory(
+/// `budget`, and the pairs brute force would sum against [`BRUTE_MAX_PAIRS`], from the
+/// expected sample counts, before any is allocated.
+fn check_sample_budgets(
     scene: &Scene,
     robot: &Robot,
     object: &NormalizedMesh,
     budget: MemoryBudget,
-) -> Result<(), MemoryError> {
+) -> Result<(), SetupError> {
     let r = scene.sampling.radius;
     let area = object.mesh.area();
     let hulls: Vec<f64> = robot
@@ -296,7 +312,22 @@ fn check_sample_memory(
     if support >= samples.max(moments) {
         fix = format!("lower `wrench.count` (now {directions}), {fix}");
     }
-    budget.check(samples + support + moments, &what, &fix)
+    budget
+        .check(samples + support + moments, &what, &fix)
+        .map_err(|source| SetupError::Memory {
+            scene: scene.path.display().to_string(),
+            source,
+        })?;
+    let pairs = counts.object * counts.hand;
+    if scene.kernel.method == KernelMethod::Brute && pairs > BRUTE_MAX_PAIRS {
+        return Err(SetupError::BrutePairs {
+            scene: scene.path.display().to_string(),
+            pairs,
+            object: counts.object,
+            hand: counts.hand,
+        });
+    }
+    Ok(())
 }
 
 /// The scene's initial base pose and joint values; joints it does not name start at their

@@ -382,3 +382,45 @@ fn a_scene_over_the_memory_budget_is_refused_before_it_is_sampled() {
     assert_eq!(code, Some(0), "{stderr}");
     assert!(clock.elapsed() < Duration::from_secs(30));
 }
+
+#[test]
+fn brute_force_on_a_dense_scene_is_refused_by_its_pair_count() {
+    let (code, stderr) = grasp_viz(&[
+        "plan",
+        "scenes/barrett_mug.toml",
+        "--kernel",
+        "brute",
+        "--radius",
+        "0.0003",
+    ]);
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(
+        stderr.contains("kernel.method") && stderr.contains("sampling.radius"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn a_urdf_with_more_links_than_a_hand_could_have_is_refused() {
+    use grasp_viz::model::robot::Robot;
+    let dir = tempfile::tempdir().unwrap();
+    let mut urdf = String::from("<robot name=\"chain\">\n<link name=\"l0\"/>\n");
+    for i in 1..=1000 {
+        urdf.push_str(&format!(
+            "<link name=\"l{i}\"/>\n<joint name=\"j{i}\" type=\"fixed\"><parent link=\"l{}\"/>\
+             <child link=\"l{i}\"/></joint>\n",
+            i - 1
+        ));
+    }
+    urdf.push_str("</robot>\n");
+    let path = dir.path().join("chain.urdf");
+    std::fs::write(&path, urdf).unwrap();
+    let Err(error) = Robot::load(&path) else {
+        panic!("a URDF of 1001 links was loaded");
+    };
+    let message = error.to_string();
+    assert!(
+        message.contains("1001 links") && message.contains("at most 1000"),
+        "{message}"
+    );
+}

@@ -9,6 +9,9 @@ use super::{
     ConvexHull, Dof, Drive, Geometry, HullError, Joint, JointKind, Link, Robot, RobotError, Shape,
 };
 
+/// The most links a URDF may have.
+pub const MAX_LINKS: usize = 1000;
+
 pub(super) fn load(path: &Path) -> Result<Robot, RobotError> {
     let path = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
     let err = |message: String| RobotError::Urdf {
@@ -21,6 +24,13 @@ pub(super) fn load(path: &Path) -> Result<Robot, RobotError> {
     let text = std::fs::read_to_string(&path).map_err(|e| err(format!("cannot read: {e}")))?;
     let urdf = urdf_rs::read_from_string(&text)
         .map_err(|e| err(format!("not a valid URDF document: {e}")))?;
+    if urdf.links.len() > MAX_LINKS {
+        return Err(err(format!(
+            "{} links: at most {MAX_LINKS} are supported (a hand has tens); every link gets a \
+             hull, samples and barrier terms",
+            urdf.links.len()
+        )));
+    }
     let folder = path.parent().unwrap_or(Path::new(".")).to_path_buf();
 
     let (link_order, parent_joint_of) = topological_order(&urdf, &err)?;
