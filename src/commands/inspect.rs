@@ -6,7 +6,7 @@ use std::time::{Duration, Instant};
 
 use super::overrides::positive_flag;
 use super::{exit, load, Error, Overrides};
-use crate::model::robot::{Drive, Robot};
+use crate::model::robot::{AllowReason, Drive, Robot};
 use crate::model::scene::DEFAULT_RADIUS;
 use crate::plan::setup::Setup;
 
@@ -194,10 +194,34 @@ fn describe_robot(
         }
     }
     let _ = writeln!(out, "  total hand samples: {total}");
+    describe_allowed(&mut out, robot);
     for w in &robot.warnings {
         let _ = writeln!(out, "warning: {w}");
     }
     out
+}
+
+/// The pairs of links with hulls that may touch, and why: the adjacent ones as a count, the
+/// others by name.
+fn describe_allowed(out: &mut String, robot: &Robot) {
+    let pairs = robot.disabled_pairs();
+    let adjacent = pairs
+        .iter()
+        .filter(|(_, _, r)| *r == AllowReason::Adjacent)
+        .count();
+    let _ = writeln!(
+        out,
+        "link pairs allowed to touch: {} ({adjacent} adjacent{})",
+        pairs.len(),
+        if pairs.len() > adjacent {
+            "; the others:"
+        } else {
+            ""
+        }
+    );
+    for (a, b, reason) in pairs.iter().filter(|(_, _, r)| *r != AllowReason::Adjacent) {
+        let _ = writeln!(out, "  {a} - {b} ({})", reason.name());
+    }
 }
 
 fn ms(d: Duration) -> String {

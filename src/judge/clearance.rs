@@ -6,7 +6,7 @@ use parry3d_f64::query::{self, PointQuery};
 
 use crate::model::collision::ObjectShape;
 use crate::model::kinematics::{link_poses, Configuration};
-use crate::model::robot::pairs::non_adjacent_pairs;
+use crate::model::robot::pairs::collision_pairs;
 use crate::model::robot::Robot;
 
 /// The collision and contact figures of a configuration.
@@ -69,7 +69,7 @@ impl GraspMetrics {
 }
 
 fn self_collision(robot: &Robot, poses: &[Isometry3<f64>]) -> bool {
-    non_adjacent_pairs(robot).into_iter().any(|(p, q)| {
+    collision_pairs(robot).into_iter().any(|(p, q)| {
         match (&robot.links[p].hull, &robot.links[q].hull) {
             (Some(a), Some(b)) => {
                 query::intersection_test(&poses[p], &a.polyhedron, &poses[q], &b.polyhedron)

@@ -22,7 +22,7 @@ use serde_json::Value;
 use super::{evaluate_grasp, Evaluation, EvaluationError, EvaluationParams};
 use crate::model::kinematics::Configuration;
 use crate::model::mesh::{self, MeshError, NormalizedMesh, TriMesh};
-use crate::model::robot::{Drive, JointKind, Robot, RobotError};
+use crate::model::robot::{AllowReason, Drive, JointKind, Robot, RobotError};
 
 /// How far a quaternion's norm may be from 1 (hand-written values have few digits).
 const QUATERNION_NORM_TOLERANCE: f64 = 1e-3;
@@ -78,6 +78,37 @@ pub struct GraspFile {
     pub contact_tolerance: Option<f64>,
 }
 
+/// The pairs the file lists as allowed to touch by its scene or an SRDF
+/// (`robot.allowed_collisions`), added to the robot's own; names the robot lacks are passed
+/// over (a file written by hand may list none).
+fn allow_listed_pairs(root: &Value, robot: &mut Robot) {
+    let Some(list) = root
+        .pointer("/robot/allowed_collisions")
+        .and_then(Value::as_array)
+    else {
+        return;
+    };
+    for entry in list {
+        let reason = match entry.get("reason").and_then(Value::as_str) {
+            Some("srdf") => AllowReason::Srdf,
+            Some("scene") => AllowReason::Scene,
+            _ => continue,
+        };
+        let names = entry.get("links").and_then(Value::as_array);
+        let index = |i: usize| {
+            names
+                .and_then(|n| n.get(i))
+                .and_then(Value::as_str)
+                .and_then(|name| robot.link_index(name))
+        };
+        if let (Some(p), Some(q)) = (index(0), index(1)) {
+            if p != q {
+                robot.allow(p, q, reason);
+            }
+        }
+    }
+}
+
 impl GraspFile {
     /// Reads the result file at `path` and loads its robot and object.
     pub fn load(path: &Path) -> Result<GraspFile, ResultFileError> {
@@ -93,10 +124,11 @@ impl GraspFile {
         let folder = path.parent().unwrap_or(Path::new("."));
 
         let urdf = folder.join(fields.string("robot.urdf")?);
-        let robot = Robot::load(&urdf).map_err(|source| ResultFileError::Robot {
+        let mut robot = Robot::load(&urdf).map_err(|source| ResultFileError::Robot {
             path: path.to_path_buf(),
             source: Box::new(source),
         })?;
+        allow_listed_pairs(&root, &mut robot);
         let object_mesh = folder.join(fields.string("object.mesh")?);
         let scale = fields.number("object.scale")?;
         if scale <= 0.0 {

@@ -8,7 +8,7 @@ use serde::Serialize;
 use crate::ipcc::kernel::plane_integral;
 use crate::judge::Judgement;
 use crate::judge::{Evaluation, EvaluationError, GraspMetrics};
-use crate::model::robot::Robot;
+use crate::model::robot::{AllowReason, Robot};
 use crate::model::scene::Scene;
 use crate::plan::closing::Stop;
 use crate::plan::planner::Outcome;
@@ -377,6 +377,16 @@ pub struct RobotFile {
     /// The URDF's robot name.
     pub name: String,
     pub urdf: String,
+    /// Every pair of links with hulls allowed to touch, and why (`adjacent`, `default`,
+    /// `always`, `srdf`, `scene`): the pairs the planner does not keep apart.
+    pub allowed_collisions: Vec<AllowedCollision>,
+}
+
+/// A pair of links allowed to touch.
+#[derive(Serialize)]
+pub struct AllowedCollision {
+    pub links: [String; 2],
+    pub reason: AllowReason,
 }
 
 /// The scene the plan came from.
@@ -447,6 +457,15 @@ impl PlanReport {
             robot: RobotFile {
                 name: setup.robot.name.clone(),
                 urdf: setup.robot.urdf.display().to_string(),
+                allowed_collisions: setup
+                    .robot
+                    .disabled_pairs()
+                    .into_iter()
+                    .map(|(a, b, reason)| AllowedCollision {
+                        links: [a, b],
+                        reason,
+                    })
+                    .collect(),
             },
             object: ObjectFile {
                 mesh: scene.object.mesh.display().to_string(),

@@ -17,6 +17,7 @@ use crate::model::kinematics::{link_poses, Configuration};
 use crate::model::mesh::{
     self, expected_samples, MeshError, NormalizedMesh, SurfaceSamples, TriMesh,
 };
+use crate::model::robot::allowed::{self, AllowReason};
 use crate::model::robot::{Robot, RobotError};
 use crate::model::scene::{DirectionSet, KernelMethod, Scene, SceneError};
 use crate::plan::closing::ClosingSettings;
@@ -108,7 +109,8 @@ impl Setup {
             .map_err(over)?;
         let mut timing = SetupTiming::default();
         let clock = Instant::now();
-        let robot = Robot::load(&scene.robot.urdf)?;
+        let mut robot = Robot::load(&scene.robot.urdf)?;
+        allow_scene_pairs(&scene, &mut robot)?;
         timing.robot_load = clock.elapsed();
 
         let initial = initial_configuration(&scene, &robot)?;
@@ -264,6 +266,42 @@ pub fn plan_params(scene: &Scene) -> PlanParams {
             contact_gap: scene.closing.contact_gap,
         }),
     }
+}
+
+/// Adds the scene's allowed-collision pairs to the robot's: those of `robot.srdf` and of
+/// `robot.allow_collision`, whose link names must be the URDF's.
+fn allow_scene_pairs(scene: &Scene, robot: &mut Robot) -> Result<(), SetupError> {
+    if let Some(srdf) = &scene.robot.srdf {
+        for (p, q) in allowed::read_srdf(robot, srdf)? {
+            robot.allow(p, q, AllowReason::Srdf);
+        }
+    }
+    for (i, [a, b]) in scene.robot.allow_collision.iter().enumerate() {
+        let field = format!("robot.allow_collision[{i}]");
+        let index = |name: &str| {
+            robot.link_index(name).ok_or_else(|| {
+                let names: Vec<&str> = robot.links.iter().map(|l| l.name.as_str()).collect();
+                scene.field_error(
+                    field.as_str(),
+                    format!(
+                        "names `{name}`, which is no link of the URDF; its links are: {}",
+                        names.join(", ")
+                    ),
+                )
+            })
+        };
+        let (p, q) = (index(a)?, index(b)?);
+        if p == q {
+            return Err(scene
+                .field_error(
+                    field,
+                    format!("names `{a}` twice: give two different links"),
+                )
+                .into());
+        }
+        robot.allow(p, q, AllowReason::Scene);
+    }
+    Ok(())
 }
 
 /// The most pairs brute force may sum per evaluation: at the 1.4e8 pairs per second it reaches

@@ -4,6 +4,7 @@
 
 mod common;
 
+mod allowed;
 mod approach;
 mod barrier;
 mod baselines;

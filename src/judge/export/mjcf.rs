@@ -61,7 +61,7 @@ use crate::judge::mass::ObjectMass;
 use crate::judge::result_file::{GraspFile, ResultFileError};
 use crate::model::kinematics::{link_jacobians, link_poses, Configuration, BASE_DOFS};
 use crate::model::mesh::{NormalizedMesh, TriMesh};
-use crate::model::robot::pairs::non_adjacent_pairs;
+use crate::model::robot::pairs::collision_pairs;
 use crate::model::robot::{Drive, JointKind, Robot};
 use crate::util::atomic_write::write_atomically;
 
@@ -466,12 +466,12 @@ impl Scene<'_> {
         );
     }
 
-    /// The planner's self-collision model: only non-adjacent links collide
-    /// ([`non_adjacent_pairs`]). MuJoCo filters parent-child pairs itself, but not when the
+    /// The planner's self-collision model: only the pairs it keeps apart collide
+    /// ([`collision_pairs`]: non-adjacent, and not allowed to touch). MuJoCo filters parent-child pairs itself, but not when the
     /// parent is welded to the world, as the root is here.
     fn exclusions(&self, s: &mut String) {
         let robot = self.robot;
-        let colliding = non_adjacent_pairs(robot);
+        let colliding = collision_pairs(robot);
         let mut pairs = String::new();
         for p in 0..robot.links.len() {
             for q in p + 1..robot.links.len() {

@@ -2,8 +2,10 @@
 //! the independent joint variables (mimic joints resolved) and a 6-DOF floating base.
 //!
 //! Built from a URDF ([`Robot::load`]); the world poses of the links and their derivatives live
-//! in [`crate::model::kinematics`].
+//! in [`crate::model::kinematics`]. Which link pairs may touch is the robot's allowed-collision
+//! matrix ([`allowed`]).
 
+pub mod allowed;
 mod fingers;
 mod hull;
 pub mod pairs;
@@ -15,6 +17,7 @@ use std::path::PathBuf;
 
 use nalgebra::{Isometry3, Unit, Vector3};
 
+pub use allowed::{AllowReason, AllowedPair};
 pub use fingers::Fingers;
 pub(crate) use hull::max_displacement;
 pub use hull::{ConvexHull, HullError};
@@ -37,6 +40,8 @@ pub struct Robot {
     pub dofs: Vec<Dof>,
     /// Things a user should know that did not stop the load (e.g. a joint without range).
     pub warnings: Vec<String>,
+    /// The non-adjacent link pairs allowed to touch, in pair order ([`allowed`]).
+    pub allowed: Vec<AllowedPair>,
 }
 
 #[derive(Clone, Debug)]
@@ -158,6 +163,8 @@ pub enum RobotError {
         link: String,
         source: MeshError,
     },
+    #[error("SRDF {path}: {message}")]
+    Srdf { path: PathBuf, message: String },
 }
 
 impl Robot {

@@ -102,10 +102,19 @@ pub fn non_adjacent_pairs(robot: &Robot) -> Vec<(usize, usize)> {
     pairs
 }
 
-/// The [`non_adjacent_pairs`] that are not proven to stay more than `margin`
-/// (m) apart, in the same order. Deterministic: each pair is decided on its own.
-pub fn meeting_pairs(robot: &Robot, margin: f64) -> Vec<(usize, usize)> {
+/// The pairs that must stay apart: the [`non_adjacent_pairs`] the robot's allowed-collision
+/// matrix does not allow to touch ([`Robot::allowed`]), in the same order.
+pub fn collision_pairs(robot: &Robot) -> Vec<(usize, usize)> {
     non_adjacent_pairs(robot)
+        .into_iter()
+        .filter(|&(p, q)| !robot.is_allowed(p, q))
+        .collect()
+}
+
+/// The [`collision_pairs`] that are not proven to stay more than `margin` (m) apart, in the
+/// same order. Deterministic: each pair is decided on its own.
+pub fn meeting_pairs(robot: &Robot, margin: f64) -> Vec<(usize, usize)> {
+    collision_pairs(robot)
         .into_par_iter()
         .filter(|&(p, q)| verdict(robot, p, q, margin).kept())
         .collect()

@@ -6,7 +6,8 @@ use std::path::{Path, PathBuf};
 use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
 
 use super::{
-    ConvexHull, Dof, Drive, Geometry, HullError, Joint, JointKind, Link, Robot, RobotError, Shape,
+    allowed, AllowReason, ConvexHull, Dof, Drive, Geometry, HullError, Joint, JointKind, Link,
+    Robot, RobotError, Shape,
 };
 
 /// The most links a URDF may have.
@@ -68,14 +69,24 @@ pub(super) fn load(path: &Path) -> Result<Robot, RobotError> {
         links.push(link);
     }
 
-    Ok(Robot {
+    let mut robot = Robot {
         name: urdf.name.clone(),
         urdf: path.clone(),
         links,
         joints,
         dofs,
         warnings,
-    })
+        allowed: Vec::new(),
+    };
+    robot.allowed = allowed::derive(&robot);
+    // An SRDF beside the URDF (same name) is the robot's own word on which pairs may touch.
+    let srdf = path.with_extension("srdf");
+    if srdf.is_file() {
+        for (p, q) in allowed::read_srdf(&robot, &srdf)? {
+            robot.allow(p, q, AllowReason::Srdf);
+        }
+    }
+    Ok(robot)
 }
 
 /// A URDF link with its geometry and hull (its parent joint is set by the caller).

@@ -15,6 +15,10 @@ pub struct RobotSpec {
     /// Initial joint values (rad or m) by joint name, in file order. Joints not named start at
     /// the value nearest to zero inside their limits.
     pub joints: Vec<(String, f64)>,
+    /// An SRDF whose `disable_collisions` pairs may touch (besides the one beside the URDF).
+    pub srdf: Option<PathBuf>,
+    /// Link pairs, by name, that may touch (`robot.allow_collision`).
+    pub allow_collision: Vec<[String; 2]>,
 }
 
 #[derive(Deserialize)]
@@ -27,6 +31,9 @@ pub(super) struct RobotFile {
     base_rotation_xyzw: Option<[f64; 4]>,
     #[serde(default)]
     joints: toml::Table,
+    srdf: Option<PathBuf>,
+    #[serde(default)]
+    allow_collision: Vec<[String; 2]>,
 }
 
 impl Check<'_> {
@@ -56,10 +63,16 @@ impl Check<'_> {
             self.finite(&field, v, "rad or m")?;
             joints.push((name, v));
         }
+        let srdf = robot
+            .srdf
+            .map(|p| self.existing_file("robot.srdf", &p))
+            .transpose()?;
         Ok(RobotSpec {
             urdf,
             base_pose,
             joints,
+            srdf,
+            allow_collision: robot.allow_collision,
         })
     }
 
