@@ -331,3 +331,43 @@ fn flat_or_invalid_geometry_is_named() {
     );
     assert_mentions(&msg, &["link `sheet`", "flat or degenerate"]);
 }
+
+#[test]
+fn package_paths_are_found_through_ros_package_path() {
+    let dir = tempfile::tempdir().unwrap();
+    let packages = dir.path().join("workspace/src");
+    write(
+        &packages,
+        "my_hand_description/meshes/palm.stl",
+        &box_stl([0.0; 3], [0.05, 0.05, 0.01]),
+    );
+    let urdf = write(
+        &dir.path().join("elsewhere"),
+        "hand.urdf",
+        &robot_with(
+            "<link name=\"palm\"><collision><geometry>\
+             <mesh filename=\"package://my_hand_description/meshes/palm.stl\"/>\
+             </geometry></collision></link>",
+        ),
+    );
+    let inspect = |ros_package_path: Option<&Path>| {
+        let mut command = std::process::Command::new(env!("CARGO_BIN_EXE_grasp-viz"));
+        command
+            .arg("inspect")
+            .arg(&urdf)
+            .env_remove("ROS_PACKAGE_PATH");
+        if let Some(paths) = ros_package_path {
+            command.env("ROS_PACKAGE_PATH", paths);
+        }
+        let out = command.output().unwrap();
+        (
+            out.status.code(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    };
+    let (code, stderr) = inspect(None);
+    assert_eq!(code, Some(2), "{stderr}");
+    assert_mentions(&stderr, &["my_hand_description", "ROS_PACKAGE_PATH"]);
+    let (code, stderr) = inspect(Some(&packages));
+    assert_eq!(code, Some(0), "{stderr}");
+}

@@ -499,19 +499,29 @@ fn convert_geometry(
 
 /// Resolves a URDF mesh reference: `package://NAME/rest`, `file://` URIs, absolute paths, and
 /// paths relative to the URDF's folder. A package NAME is searched in the URDF's folder and its
-/// parents: a folder called NAME there (or the folder itself), else a folder whose
-/// `package.xml` declares NAME (ROS packages need not be named like their folder).
+/// parents, then in the folders of `ROS_PACKAGE_PATH` (colon-separated, as ROS reads it): a
+/// folder called NAME there (or the folder itself), else a folder whose `package.xml` declares
+/// NAME (ROS packages need not be named like their folder).
 pub(super) fn resolve_mesh_path(filename: &str, folder: &Path) -> Result<PathBuf, MeshPathError> {
     if let Some(rest) = filename.strip_prefix("package://") {
         let (package, inner) = rest.split_once('/').ok_or(MeshPathError::BadPackageUri)?;
-        let by_name = folder.ancestors().flat_map(|dir| {
+        let ros_roots: Vec<PathBuf> = std::env::var_os("ROS_PACKAGE_PATH")
+            .map(|paths| std::env::split_paths(&paths).collect())
+            .unwrap_or_default();
+        let roots = || {
+            folder
+                .ancestors()
+                .map(Path::to_path_buf)
+                .chain(ros_roots.iter().cloned())
+        };
+        let by_name = roots().flat_map(|dir| {
             [dir.join(package), dir.to_path_buf()]
                 .into_iter()
                 .filter(|d| d.file_name().is_some_and(|n| n == package))
         });
-        let by_manifest = folder.ancestors().flat_map(|dir| {
-            let children = std::fs::read_dir(dir).into_iter().flatten().flatten();
-            std::iter::once(dir.to_path_buf())
+        let by_manifest = roots().flat_map(|dir| {
+            let children = std::fs::read_dir(&dir).into_iter().flatten().flatten();
+            std::iter::once(dir.clone())
                 .chain(children.map(|e| e.path()))
                 .filter(|d| declares_package(d, package))
         });
@@ -547,9 +557,9 @@ pub(super) enum MeshPathError {
     #[error("a package:// reference must be package://NAME/path/to/mesh")]
     BadPackageUri,
     #[error(
-        "package `{package}` with this file was not found in the URDF's folder or its parents \
-         (tried: {tried}); put the package folder `{package}` beside or above the URDF, or use a \
-         path relative to the URDF"
+        "package `{package}` with this file was not found in the URDF's folder, its parents or \
+         ROS_PACKAGE_PATH (tried: {tried}); put the package folder `{package}` beside or above \
+         the URDF, add its parent folder to ROS_PACKAGE_PATH, or use a path relative to the URDF"
     )]
     PackageNotFound { package: String, tried: String },
     #[error("no such file {} (relative paths start at the URDF's folder)", .0.display())]
