@@ -8,6 +8,7 @@ mod error;
 pub mod evaluate;
 pub mod export;
 pub mod inspect;
+pub mod new_scene;
 pub mod output;
 mod overrides;
 pub mod plan;
@@ -64,6 +65,9 @@ pub enum Command {
     Bench(bench::Bench),
     /// Load a scene (or a bare URDF) and print the robot and the object as the planner sees them.
     Inspect(inspect::InspectArgs),
+    /// Write a complete scene for any hand (URDF) and object (mesh): the hand placed
+    /// automatically, palm toward the object, and the sampling radius from its fingers.
+    NewScene(new_scene::NewSceneArgs),
 }
 
 /// Set by Ctrl-C: the planner stops at the end of the current iteration.
@@ -89,5 +93,6 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
         Command::Summarize(args) => summary::run(args),
         Command::Bench(bench) => bench::run(bench),
         Command::Inspect(args) => inspect::run(args),
+        Command::NewScene(args) => new_scene::run(args),
     }
 }

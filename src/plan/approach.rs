@@ -161,7 +161,7 @@ fn clearance(robot: &Robot, object: &ObjectShape, cfg: &Configuration) -> f64 {
 /// it until its clearance is `gap` to within 2% (a bisection on the slide between a clearance
 /// below `gap` and one at least `gap`; the result is always at least `gap` away), or `None` when
 /// no slide outward of up to ten object sizes clears the object.
-fn place(
+pub fn place(
     robot: &Robot,
     object: &ObjectShape,
     cfg: &Configuration,

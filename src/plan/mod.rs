@@ -9,6 +9,7 @@ pub mod approach;
 pub mod closing;
 pub mod memory;
 pub mod pipeline;
+pub mod placement;
 pub mod planner;
 pub mod refine;
 pub mod report;

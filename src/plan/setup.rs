@@ -19,9 +19,10 @@ use crate::model::mesh::{
 };
 use crate::model::robot::allowed::{self, AllowReason};
 use crate::model::robot::{Robot, RobotError};
-use crate::model::scene::{DirectionSet, KernelMethod, Scene, SceneError};
+use crate::model::scene::{DirectionSet, KernelMethod, Placement, Scene, SceneError};
 use crate::plan::closing::ClosingSettings;
 use crate::plan::memory::{MemoryBudget, MemoryError, SampleCounts};
+use crate::plan::placement::{place_automatically, PlacementError, AUTO_GAP};
 use crate::plan::planner::{PlanParams, Stall};
 
 /// A scene with its files loaded and its surfaces sampled.
@@ -80,6 +81,12 @@ pub enum SetupError {
         hand: f64,
     },
     #[error("scene {scene}: {source}")]
+    Placement {
+        scene: String,
+        #[source]
+        source: PlacementError,
+    },
+    #[error("scene {scene}: {source}")]
     Memory {
         scene: String,
         #[source]
@@ -113,7 +120,7 @@ impl Setup {
         allow_scene_pairs(&scene, &mut robot)?;
         timing.robot_load = clock.elapsed();
 
-        let initial = initial_configuration(&scene, &robot)?;
+        let mut initial = initial_configuration(&scene, &robot)?;
 
         let clock = Instant::now();
         let hand_samples = robot.sample_hulls(scene.sampling.radius, scene.seed)?;
@@ -150,6 +157,15 @@ impl Setup {
         );
         let object_shape = ObjectShape::new(&object.mesh)
             .map_err(|e| SetupError::Object(e.with_origin(&mesh_path)))?;
+        if scene.robot.placement == Placement::Auto {
+            let size = scene.object.size;
+            initial =
+                place_automatically(&robot, &initial.q, &object, &object_shape, size, AUTO_GAP)
+                    .map_err(|source| SetupError::Placement {
+                        scene: scene.path.display().to_string(),
+                        source,
+                    })?;
+        }
         let initial_clearance = initial_clearance(&scene, &robot, &object_shape, &initial)?;
 
         Ok(Setup {

@@ -20,6 +20,7 @@ mod mesh;
 mod mjcf;
 mod mutation;
 mod objects;
+mod placement;
 mod planner;
 mod quality;
 mod refine;

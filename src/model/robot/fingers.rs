@@ -16,6 +16,8 @@ pub struct Fingers {
     /// For every link (indexed like `robot.links`), its finger; `None` for the palm and links
     /// rigid to it.
     pub of_link: Vec<Option<usize>>,
+    /// The palm: the link every finger branches from (the root when the tree does not branch).
+    pub palm: usize,
 }
 
 impl Fingers {
@@ -61,7 +63,15 @@ impl Fingers {
                 }))
             })
             .collect();
-        Fingers { names, of_link }
+        let palm = depth
+            .checked_sub(1)
+            .and_then(|d| leaf_paths.first().map(|p| p[d].0))
+            .unwrap_or(0);
+        Fingers {
+            names,
+            of_link,
+            palm,
+        }
     }
 
     /// The names of the fingers with a link among `links` (link indices), in finger order.

@@ -35,7 +35,7 @@ pub use method::{AnnealSpec, PlanMethod, UnknownPlanMethod, MAX_ANNEAL_STATES};
 use object::{ObjectFile, SamplingFile};
 pub use object::{ObjectSpec, Sampling, DEFAULT_RADIUS};
 use robot::RobotFile;
-pub use robot::RobotSpec;
+pub use robot::{Placement, RobotSpec};
 use solver::SolverFile;
 pub use solver::{Solver, MAX_ITERATIONS};
 use stages::{ClosingFile, EvaluationFile, RefineFile, SearchFile};

@@ -7,10 +7,22 @@ use serde::Deserialize;
 
 use super::check::{Check, SceneError};
 
+/// Where the hand starts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Placement {
+    /// At the scene's `base_translation` and rotation.
+    Given,
+    /// Palm toward the object, 10 mm away (`plan::placement`): `placement = "auto"`, or a scene
+    /// that gives no base pose at all.
+    Auto,
+}
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct RobotSpec {
     pub urdf: PathBuf,
-    /// Initial pose of the hand's root link in the object frame (the object's centroid is the origin).
+    pub placement: Placement,
+    /// Initial pose of the hand's root link in the object frame (the object's centroid is the
+    /// origin); the identity with [`Placement::Auto`], which the setup replaces.
     pub base_pose: Isometry3<f64>,
     /// Initial joint values (rad or m) by joint name, in file order. Joints not named start at
     /// the value nearest to zero inside their limits.
@@ -25,8 +37,8 @@ pub struct RobotSpec {
 #[serde(deny_unknown_fields)]
 pub(super) struct RobotFile {
     urdf: PathBuf,
-    #[serde(default)]
-    base_translation: [f64; 3],
+    placement: Option<String>,
+    base_translation: Option<[f64; 3]>,
     base_rpy: Option<[f64; 3]>,
     base_rotation_xyzw: Option<[f64; 4]>,
     #[serde(default)]
@@ -39,12 +51,34 @@ pub(super) struct RobotFile {
 impl Check<'_> {
     pub(super) fn robot(&self, robot: RobotFile) -> Result<RobotSpec, SceneError> {
         let urdf = self.existing_file("robot.urdf", &robot.urdf)?;
-        for (i, v) in robot.base_translation.iter().enumerate() {
+        let posed = robot.base_translation.is_some()
+            || robot.base_rpy.is_some()
+            || robot.base_rotation_xyzw.is_some();
+        let placement =
+            match robot.placement.as_deref() {
+                None if !posed => Placement::Auto,
+                None | Some("given") => Placement::Given,
+                Some("auto") if !posed => Placement::Auto,
+                Some("auto") => return Err(self.fail(
+                    "robot.placement",
+                    "= \"auto\" places the hand itself: drop `base_translation`, `base_rpy` and \
+                     `base_rotation_xyzw`, or drop `placement`"
+                        .into(),
+                )),
+                Some(other) => {
+                    return Err(self.fail(
+                        "robot.placement",
+                        format!("= \"{other}\": use \"auto\" or \"given\""),
+                    ))
+                }
+            };
+        let translation = robot.base_translation.unwrap_or_default();
+        for (i, v) in translation.iter().enumerate() {
             self.finite(&format!("robot.base_translation[{i}]"), *v, "m")?;
         }
         let rotation = self.base_rotation(robot.base_rpy, robot.base_rotation_xyzw)?;
         let base_pose = Isometry3::from_parts(
-            Translation3::from(nalgebra::Vector3::from(robot.base_translation)),
+            Translation3::from(nalgebra::Vector3::from(translation)),
             rotation,
         );
         let mut joints = Vec::with_capacity(robot.joints.len());
@@ -69,6 +103,7 @@ impl Check<'_> {
             .transpose()?;
         Ok(RobotSpec {
             urdf,
+            placement,
             base_pose,
             joints,
             srdf,

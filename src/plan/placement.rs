@@ -1,0 +1,209 @@
+//! Automatic placement of any hand: its palm toward the object, the fingers' wrap around the
+//! object's longest axis, the closest link a gap away. No per-hand numbers: the palm, the
+//! fingers and the way they close are read from the kinematic tree.
+//!
+//! In the hand's base frame, with the joints at their scene values (open), the palm is the link
+//! the fingers branch from ([`Fingers`]) and `c_p` its hull's centroid; the fingers are flexed
+//! halfway to the far end of each joint's range from its default value (URDF hands open at their
+//! default, 0, and close toward the other limit), and `c_g`, the mean of the finger links' hull
+//! centroids there, is where a half-closed hand wraps: the **grasp centre**. The approach axis is
+//! `d = (c_g - c_p) / |c_g - c_p|`, the fingers' extension `e` the direction from `c_p` to their
+//! first links, made perpendicular to `d`, and the spread axis `s = d x e` the axis the fingers
+//! wrap around.
+//!
+//! The object's axes are its normalised mesh's box axes: the hand approaches along the shortest
+//! (`a`, from its negative side), its spread axis along the longest (`l`), so the rotation takes
+//! `(d, s, d x s)` to `(a, l, a x l)`. The hand starts with its grasp centre on the line through
+//! the object's centre along `-a`, and slides along it until its closest link is `gap` from the
+//! object ([`crate::plan::approach::place`], the same slide the multi-start search's approaches
+//! use).
+
+use nalgebra::{
+    Isometry3, Matrix3, Point3, Rotation3, Translation3, Unit, UnitQuaternion, Vector3,
+};
+
+use crate::model::collision::ObjectShape;
+use crate::model::kinematics::{link_poses, Configuration};
+use crate::model::mesh::NormalizedMesh;
+use crate::model::robot::{Fingers, Robot};
+use crate::plan::approach;
+
+/// The gap between the hand's closest link and the object that an automatic placement leaves,
+/// m: the bundled scenes' 10 mm.
+pub const AUTO_GAP: f64 = 0.01;
+
+/// A hand that cannot be placed automatically; the message says why and what to give instead.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum PlacementError {
+    #[error(
+        "robot `{0}` has no finger (no moving joint below a palm): it cannot be placed \
+         automatically; give `robot.base_translation` and `robot.base_rotation_xyzw`"
+    )]
+    NoFinger(String),
+    #[error(
+        "robot `{0}`: the fingers of the half-closed hand are where the palm is, so the palm's \
+         facing is unknown; give `robot.base_translation` and `robot.base_rotation_xyzw`"
+    )]
+    NoFacing(String),
+    #[error(
+        "robot `{0}`: no slide along the approach clears the object by the gap; give \
+         `robot.base_translation` and `robot.base_rotation_xyzw`"
+    )]
+    NoClearance(String),
+}
+
+/// What placement reads from the hand (in its base frame, m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HandFrame {
+    /// The palm's hull centroid and the grasp centre of the half-closed hand.
+    pub palm_centre: Point3<f64>,
+    pub grasp_centre: Point3<f64>,
+    /// The approach axis (palm toward the grasp centre) and the spread axis.
+    pub approach: Unit<Vector3<f64>>,
+    pub spread: Unit<Vector3<f64>>,
+}
+
+/// The centroid of link `l`'s hull vertices at `pose`, if it has a hull.
+fn hull_centroid(robot: &Robot, l: usize, pose: &Isometry3<f64>) -> Option<Vector3<f64>> {
+    let hull = robot.links[l].hull.as_ref()?;
+    let sum: Vector3<f64> = hull.mesh.vertices.iter().map(|v| v.coords).sum();
+    Some((pose * Point3::from(sum / hull.mesh.vertices.len() as f64)).coords)
+}
+
+fn mean(points: &[Vector3<f64>]) -> Option<Vector3<f64>> {
+    (!points.is_empty()).then(|| points.iter().sum::<Vector3<f64>>() / points.len() as f64)
+}
+
+/// The hand's palm, grasp centre and axes at the joint values `q` (see the module docs).
+pub fn hand_frame(robot: &Robot, q: &[f64]) -> Result<HandFrame, PlacementError> {
+    let fingers = Fingers::of(robot);
+    let finger_links: Vec<usize> = (0..robot.links.len())
+        .filter(|&l| fingers.of_link[l].is_some() && robot.links[l].hull.is_some())
+        .collect();
+    if fingers.names.is_empty() || finger_links.is_empty() {
+        return Err(PlacementError::NoFinger(robot.name.clone()));
+    }
+    let at = |q: Vec<f64>| {
+        link_poses(
+            robot,
+            &Configuration {
+                base: Isometry3::identity(),
+                q,
+            },
+        )
+    };
+    let open = at(q.to_vec());
+    let half: Vec<f64> = robot
+        .dofs
+        .iter()
+        .zip(q)
+        .map(|(d, &v)| {
+            let far = if (d.upper - v).abs() >= (v - d.lower).abs() {
+                d.upper
+            } else {
+                d.lower
+            };
+            if far.is_finite() {
+                v + 0.5 * (far - v)
+            } else {
+                v
+            }
+        })
+        .collect();
+    let half = at(half);
+    let palm = hull_centroid(robot, fingers.palm, &open[fingers.palm])
+        .unwrap_or(open[fingers.palm].translation.vector);
+    let centroids = |poses: &[Isometry3<f64>], links: &[usize]| {
+        let points: Vec<Vector3<f64>> = links
+            .iter()
+            .filter_map(|&l| hull_centroid(robot, l, &poses[l]))
+            .collect();
+        mean(&points)
+    };
+    let grasp = centroids(&half, &finger_links).expect("finger links have hulls");
+    let approach = Unit::try_new(grasp - palm, 1e-6)
+        .ok_or_else(|| PlacementError::NoFacing(robot.name.clone()))?;
+    // The fingers' first links: those whose parent is not in the same finger.
+    let first: Vec<usize> = finger_links
+        .iter()
+        .copied()
+        .filter(|&l| {
+            let parent = robot.links[l].parent_joint.map(|j| robot.joints[j].parent);
+            parent.is_none_or(|p| fingers.of_link[p] != fingers.of_link[l])
+        })
+        .collect();
+    let reach = centroids(&open, &first).unwrap_or(grasp) - palm;
+    let extension = reach - approach.into_inner() * approach.dot(&reach);
+    let extension = Unit::try_new(extension, 1e-9).unwrap_or_else(|| perpendicular(&approach));
+    let spread = Unit::new_normalize(approach.cross(&extension));
+    Ok(HandFrame {
+        palm_centre: Point3::from(palm),
+        grasp_centre: Point3::from(grasp),
+        approach,
+        spread,
+    })
+}
+
+/// A unit vector perpendicular to `v`.
+fn perpendicular(v: &Unit<Vector3<f64>>) -> Unit<Vector3<f64>> {
+    let least = (0..3)
+        .min_by(|&i, &j| v[i].abs().total_cmp(&v[j].abs()))
+        .unwrap_or(0);
+    let e = Vector3::ith(least, 1.0);
+    Unit::new_normalize(e - v.into_inner() * v.dot(&e))
+}
+
+/// The hand of `robot` with joint values `q` placed at `gap` from `object` (planning frame),
+/// palm toward it (see the module docs).
+pub fn place_automatically(
+    robot: &Robot,
+    q: &[f64],
+    mesh: &NormalizedMesh,
+    object: &ObjectShape,
+    object_size: f64,
+    gap: f64,
+) -> Result<Configuration, PlacementError> {
+    let hand = hand_frame(robot, q)?;
+    let (lo, hi) = mesh.mesh.aabb();
+    let extent = hi - lo;
+    let order = |pick_max: bool| {
+        (0..3)
+            .reduce(|a, b| {
+                let better = if pick_max {
+                    extent[b] > extent[a]
+                } else {
+                    extent[b] < extent[a]
+                };
+                if better {
+                    b
+                } else {
+                    a
+                }
+            })
+            .unwrap_or(0)
+    };
+    let (short, long) = (order(false), order(true));
+    let a = Vector3::ith(short, 1.0);
+    // With a cube every axis ties: take the next one for the spread.
+    let l = Vector3::ith(if long == short { (short + 1) % 3 } else { long }, 1.0);
+    let d = hand.approach.into_inner();
+    let s = hand.spread.into_inner();
+    let from = Matrix3::from_columns(&[d, s, d.cross(&s)]);
+    let to = Matrix3::from_columns(&[a, l, a.cross(&l)]);
+    let rotation = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(
+        to * from.transpose(),
+    ));
+    // The grasp centre on the line through the object's centre along -a, well clear.
+    let hand_size = (hand.grasp_centre - hand.palm_centre).norm();
+    let start = -a * (2.0 * object_size + 4.0 * hand_size);
+    let base = Isometry3::from_parts(
+        Translation3::from(start - rotation * hand.grasp_centre.coords),
+        rotation,
+    );
+    let cfg = Configuration {
+        base,
+        q: q.to_vec(),
+    };
+    approach::place(robot, object, &cfg, &start, gap, object_size)
+        .ok_or_else(|| PlacementError::NoClearance(robot.name.clone()))
+}

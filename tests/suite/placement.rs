@@ -1,0 +1,150 @@
+//! Automatic placement of any hand (`robot.placement = "auto"`, or no base pose) and
+//! `grasp-viz new-scene`: the palm toward the object, the closest link 10 mm away, a scene that
+//! loads as written; and the errors of hands and scenes that cannot be placed.
+
+use crate::common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use grasp_viz::model::robot::{Fingers, Robot};
+use grasp_viz::model::scene::{Placement, Scene};
+use grasp_viz::plan::placement::{hand_frame, AUTO_GAP};
+use grasp_viz::plan::setup::Setup;
+
+fn scene_text(robot: &str, extra: &str) -> String {
+    let repo = common::repo();
+    format!(
+        "[robot]\nurdf = \"{}\"\n{extra}\n[object]\nmesh = \"{}\"\nsize = 0.12\n",
+        repo.join(robot).display(),
+        repo.join("objects/mug.obj").display()
+    )
+}
+
+fn parse(text: &str) -> Result<Scene, String> {
+    Scene::parse(text, Path::new("/tmp/placement.toml")).map_err(|e| e.to_string())
+}
+
+#[test]
+fn a_scene_without_a_pose_or_with_placement_auto_is_placed_automatically() {
+    let barrett = "robots/barrett/barrett.urdf";
+    let auto = |extra: &str| parse(&scene_text(barrett, extra)).unwrap().robot.placement;
+    assert_eq!(auto(""), Placement::Auto);
+    assert_eq!(auto("placement = \"auto\""), Placement::Auto);
+    assert_eq!(auto("base_translation = [0, -0.2, 0]"), Placement::Given);
+    assert_eq!(auto("placement = \"given\""), Placement::Given);
+    let both = parse(&scene_text(
+        barrett,
+        "placement = \"auto\"\nbase_rpy = [0, 0, 1]",
+    ))
+    .unwrap_err();
+    assert!(
+        both.contains("robot.placement") && both.contains("base_rpy"),
+        "{both}"
+    );
+    let other = parse(&scene_text(barrett, "placement = \"beside\"")).unwrap_err();
+    assert!(other.contains("\"auto\" or \"given\""), "{other}");
+}
+
+#[test]
+fn the_barrett_is_placed_palm_toward_the_mug_ten_mm_away() {
+    let scene = parse(&scene_text("robots/barrett/barrett.urdf", "")).unwrap();
+    let setup = Setup::load(scene).unwrap();
+    let (gap, _) = setup.initial_clearance;
+    assert!(
+        (AUTO_GAP..AUTO_GAP * 1.03).contains(&gap),
+        "closest link {gap} m away"
+    );
+    // The palm faces the object: the way from the palm to the object's centre is within 30
+    // degrees of the hand's approach axis.
+    let robot = &setup.robot;
+    let hand = hand_frame(robot, &setup.initial.q).unwrap();
+    let base = setup.initial.base;
+    let palm = base * hand.palm_centre;
+    let facing = base.rotation * hand.approach.into_inner();
+    let to_object = -palm.coords.normalize();
+    let angle = facing.dot(&to_object).clamp(-1.0, 1.0).acos().to_degrees();
+    assert!(
+        angle < 30.0,
+        "the palm faces {angle} degrees away from the object"
+    );
+    // The palm is the link the fingers branch from.
+    assert_eq!(robot.links[Fingers::of(robot).palm].name, "palm");
+}
+
+#[test]
+fn a_hand_without_fingers_cannot_be_placed_and_says_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let urdf = dir.path().join("block.urdf");
+    std::fs::write(
+        &urdf,
+        "<robot name=\"block\"><link name=\"block\"><collision><geometry>\
+         <box size=\"0.05 0.05 0.05\"/></geometry></collision></link></robot>",
+    )
+    .unwrap();
+    let robot = Robot::load(&urdf).unwrap();
+    let message = hand_frame(&robot, &[]).unwrap_err().to_string();
+    assert!(
+        message.contains("no finger") && message.contains("robot.base_translation"),
+        "{message}"
+    );
+}
+
+fn grasp_viz(args: &[&str]) -> (Option<i32>, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_grasp-viz"))
+        .current_dir(common::repo())
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn new_scene_writes_a_scene_that_loads_where_it_was_placed() {
+    let dir = tempfile::tempdir().unwrap();
+    let out: PathBuf = dir.path().join("hands/barrett_mug.toml");
+    let out_text = out.display().to_string();
+    let (code, stdout, stderr) = grasp_viz(&[
+        "new-scene",
+        "--hand",
+        "robots/barrett/barrett.urdf",
+        "--object",
+        "objects/mug.obj",
+        "--size",
+        "0.12",
+        "--out",
+        &out_text,
+    ]);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(stdout.contains("10.0 mm"), "{stdout}");
+    let text = std::fs::read_to_string(&out).unwrap();
+    for part in [
+        "base_rotation_xyzw",
+        "radius = 0.0050",
+        "size = 0.12",
+        "urdf = \"../",
+    ] {
+        assert!(text.contains(part), "`{part}` missing:\n{text}");
+    }
+    let scene = Scene::load(&out).unwrap();
+    assert_eq!(scene.robot.placement, Placement::Given);
+    let (gap, _) = Setup::load(scene).unwrap().initial_clearance;
+    assert!((AUTO_GAP * 0.99..AUTO_GAP * 1.03).contains(&gap), "{gap}");
+    let (code, _, stderr) = grasp_viz(&[
+        "new-scene",
+        "--hand",
+        "robots/barrett/absent.urdf",
+        "--object",
+        "objects/mug.obj",
+        "--size",
+        "0.12",
+        "--out",
+        &out_text,
+    ]);
+    assert_eq!(code, Some(2));
+    assert!(stderr.contains("absent.urdf"), "{stderr}");
+}
