@@ -30,7 +30,9 @@ pub struct SceneData {
 
 impl SceneData {
     pub fn new(setup: &Setup) -> SceneData {
-        let mut warnings = Vec::new();
+        // Visual meshes that cannot be loaded (a format we do not read, as the `.glb` of many
+        // dex-urdf hands) are skipped with one warning: the hulls, which plan, are shown.
+        let mut skipped: Vec<(String, String)> = Vec::new();
         let links = setup
             .robot
             .links
@@ -43,7 +45,7 @@ impl SceneData {
                         Shape::Mesh { path, scale } => match g.mesh_in_link_frame(path, scale) {
                             Ok(m) => Some(m),
                             Err(e) => {
-                                warnings.push(format!("visual mesh of `{}`: {e}", link.name));
+                                skipped.push((link.name.clone(), e.to_string()));
                                 None
                             }
                         },
@@ -57,6 +59,19 @@ impl SceneData {
                 }
             })
             .collect();
+        let warnings = match skipped.first() {
+            None => Vec::new(),
+            Some((first, why)) => vec![format!(
+                "{} visual meshes not shown (their links' hulls are): of {}; the first, of `{first}`: \
+                 {why}",
+                skipped.len(),
+                skipped
+                    .iter()
+                    .map(|(l, _)| format!("`{l}`"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )],
+        };
         SceneData {
             name: setup.scene.name.clone(),
             object_mesh: setup.object.mesh.clone(),

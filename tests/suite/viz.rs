@@ -157,3 +157,38 @@ fn an_unreachable_viewer_neither_hangs_nor_fails_the_run() {
         "only the result and the recording remain: {left:?}"
     );
 }
+
+/// Visual meshes in a format the loader does not read (the `.glb` of dex-urdf hands) are
+/// skipped with one warning naming their links; the hulls are still shown.
+#[test]
+fn unreadable_visual_meshes_are_skipped_with_one_warning() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("palm.glb"), b"glTF binary").unwrap();
+    let mut urdf = String::from("<robot name=\"glb\">\n");
+    for (name, z) in [("palm", 0.0), ("top", 0.1)] {
+        urdf += &format!(
+            "<link name=\"{name}\"><visual><geometry><mesh filename=\"palm.glb\"/></geometry>\
+             </visual><collision><origin xyz=\"0 0 {z}\"/><geometry><box size=\"0.05 0.05 0.02\"/>\
+             </geometry></collision></link>\n"
+        );
+    }
+    urdf += "<joint name=\"j\" type=\"fixed\"><parent link=\"palm\"/><child link=\"top\"/></joint>\n</robot>\n";
+    std::fs::write(dir.path().join("glb.urdf"), urdf).unwrap();
+    let scene = format!(
+        "[robot]\nurdf = \"glb.urdf\"\nbase_translation = [0, -0.3, 0]\n[object]\nmesh = \"{}\"\nsize = 0.12\n",
+        common::repo().join("objects/mug.obj").display()
+    );
+    std::fs::write(dir.path().join("glb.toml"), scene).unwrap();
+    let setup = Setup::load(Scene::load(&dir.path().join("glb.toml")).unwrap()).unwrap();
+    let data = SceneData::new(&setup);
+    assert_eq!(data.warnings.len(), 1, "{:?}", data.warnings);
+    let warning = &data.warnings[0];
+    assert!(
+        warning.contains("2 visual meshes") && warning.contains("`palm`, `top`"),
+        "{warning}"
+    );
+    assert!(data
+        .links
+        .iter()
+        .all(|l| l.hull.is_some() && l.visual.is_empty()));
+}
