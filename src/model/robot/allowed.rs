@@ -59,12 +59,13 @@ pub struct AllowedPair {
     pub reason: AllowReason,
 }
 
-/// Whether the hulls of links `p` and `q` intersect at the link `poses`.
+/// Whether the hulls of links `p` and `q` intersect at the link `poses`. A query parry cannot
+/// answer counts as no intersection: the pair stays checked, never allowed by mistake.
 fn intersect(robot: &Robot, poses: &[nalgebra::Isometry3<f64>], p: usize, q: usize) -> bool {
     match (&robot.links[p].hull, &robot.links[q].hull) {
         (Some(a), Some(b)) => {
             query::intersection_test(&poses[p], &a.polyhedron, &poses[q], &b.polyhedron)
-                .unwrap_or(true)
+                .unwrap_or(false)
         }
         _ => false,
     }
