@@ -98,11 +98,7 @@ pub fn hand_frame(robot: &Robot, q: &[f64]) -> Result<HandFrame, PlacementError>
         .iter()
         .zip(q)
         .map(|(d, &v)| {
-            let far = if (d.upper - v).abs() >= (v - d.lower).abs() {
-                d.upper
-            } else {
-                d.lower
-            };
+            let far = d.far_limit(v);
             if far.is_finite() {
                 v + 0.5 * (far - v)
             } else {

@@ -166,3 +166,31 @@ fn the_inspire_hand_loads_with_its_overlapping_thumb_allowed() {
         AllowReason::Default
     )));
 }
+
+#[test]
+fn a_hand_whose_every_pair_intersects_is_refused_by_name() {
+    let dir = tempfile::tempdir().unwrap();
+    // Every link's box at the origin: all of them overlap at every pose.
+    let mut urdf = String::from("<robot name=\"heap\">\n");
+    urdf += &boxed("palm", "0 0 0", "0.05 0.05 0.05");
+    for finger in ["a", "b"] {
+        for (link, parent) in [
+            ("base", "palm".to_string()),
+            ("tip", format!("{finger}_base")),
+        ] {
+            urdf += &boxed(&format!("{finger}_{link}"), "0 0 0", "0.04 0.04 0.04");
+            urdf += &format!(
+                "<joint name=\"{finger}_{link}_j\" type=\"revolute\"><parent link=\"{parent}\"/>\
+                 <child link=\"{finger}_{link}\"/><axis xyz=\"0 0 1\"/>\
+                 <limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n"
+            );
+        }
+    }
+    urdf += "</robot>\n";
+    let message = Robot::load(&write(dir.path(), "heap.urdf", &urdf))
+        .unwrap_err()
+        .to_string();
+    for part in ["heap.urdf", "every one of the", "<origin>"] {
+        assert!(message.contains(part), "`{part}` missing: {message}");
+    }
+}

@@ -208,6 +208,35 @@ fn the_posture_space_is_the_eigengrasp_file_or_the_joints() {
     );
 }
 
+/// Without an eigengrasp file the posture space is the hand's closing synergy (every joint
+/// toward its far limit, one unit direction), then each joint on its own.
+#[test]
+fn a_hand_without_eigengrasps_gets_its_closing_synergy_first() {
+    let barrett = Robot::load(&common::repo().join("robots/barrett/barrett.urdf")).unwrap();
+    let space = PostureSpace::derived(&barrett);
+    assert_eq!(space.dimension(), barrett.dofs.len() + 1);
+    assert_eq!(space.mean, barrett.default_dofs());
+    let synergy = &space.directions[0];
+    let norm = synergy.iter().map(|v| v * v).sum::<f64>().sqrt();
+    assert!((norm - 1.0).abs() < 1e-12);
+    for (d, w) in barrett.dofs.iter().zip(synergy) {
+        let toward = d.far_limit(d.default_value()) - d.default_value();
+        assert!(
+            w * toward >= 0.0 && (toward == 0.0) == (*w == 0.0),
+            "{}: {w}",
+            d.name
+        );
+    }
+    // A positive amplitude closes every joint at once, a negative one is clamped open.
+    let closed = space.posture(&barrett, &[0.5, 0.0, 0.0, 0.0, 0.0]);
+    let flexing = barrett
+        .dofs
+        .iter()
+        .zip(&closed)
+        .filter(|(d, q)| **q > d.default_value());
+    assert!(flexing.count() >= 3, "{closed:?}");
+}
+
 /// The torus scene with absolute paths and a tiny annealing budget, in `dir`.
 fn torus_scene(dir: &Path) -> PathBuf {
     let repo = common::repo();

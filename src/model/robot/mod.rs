@@ -150,6 +150,16 @@ impl Dof {
     pub fn default_value(&self) -> f64 {
         0.0_f64.clamp(self.lower, self.upper)
     }
+
+    /// The bound farther from `from` (rad or m): where a URDF hand's joint closes, since hands
+    /// are described open at their default (0) and close toward the other limit.
+    pub fn far_limit(&self, from: f64) -> f64 {
+        if (self.upper - from).abs() >= (from - self.lower).abs() {
+            self.upper
+        } else {
+            self.lower
+        }
+    }
 }
 
 /// Why a robot description could not be loaded. The message names the file, the element and the fix.

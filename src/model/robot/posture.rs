@@ -17,8 +17,8 @@
 //! ```
 //!
 //! Each direction is normalised to unit length, so an amplitude is in rad (or m). Without the
-//! file the directions are the unit vectors of the joints and the mean is the joints' default
-//! values: the search moves every joint on its own.
+//! file the mean is the joints' default values and the directions are the hand's closing
+//! synergy (every joint toward its far limit at once), then the unit vectors of the joints.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -71,8 +71,8 @@ struct EigengraspFile {
 }
 
 impl PostureSpace {
-    /// The robot's eigengrasps from [`EIGENGRASP_FILE`] beside its URDF, or its joints when
-    /// there is no such file.
+    /// The robot's eigengrasps from [`EIGENGRASP_FILE`] beside its URDF, or, without such a
+    /// file, the ones its joint limits give ([`PostureSpace::derived`]).
     pub fn for_robot(robot: &Robot) -> Result<PostureSpace, PostureError> {
         let path = robot
             .urdf
@@ -82,8 +82,35 @@ impl PostureSpace {
         if path.is_file() {
             PostureSpace::load(robot, &path)
         } else {
-            Ok(PostureSpace::joints(robot))
+            Ok(PostureSpace::derived(robot))
         }
+    }
+
+    /// A posture space from the joint limits alone: first the closing synergy, every joint
+    /// toward the bound farther from its default ([`crate::model::robot::Dof::far_limit`]) in
+    /// proportion to its range there, so one amplitude opens or closes the whole hand; then
+    /// every joint on its own, so any posture is reachable.
+    pub fn derived(robot: &Robot) -> PostureSpace {
+        let mut space = PostureSpace::joints(robot);
+        let closing: Vec<f64> = robot
+            .dofs
+            .iter()
+            .map(|d| {
+                let v = d.default_value();
+                let step = d.far_limit(v) - v;
+                if step.is_finite() {
+                    step
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let norm = closing.iter().map(|v| v * v).sum::<f64>().sqrt();
+        if norm > 0.0 {
+            let synergy = closing.iter().map(|v| v / norm).collect();
+            space.directions.insert(0, synergy);
+        }
+        space
     }
 
     /// Every independent joint on its own, from the default values.

@@ -79,6 +79,16 @@ pub(super) fn load(path: &Path) -> Result<Robot, RobotError> {
         allowed: Vec::new(),
     };
     robot.allowed = allowed::derive(&robot);
+    // A hand whose every pair overlaps has its geometry misplaced (a rigid robot, with nothing
+    // to keep apart, may overlap as it likes).
+    let checked = super::pairs::non_adjacent_pairs(&robot).len();
+    if !robot.dofs.is_empty() && checked >= 2 && robot.allowed.len() == checked {
+        return Err(err(format!(
+            "every one of the {checked} pairs of non-adjacent links intersects (at the default \
+             pose or in nearly every pose): the collision geometry is probably misplaced; check \
+             the links' <origin> and mesh `scale` (the hulls must not all overlap)"
+        )));
+    }
     // An SRDF beside the URDF (same name) is the robot's own word on which pairs may touch.
     let srdf = path.with_extension("srdf");
     if srdf.is_file() {
