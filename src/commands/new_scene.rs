@@ -52,26 +52,11 @@ pub fn run(args: NewSceneArgs) -> Result<u8, Error> {
     }
     let (thickness, radius) = sampling_radius(&robot);
     let relative = |p: &Path| relative_to(&folder, p).display().to_string();
-    let draft = scene_text(
-        &robot,
-        &relative(&args.hand),
-        &relative(&args.object),
-        size,
-        thickness,
-        radius,
-        None,
-    );
+    let (urdf, mesh) = (relative(&args.hand), relative(&args.object));
+    let text = |placed| scene_text(&robot, &urdf, &mesh, size, thickness, radius, placed);
     // Load the draft as the planner will (automatic placement), then pin the pose it found.
-    let setup = Setup::load(Scene::parse(&draft, &out)?)?;
-    let text = scene_text(
-        &robot,
-        &relative(&args.hand),
-        &relative(&args.object),
-        size,
-        thickness,
-        radius,
-        Some(&setup),
-    );
+    let setup = Setup::load(Scene::parse(&text(None), &out)?)?;
+    let text = text(Some(&setup));
     Setup::load(Scene::parse(&text, &out)?)?;
     write_output(&out, &text)?;
     println!(

@@ -138,7 +138,7 @@ fn hand_centre(robot: &Robot, cfg: &Configuration) -> Point3<f64> {
 }
 
 /// The planning-frame axis least aligned with `a`, made perpendicular to it.
-fn side_axis(a: &Unit<Vector3<f64>>) -> Unit<Vector3<f64>> {
+pub fn side_axis(a: &Unit<Vector3<f64>>) -> Unit<Vector3<f64>> {
     let least = (0..3)
         .min_by(|&i, &j| a[i].abs().total_cmp(&a[j].abs()))
         .unwrap_or(0);

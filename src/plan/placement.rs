@@ -130,7 +130,8 @@ pub fn hand_frame(robot: &Robot, q: &[f64]) -> Result<HandFrame, PlacementError>
         .collect();
     let reach = centroids(&open, &first).unwrap_or(grasp) - palm;
     let extension = reach - approach.into_inner() * approach.dot(&reach);
-    let extension = Unit::try_new(extension, 1e-9).unwrap_or_else(|| perpendicular(&approach));
+    let extension =
+        Unit::try_new(extension, 1e-9).unwrap_or_else(|| approach::side_axis(&approach));
     let spread = Unit::new_normalize(approach.cross(&extension));
     Ok(HandFrame {
         palm_centre: Point3::from(palm),
@@ -138,15 +139,6 @@ pub fn hand_frame(robot: &Robot, q: &[f64]) -> Result<HandFrame, PlacementError>
         approach,
         spread,
     })
-}
-
-/// A unit vector perpendicular to `v`.
-fn perpendicular(v: &Unit<Vector3<f64>>) -> Unit<Vector3<f64>> {
-    let least = (0..3)
-        .min_by(|&i, &j| v[i].abs().total_cmp(&v[j].abs()))
-        .unwrap_or(0);
-    let e = Vector3::ith(least, 1.0);
-    Unit::new_normalize(e - v.into_inner() * v.dot(&e))
 }
 
 /// The hand of `robot` with joint values `q` placed at `gap` from `object` (planning frame),

@@ -108,17 +108,20 @@ fn new_scene_writes_a_scene_that_loads_where_it_was_placed() {
     let dir = tempfile::tempdir().unwrap();
     let out: PathBuf = dir.path().join("hands/barrett_mug.toml");
     let out_text = out.display().to_string();
-    let (code, stdout, stderr) = grasp_viz(&[
-        "new-scene",
-        "--hand",
-        "robots/barrett/barrett.urdf",
-        "--object",
-        "objects/mug.obj",
-        "--size",
-        "0.12",
-        "--out",
-        &out_text,
-    ]);
+    let new_scene = |hand: &str| {
+        grasp_viz(&[
+            "new-scene",
+            "--hand",
+            hand,
+            "--object",
+            "objects/mug.obj",
+            "--size",
+            "0.12",
+            "--out",
+            &out_text,
+        ])
+    };
+    let (code, stdout, stderr) = new_scene("robots/barrett/barrett.urdf");
     assert_eq!(code, Some(0), "{stderr}");
     assert!(stdout.contains("10.0 mm"), "{stdout}");
     let text = std::fs::read_to_string(&out).unwrap();
@@ -134,17 +137,7 @@ fn new_scene_writes_a_scene_that_loads_where_it_was_placed() {
     assert_eq!(scene.robot.placement, Placement::Given);
     let (gap, _) = Setup::load(scene).unwrap().initial_clearance;
     assert!((AUTO_GAP * 0.99..AUTO_GAP * 1.03).contains(&gap), "{gap}");
-    let (code, _, stderr) = grasp_viz(&[
-        "new-scene",
-        "--hand",
-        "robots/barrett/absent.urdf",
-        "--object",
-        "objects/mug.obj",
-        "--size",
-        "0.12",
-        "--out",
-        &out_text,
-    ]);
+    let (code, _, stderr) = new_scene("robots/barrett/absent.urdf");
     assert_eq!(code, Some(2));
     assert!(stderr.contains("absent.urdf"), "{stderr}");
 }
