@@ -28,7 +28,7 @@ const DARTS_PER_R2: f64 = 5.0;
 const MIN_GAP_AREA_R2: f64 = 1e-12;
 
 /// The expected number of samples at radius `r` (m) on a surface of `area` (m^2): the count
-/// that [`poisson_disk`] checks against [`MAX_SAMPLES`], and a plan's memory estimate uses.
+/// that [`poisson_disk`] checks against its limit of 10⁶, and a plan's memory estimate uses.
 pub fn expected_samples(area: f64, r: f64) -> f64 {
     area / (EXPECTED_AREA_PER_SAMPLE_FACTOR * r * r)
 }

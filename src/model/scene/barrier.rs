@@ -16,7 +16,7 @@ pub const DEFAULT_BARRIER_WEIGHT: f64 = 1e-4;
 #[derive(Clone, Debug, PartialEq)]
 pub struct Barrier {
     /// Reach of the object barrier: it is zero for samples farther than this from a link, m.
-    /// `None`: 1 mm (see [`Scene::object_d0`]).
+    /// `None`: 1 mm (see [`super::Scene::object_d0`]).
     pub object_d0: Option<f64>,
     /// Reach of the self-collision barrier (hull vertices to separating planes), m.
     pub self_d0: f64,

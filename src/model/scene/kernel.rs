@@ -115,7 +115,7 @@ pub struct Kernel {
     /// The continuation's last alpha, m^2 (Lemma 4.1 holds as alpha -> 0): alpha is multiplied
     /// by `alpha_shrink` whenever the SQP has converged at the current alpha or spent
     /// `alpha_stage_iterations` on it, until it reaches `alpha_min`. `alpha_min = alpha`
-    /// switches the continuation off. `None`: r^2 (see [`Scene::alpha_min`]).
+    /// switches the continuation off. `None`: r^2 (see [`super::Scene::alpha_min`]).
     pub alpha_min: Option<f64>,
     pub alpha_shrink: f64,
     pub alpha_stage_iterations: usize,
