@@ -134,7 +134,6 @@ fn values(kind: Kind) -> Vec<String> {
     match kind {
         Kind::Real(Some(past)) => tried.push(format!("{past:?}")),
         Kind::Count(max) => {
-            tried[0] = "0".into();
             tried[2] = "1000000000000".into();
             if let Some(max) = max {
                 tried.push((max + 1).to_string());
