@@ -8,6 +8,7 @@ use super::overrides::OverrideError;
 use super::summary::SummaryError;
 use super::sweep::SweepError;
 use crate::judge::export::mjcf::ExportError;
+use crate::judge::families::ShapeError;
 use crate::judge::result_file::ResultFileError;
 use crate::model::robot::RobotError;
 use crate::model::scene::SceneError;
@@ -39,6 +40,8 @@ pub enum Error {
     Bench(#[from] Box<BenchError>),
     #[error(transparent)]
     Plan(#[from] PlanError),
+    #[error(transparent)]
+    Shape(#[from] ShapeError),
     #[error("cannot write {}: {source}; check that the folder exists and is writable", path.display())]
     Output {
         path: PathBuf,

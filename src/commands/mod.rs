@@ -7,6 +7,7 @@ pub mod bench;
 mod error;
 pub mod evaluate;
 pub mod export;
+pub mod families;
 pub mod inspect;
 pub mod new_scene;
 pub mod output;
@@ -68,6 +69,9 @@ pub enum Command {
     /// Write a complete scene for any hand (URDF) and object (mesh): the hand placed
     /// automatically, palm toward the object, and the sampling radius from its fingers.
     NewScene(new_scene::NewSceneArgs),
+    /// Generate the benchmark of object families (meshes, a scene per hand and object, split
+    /// into tuning and validation) for objects no setting was tuned on.
+    Families(families::FamiliesArgs),
 }
 
 /// Set by Ctrl-C: the planner stops at the end of the current iteration.
@@ -94,5 +98,6 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
         Command::Bench(bench) => bench::run(bench),
         Command::Inspect(args) => inspect::run(args),
         Command::NewScene(args) => new_scene::run(args),
+        Command::Families(args) => families::run(args),
     }
 }

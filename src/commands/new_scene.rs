@@ -45,20 +45,7 @@ pub fn run(args: NewSceneArgs) -> Result<u8, Error> {
     let out = args.out.unwrap_or_else(|| {
         PathBuf::from("scenes").join(format!("{}_{}.toml", stem(&args.hand), stem(&args.object)))
     });
-    let folder = out.parent().unwrap_or(Path::new(".")).to_path_buf();
-    // The folder first: the scene's relative paths resolve through it.
-    if !folder.as_os_str().is_empty() {
-        create_folder(&folder)?;
-    }
-    let (thickness, radius) = sampling_radius(&robot);
-    let relative = |p: &Path| relative_to(&folder, p).display().to_string();
-    let (urdf, mesh) = (relative(&args.hand), relative(&args.object));
-    let text = |placed| scene_text(&robot, &urdf, &mesh, size, thickness, radius, placed);
-    // Load the draft as the planner will (automatic placement), then pin the pose it found.
-    let setup = Setup::load(Scene::parse(&text(None), &out)?)?;
-    let text = text(Some(&setup));
-    Setup::load(Scene::parse(&text, &out)?)?;
-    write_output(&out, &text)?;
+    let setup = write_scene(&robot, &args.hand, &args.object, size, &out, "")?;
     println!(
         "wrote {} (closest link `{}` {:.1} mm from the object); plan it with: grasp-viz {}",
         out.display(),
@@ -67,6 +54,40 @@ pub fn run(args: NewSceneArgs) -> Result<u8, Error> {
         out.display()
     );
     Ok(exit::SUCCESS)
+}
+
+/// Writes the scene of `robot` (read from `hand`) and the mesh `object` scaled to `size` (m)
+/// to `out`, the hand placed automatically, `about` (if not empty) its first comment lines;
+/// returns the scene as loaded.
+pub fn write_scene(
+    robot: &Robot,
+    hand: &Path,
+    object: &Path,
+    size: f64,
+    out: &Path,
+    about: &str,
+) -> Result<Setup, Error> {
+    let folder = out.parent().unwrap_or(Path::new(".")).to_path_buf();
+    // The folder first: the scene's relative paths resolve through it.
+    if !folder.as_os_str().is_empty() {
+        create_folder(&folder)?;
+    }
+    let (thickness, radius) = sampling_radius(robot);
+    let relative = |p: &Path| relative_to(&folder, p).display().to_string();
+    let (urdf, mesh) = (relative(hand), relative(object));
+    let text = |placed| {
+        let mut text = String::new();
+        for line in about.lines() {
+            let _ = writeln!(text, "# {line}");
+        }
+        text + &scene_text(robot, &urdf, &mesh, size, thickness, radius, placed)
+    };
+    // Load the draft as the planner will (automatic placement), then pin the pose it found.
+    let setup = Setup::load(Scene::parse(&text(None), out)?)?;
+    let text = text(Some(&setup));
+    let setup = Setup::load(Scene::parse(&text, out)?)?;
+    write_output(out, &text)?;
+    Ok(setup)
 }
 
 /// The fingers' thickness (the median over finger links of their hull's smallest box extent,

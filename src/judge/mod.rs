@@ -15,6 +15,7 @@
 mod clearance;
 pub mod contacts;
 pub mod export;
+pub mod families;
 pub mod hold;
 mod judgement;
 pub mod mass;

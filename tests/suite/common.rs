@@ -75,3 +75,17 @@ pub fn box_mesh(lo: Point3<f64>, hi: Point3<f64>) -> TriMesh {
             .collect(),
     }
 }
+
+/// Runs the grasp-viz binary in the repository with `args`: its exit code, stdout and stderr.
+pub fn grasp_viz(args: &[&str]) -> (Option<i32>, String, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_grasp-viz"))
+        .current_dir(repo())
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}

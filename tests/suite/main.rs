@@ -14,6 +14,7 @@ mod bundled;
 mod closing;
 mod collision;
 mod evaluation;
+mod families;
 mod kernel;
 mod layout;
 mod mesh;

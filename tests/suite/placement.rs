@@ -5,7 +5,6 @@
 use crate::common;
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use grasp_viz::model::robot::{Fingers, Robot};
 use grasp_viz::model::scene::{Placement, Scene};
@@ -90,26 +89,13 @@ fn a_hand_without_fingers_cannot_be_placed_and_says_so() {
     );
 }
 
-fn grasp_viz(args: &[&str]) -> (Option<i32>, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_grasp-viz"))
-        .current_dir(common::repo())
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
 #[test]
 fn new_scene_writes_a_scene_that_loads_where_it_was_placed() {
     let dir = tempfile::tempdir().unwrap();
     let out: PathBuf = dir.path().join("hands/barrett_mug.toml");
     let out_text = out.display().to_string();
     let new_scene = |hand: &str| {
-        grasp_viz(&[
+        common::grasp_viz(&[
             "new-scene",
             "--hand",
             hand,

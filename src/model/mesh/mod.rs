@@ -9,6 +9,7 @@ mod load;
 mod mesh_loader;
 mod normalize;
 mod poisson;
+pub mod shapes;
 
 pub use error::MeshError;
 pub use normalize::{normalize, CentreKind, NormalizedMesh};
