@@ -32,9 +32,18 @@ exported or loaded.
 Needs `pip install mujoco` (4.x) and the grasp-viz binary (`cargo build --release`).
 
     python3 tools/hold_in_mujoco.py RESULT.json... [--friction 0.5] [--squeeze 0.1] [--json OUT]
+
+With --batch DIR (a folder of `grasp-viz batch`), every `*.result.json` in it is simulated
+(--jobs at once), its verdict written beside it as `<run>.physics.json` (held of 6, the largest
+displacement, the directions, the protocol; a verdict newer than its result is kept unless
+--force), and `grasp-viz summarize DIR --out DIR` run so that
+`summary.csv` and `summary.md` carry the columns `mujoco_held` and `mujoco_displacement_mm`.
+
+    python3 tools/hold_in_mujoco.py --batch DIR [--jobs 2]
 """
 
 import argparse
+import multiprocessing
 import json
 import os
 import shutil
@@ -259,11 +268,83 @@ def print_result(name, r):
     print(f"  held in {r['held']} of 6")
 
 
+def write_whole(path, text):
+    """Writes `text` to `path` through a temporary file and a rename."""
+    partial = path.with_name(path.name + ".tmp")
+    partial.write_text(text)
+    os.replace(partial, path)
+
+
+def simulate_one(job):
+    """One batch run: export, simulate, write `<run>.physics.json`; (run, held) or (run, error)."""
+    result, folder, args = job
+    run = result.name[: -len(".result.json")]
+    scene = Path(folder) / f"{run}.xml"
+    error = export(args.binary, result, scene, args)
+    if error:
+        return run, None, error
+    try:
+        r = simulate(scene, args)
+    except ValueError as e:
+        return run, None, f"MuJoCo cannot use {scene}: {e}"
+    physics = {
+        "held": r["held"],
+        "max_displacement_m": max(d["max_displacement_m"] for d in r["directions"]),
+        "settled_shift_m": r["settled_shift_m"],
+        "overlap_at_plan_m": r["overlap_at_plan_m"],
+        "directions": r["directions"],
+        "protocol": protocol(args),
+    }
+    write_whole(result.with_name(f"{run}.physics.json"), json.dumps(physics, indent=2) + "\n")
+    return run, r["held"], None
+
+
+def protocol(args):
+    return {key: getattr(args, key) for key in
+            ("friction", "density", "squeeze", "settle", "duration", "threshold", "gravity")}
+
+
+def run_batch(args):
+    """--batch: every result of the folder simulated, the verdicts beside them, the summary
+    rewritten with them."""
+    folder = Path(args.batch)
+    results = sorted(folder.glob("*.result.json"))
+    if not results:
+        print(f"{folder}: no *.result.json (plan with `grasp-viz batch ... --out {folder}`)",
+              file=sys.stderr)
+        return 1
+    scratch = Path(tempfile.mkdtemp(prefix="hold_in_mujoco_"))
+    failed = 0
+    try:
+        # A verdict newer than its result is kept (resume), unless --force.
+        def done(r):
+            physics = r.with_name(r.name[: -len(".result.json")] + ".physics.json")
+            return physics.is_file() and physics.stat().st_mtime >= r.stat().st_mtime
+        jobs = [(r, scratch, args) for r in results if args.force or not done(r)]
+        print(f"{len(jobs)} of {len(results)} results to simulate", flush=True)
+        with multiprocessing.Pool(args.jobs) as pool:
+            for run, held, error in pool.imap(simulate_one, jobs):
+                if error:
+                    print(f"{run}: {error}", file=sys.stderr)
+                    failed += 1
+                else:
+                    print(f"{run}: held in {held} of 6", flush=True)
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+    summary = subprocess.run([args.binary, "summarize", str(folder), "--out", str(folder)],
+                             capture_output=True, text=True, check=False)
+    if summary.returncode != 0:
+        print(f"grasp-viz summarize failed: {summary.stderr.strip()}", file=sys.stderr)
+        return 1
+    print(f"wrote {len(jobs) - failed} verdicts and {folder}/summary.csv, summary.md")
+    return 1 if failed else 0
+
+
 def main():
     parser = argparse.ArgumentParser(
         description=__doc__.split("\n\n")[0],
         epilog="The protocol: " + __doc__.split("\n\n")[1].replace("\n", " "))
-    parser.add_argument("inputs", nargs="+", metavar="RESULT.json",
+    parser.add_argument("inputs", nargs="*", metavar="RESULT.json",
                         help="result files (or scenes from `grasp-viz export mjcf`)")
     parser.add_argument("--friction", type=float, default=0.5,
                         help="sliding friction of every geom (default 0.5)")
@@ -284,7 +365,18 @@ def main():
     parser.add_argument("--keep", metavar="DIR",
                         help="write the exported scenes into DIR (default: a temporary folder)")
     parser.add_argument("--json", metavar="FILE", help="also write the report as JSON")
+    parser.add_argument("--batch", metavar="DIR",
+                        help="simulate every result in a batch folder and add the verdicts to "
+                             "its summary")
+    parser.add_argument("--force", action="store_true",
+                        help="with --batch, simulate results that already have a verdict")
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
+                        help="simulations at once with --batch (default: the number of cores)")
     args = parser.parse_args()
+    if args.batch:
+        return run_batch(args)
+    if not args.inputs:
+        parser.error("give result files, or --batch DIR")
 
     folder = Path(args.keep) if args.keep else Path(tempfile.mkdtemp(prefix="hold_in_mujoco_"))
     folder.mkdir(parents=True, exist_ok=True)
@@ -321,17 +413,8 @@ def main():
         print(f"  {r['input']}: held in {r['held']} of 6 ({verdicts}); "
               f"overlap at the plan {r['overlap_at_plan_m'] * 1e3:.3f} mm")
     if args.json:
-        report = {
-            "protocol": {key: getattr(args, key) for key in
-                         ("friction", "density", "squeeze", "settle", "duration", "threshold",
-                          "gravity")},
-            "results": results,
-        }
-        # Written whole: a temporary file beside it, then a rename.
-        out = Path(args.json)
-        partial = out.with_name(out.name + ".tmp")
-        partial.write_text(json.dumps(report, indent=2) + "\n")
-        os.replace(partial, out)
+        report = {"protocol": protocol(args), "results": results}
+        write_whole(Path(args.json), json.dumps(report, indent=2) + "\n")
     return 1 if failed else 0
 
 

@@ -75,15 +75,30 @@ fn describe_evaluation(e: &Evaluation) -> String {
         "Q1 without friction {:.4e} (form closure: {})",
         e.q1_frictionless, e.form_closure
     );
-    for h in &e.hold {
+    let _ = writeln!(
+        out,
+        "  gravity   static hold (weight multiple)   squeezed by the servos"
+    );
+    for (i, h) in e.hold.iter().enumerate() {
+        let squeezed = e.squeezed.get(i).map_or("–".into(), |s| {
+            format!(
+                "{:.2}x{}",
+                s.weight_multiple,
+                if s.holds { "" } else { " (FAILS)" }
+            )
+        });
         let _ = writeln!(
             out,
-            "  gravity {}: holds {:.2}x its weight{}",
+            "  {:<8}  {:>10.2}x{:<8}                  {squeezed}",
             h.gravity,
             h.weight_multiple,
-            if h.holds { "" } else { "  (FAILS)" }
+            if h.holds { "" } else { " (FAILS)" }
         );
     }
-    let _ = writeln!(out, "holds in all six directions: {}", e.holds);
+    let _ = writeln!(
+        out,
+        "holds in all six directions, squeezed (the verdict): {}",
+        e.holds
+    );
     out
 }

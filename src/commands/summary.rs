@@ -49,6 +49,18 @@ pub struct Figures {
     pub min_gap_m: f64,
     pub max_penetration_m: f64,
     pub self_collision: bool,
+    /// The physics check beside the result (`<run>.physics.json`, written by
+    /// `tools/hold_in_mujoco.py --batch`), when there is one.
+    pub physics: Option<Physics>,
+}
+
+/// What a physics simulation saw of a grasp (`<run>.physics.json`): the directions of six in
+/// which the squeezed grasp held the object's weight, and the largest displacement of the
+/// object over the six, m.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+pub struct Physics {
+    pub held: usize,
+    pub max_displacement_m: f64,
 }
 
 /// The subset of a result file (`crate::plan::report::PlanReport`) the summary reads.
@@ -161,6 +173,8 @@ pub enum SummaryError {
 /// Suffix of result files and of error records.
 pub const RESULT_SUFFIX: &str = ".result.json";
 pub const ERROR_SUFFIX: &str = ".error.json";
+/// Suffix of the physics check of a result (`tools/hold_in_mujoco.py --batch`).
+pub const PHYSICS_SUFFIX: &str = ".physics.json";
 
 /// The JSON file at `path` as a `T`.
 fn read_json<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, SummaryError> {
@@ -205,6 +219,7 @@ impl SummaryRow {
                 min_gap_m: r.contact.min_gap_m,
                 max_penetration_m: r.collision.max_penetration_m,
                 self_collision: r.collision.self_collision,
+                physics: physics_beside(path)?,
             }),
             error: r.failure.as_deref().map(one_line),
         })
@@ -233,6 +248,23 @@ impl SummaryRow {
     pub fn succeeded(&self) -> bool {
         matches!(self.status.as_str(), "converged" | "max_iterations")
     }
+}
+
+/// The physics check beside the result file at `path`, if there is one (an unreadable one is
+/// an error: a table must not drop a column silently).
+fn physics_beside(path: &Path) -> Result<Option<Physics>, SummaryError> {
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let Some(run) = name.strip_suffix(RESULT_SUFFIX) else {
+        return Ok(None);
+    };
+    let physics = path.with_file_name(format!("{run}{PHYSICS_SUFFIX}"));
+    if !physics.is_file() {
+        return Ok(None);
+    }
+    read_json(&physics).map(Some)
 }
 
 /// A message on one line (a table cell): its lines joined by spaces.
@@ -293,13 +325,14 @@ pub fn summarize(folders: &[PathBuf]) -> Result<Vec<SummaryRow>, SummaryError> {
 pub const CSV_COLUMNS: &str =
     "scene,object,hand,method,status,q_inf,q1,hold_directions,form_closure,iterations,\
                                time_s,radius_m,alpha_m2,min_gap_mm,penetration_mm,\
-                               self_collision,error";
+                               self_collision,error,mujoco_held,mujoco_displacement_mm";
 
 /// The rows as CSV ([`CSV_COLUMNS`]); empty fields where a figure is missing.
 pub fn to_csv(rows: &[SummaryRow]) -> String {
     let mut out = format!("{CSV_COLUMNS}\n");
     for r in rows {
         let f = r.figures.as_ref();
+        let physics = f.and_then(|f| f.physics.as_ref());
         let fields = [
             r.scene.clone(),
             r.object.clone(),
@@ -323,6 +356,10 @@ pub fn to_csv(rows: &[SummaryRow]) -> String {
             }),
             f.map_or(String::new(), |f| f.self_collision.to_string()),
             r.error.clone().unwrap_or_default(),
+            physics.map_or(String::new(), |p| p.held.to_string()),
+            physics.map_or(String::new(), |p| {
+                format!("{:.2}", p.max_displacement_m * 1e3)
+            }),
         ];
         let quoted: Vec<String> = fields.iter().map(|s| csv_field(s)).collect();
         out.push_str(&quoted.join(","));
@@ -344,13 +381,14 @@ fn csv_field(s: &str) -> String {
 pub fn to_markdown(rows: &[SummaryRow]) -> String {
     let mut out = String::from(
         "| scene | object | hand | method | status | Q_inf | Q1 | holds (of 6) | form closure \
-         | iterations | time (s) | min gap (mm) | penetration (mm) | self-collision |\n\
-         |---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+         | iterations | time (s) | min gap (mm) | penetration (mm) | self-collision \
+         | MuJoCo holds (of 6) |\n\
+         |---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for r in rows {
         let line = match &r.figures {
             Some(f) => format!(
-                "| {} | {} | {} | {} | {} | {:.3e} | {} | {} | {} | {} | {:.1} | {:.3} | {:.3} | {} |\n",
+                "| {} | {} | {} | {} | {} | {:.3e} | {} | {} | {} | {} | {:.1} | {:.3} | {:.3} | {} | {} |\n",
                 r.scene,
                 r.object,
                 r.hand,
@@ -365,10 +403,11 @@ pub fn to_markdown(rows: &[SummaryRow]) -> String {
                 f.time_s,
                 f.min_gap_m * 1e3,
                 f.max_penetration_m * 1e3,
-                if f.self_collision { "yes" } else { "no" }
+                if f.self_collision { "yes" } else { "no" },
+                f.physics.as_ref().map_or("–".into(), |p| p.held.to_string())
             ),
             None => format!(
-                "| {} | | | | error: {} | | | | | | | | | |\n",
+                "| {} | | | | error: {} | | | | | | | | | | |\n",
                 r.scene,
                 r.error.as_deref().unwrap_or("").replace('|', "\\|")
             ),
@@ -399,6 +438,21 @@ pub fn to_markdown(rows: &[SummaryRow]) -> String {
         free,
         time
     ));
+    let simulated: Vec<&Physics> = planned.iter().filter_map(|f| f.physics.as_ref()).collect();
+    if !simulated.is_empty() {
+        let agree = planned
+            .iter()
+            .filter_map(|f| Some((f.physics.as_ref()?.held == 6, f.hold_directions? == 6)))
+            .filter(|(physics, judged)| physics == judged)
+            .count();
+        out.push_str(&format!(
+            "Physics: {} of {} simulated hold in all six directions; the evaluation's verdict \
+             (all six or not) agrees on {}.\n",
+            simulated.iter().filter(|p| p.held == 6).count(),
+            simulated.len(),
+            agree
+        ));
+    }
     out
 }
 

@@ -229,20 +229,51 @@ fn touching_samples(
     };
     let dense = poisson_disk(&patch, rule.sample_spacing, seed)?;
     let inverse = pose.inverse();
-    let mut samples = vec![nearest];
+    let facing = |(p, n): Sample| {
+        let projection = hull.polyhedron.project_local_point(&(inverse * p), true);
+        let towards = pose * projection.point - p;
+        let distance = if projection.is_inside {
+            0.0
+        } else {
+            towards.norm()
+        };
+        if distance > rule.tolerance {
+            return Err(());
+        }
+        // Step 2b: a sample whose face turns away from the link (the link lies past an edge of
+        // the face, > 60° off its normal) does not touch it: a finger on the top of a plate's
+        // rim pushes along the top face's normal, not the side face's, as a simulator's contact
+        // between the two solids does. The closest point keeps its contact, along the
+        // direction to the link.
+        match Unit::try_new(towards, 1e-6 * rule.tolerance.max(1e-9)) {
+            Some(to_link) if distance > 0.0 && to_link.dot(&n) < FACING_COS => {
+                Ok((p, to_link, false))
+            }
+            _ => Ok((p, n, true)),
+        }
+    };
+    let mut samples = Vec::new();
+    if let Ok((p, n, _)) = facing(nearest) {
+        samples.push((p, n));
+    } else {
+        samples.push(nearest);
+    }
     samples.extend(
         dense
             .points
             .into_iter()
             .zip(dense.normals)
-            .filter(|(p, _)| {
-                hull.polyhedron
-                    .distance_to_local_point(&(inverse * p), true)
-                    <= rule.tolerance
+            .filter_map(|sample| match facing(sample) {
+                Ok((p, n, true)) => Some((p, n)),
+                _ => None,
             }),
     );
     Ok(samples)
 }
+
+/// Cosine of the largest angle between a sample's face normal and the direction to the link
+/// for the sample to touch the link (60°, step 2b).
+const FACING_COS: f64 = 0.5;
 
 /// Step 3: one contact per cell and normal group.
 fn merge_into_cells(

@@ -12,7 +12,9 @@
 //!        s ≤ cap
 //! ```
 //!
-//! solved with Clarabel. A torque bound is the torque `τ_k = Σ_i ⟨g_ki, f_i⟩` (N·m or N) that an
+//! solved with Clarabel. With servo bands ([`super::squeeze`]) each closing DOF `k` must
+//! also press as its servo does, `low_k ≤ σ_k Σ_i ⟨g_ki, f_i⟩ ≤ high_k`; a program with no
+//! feasible forces (the squeeze pushes the object out) carries nothing, `s = 0`. A torque bound is the torque `τ_k = Σ_i ⟨g_ki, f_i⟩` (N·m or N) that an
 //! actuator or joint must exert to press with the forces `f_i` (the hand pushes `f_i` on the
 //! object, the object pushes back, so `τ = Σ J_iᵀ f_i`), bounded by the URDF effort `E_k`
 //! ([`torque_bounds`]). The grasp holds when `s ≥ 1` for all six axis directions. The hand's
@@ -28,6 +30,7 @@ use nalgebra::{Point3, Unit, Vector3};
 
 use super::contacts::Contact;
 use super::q1::tangent_basis;
+use super::squeeze::ServoBand;
 use crate::model::kinematics::{link_jacobians, Configuration, BASE_DOFS};
 use crate::model::robot::{Dof, Drive, Robot};
 
@@ -148,6 +151,8 @@ fn joint_level(robot: &Robot, cfg: &Configuration) -> (Robot, Configuration) {
 pub struct HoldProblem<'a> {
     pub contacts: &'a [Contact],
     pub bounds: &'a [TorqueBound],
+    /// The bands the closing DOFs' servos press in (empty for the static test).
+    pub servos: &'a [ServoBand],
     /// Centre of mass of the object, m (planning frame).
     pub centre: Point3<f64>,
     /// The object's weight `m g`, N (> 0).
@@ -181,8 +186,19 @@ impl HoldProblem<'_> {
         program.solve()
     }
 
-    /// [`weight_multiple`](Self::weight_multiple) for each of [`gravity_directions`].
+    /// [`weight_multiple`](Self::weight_multiple) for each of [`gravity_directions`]. With
+    /// servo bands, all zero when the squeeze alone has no equilibrium (it pushes the object
+    /// out before any load): the forces that balance the servos' torques form a convex set in
+    /// `(f, s)`, so an equilibrium at `s = 0` and one at the largest `s ≥ 1` mean one at the
+    /// weight itself, `s = 1`; without the first, a large `s` may balance a lopsided squeeze
+    /// that the real weight does not.
     pub fn margins(&self) -> Result<[f64; 6], HoldError> {
+        if !self.servos.is_empty()
+            && !self.contacts.is_empty()
+            && Program::build(self, &Vector3::zeros()).solve()? == 0.0
+        {
+            return Ok([0.0; 6]);
+        }
         let mut margins = [0.0; 6];
         for (m, (_, d)) in margins.iter_mut().zip(gravity_directions()) {
             *m = self.weight_multiple(&d)?;
@@ -203,7 +219,9 @@ struct Program {
 }
 
 impl Program {
-    fn build(problem: &HoldProblem, direction: &Unit<Vector3<f64>>) -> Program {
+    /// The program for gravity along `direction` (a unit vector; zero for no load, when the
+    /// optimum is `cap` if the squeeze balances and 0 if not).
+    fn build(problem: &HoldProblem, direction: &Vector3<f64>) -> Program {
         let per = if problem.friction == 0.0 { 1 } else { 3 };
         let n = problem.contacts.len();
         let s = per * n;
@@ -265,6 +283,19 @@ impl Program {
                 p.rows += 1;
             }
         }
+        for servo in problem.servos {
+            // σ W Σ⟨g, x⟩ ≤ high and -σ W Σ⟨g, x⟩ ≤ -low, both over `high`.
+            let scale = servo.sign * problem.weight / servo.high;
+            for (sign, limit) in [(1.0, 1.0), (-1.0, -servo.low / servo.high)] {
+                for (i, (g, basis)) in servo.gains.iter().zip(&bases).enumerate() {
+                    for (v, f) in basis.iter().take(per).enumerate() {
+                        p.entry(p.rows, per * i + v, sign * scale * g.dot(f));
+                    }
+                }
+                p.b.push(limit);
+                p.rows += 1;
+            }
+        }
         p.entry(p.rows, s, 1.0);
         p.b.push(problem.cap);
         p.rows += 1;
@@ -316,6 +347,8 @@ impl Program {
             SolverStatus::Solved | SolverStatus::AlmostSolved => {
                 Ok(solver.solution.x[self.vars - 1].clamp(0.0, self.cap))
             }
+            // No forces balance the servos' squeeze (only possible with servo bands).
+            SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => Ok(0.0),
             other => Err(HoldError::Stopped(format!("{other:?}"))),
         }
     }

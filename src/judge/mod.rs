@@ -21,6 +21,7 @@ mod judgement;
 pub mod mass;
 pub mod q1;
 pub mod result_file;
+pub mod squeeze;
 
 pub use clearance::GraspMetrics;
 
@@ -35,6 +36,7 @@ use hold::{gravity_directions, torque_bounds, HoldError, HoldProblem, GRAVITY};
 pub use judgement::{Judgement, AMPLE_MULTIPLE, MULTIPLE_TIE};
 use mass::ObjectMass;
 use q1::Q1Error;
+use squeeze::servo_bands;
 
 /// The parameters of an evaluation.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -190,9 +192,14 @@ pub struct Evaluation {
     /// build up unevenly (in MuJoCo, 14 of the 17 form-closed grasps of the bundled scenes held
     /// in all six directions, 1 of the 3 that hold only by friction did; README, *Benchmark*).
     pub form_closure: bool,
-    /// The hold test per gravity direction ([`hold`]).
+    /// The static hold test per gravity direction ([`hold`]): forces inside the cones and the
+    /// effort limits, whatever the servos press with.
     pub hold: Vec<HoldMargin>,
-    /// The grasp carries its weight in all six directions.
+    /// The hold test with the servos' squeeze ([`squeeze`]): each closing DOF presses in its
+    /// servo's band, as in the MuJoCo check. Empty in result files older than the test.
+    #[serde(default)]
+    pub squeezed: Vec<HoldMargin>,
+    /// The squeezed grasp carries its weight in all six directions (the verdict).
     pub holds: bool,
     pub mass_kg: f64,
     pub volume_m3: f64,
@@ -208,15 +215,20 @@ pub struct Evaluation {
 }
 
 impl Evaluation {
-    /// How the planner ranks this grasp among its stage ends, approaches and refined states.
+    /// How the planner ranks this grasp among its stage ends, approaches and refined states:
+    /// by the squeezed hold test (the static one for a result file older than it).
     pub fn judgement(&self) -> Judgement {
+        let hold = if self.squeezed.is_empty() {
+            &self.hold
+        } else {
+            &self.squeezed
+        };
         Judgement {
-            directions_held: self.hold.iter().filter(|h| h.holds).count(),
+            directions_held: hold.iter().filter(|h| h.holds).count(),
             form_closure: self.form_closure,
             fingers_touching: self.fingers_in_contact.len(),
             fingers: self.fingers,
-            weakest_multiple: self
-                .hold
+            weakest_multiple: hold
                 .iter()
                 .map(|h| h.weight_multiple)
                 .fold(f64::INFINITY, f64::min)
@@ -264,21 +276,19 @@ pub fn evaluate_grasp(
     let problem = HoldProblem {
         contacts: &contacts,
         bounds: &bounds,
+        servos: &[],
         centre: mass.centre,
         weight: mass_kg * GRAVITY,
         friction: params.friction,
         cap: params.hold_cap,
     };
-    let margins = problem.margins().map_err(EvaluationError::Hold)?;
-    let hold: Vec<HoldMargin> = gravity_directions()
-        .iter()
-        .zip(margins)
-        .map(|((name, _), s)| HoldMargin {
-            gravity: name.to_string(),
-            weight_multiple: s,
-            holds: s >= 1.0,
-        })
-        .collect();
+    let hold = hold_margins(problem.margins().map_err(EvaluationError::Hold)?);
+    let servos = servo_bands(robot, cfg, &contacts);
+    let squeezed = HoldProblem {
+        servos: &servos,
+        ..problem
+    };
+    let squeezed = hold_margins(squeezed.margins().map_err(EvaluationError::Hold)?);
 
     let fingers = Fingers::of(robot);
     Ok(Evaluation {
@@ -291,8 +301,9 @@ pub fn evaluate_grasp(
         force_closure: q1 > 0.0,
         q1_frictionless,
         form_closure: q1_frictionless > 0.0,
-        holds: hold.iter().all(|h| h.holds),
+        holds: squeezed.iter().all(|h| h.holds),
         hold,
+        squeezed,
         mass_kg,
         volume_m3: mass.volume,
         volume_from_hull: mass.from_hull,
@@ -304,6 +315,18 @@ pub fn evaluate_grasp(
         cone_edges: params.cone_edges,
         hold_cap: params.hold_cap,
     })
+}
+
+fn hold_margins(margins: [f64; 6]) -> Vec<HoldMargin> {
+    gravity_directions()
+        .iter()
+        .zip(margins)
+        .map(|((name, _), s)| HoldMargin {
+            gravity: name.to_string(),
+            weight_multiple: s,
+            holds: s >= 1.0,
+        })
+        .collect()
 }
 
 fn contact_point(robot: &Robot, c: &Contact) -> ContactPoint {

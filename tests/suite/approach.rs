@@ -174,7 +174,7 @@ fn the_search_plans_each_approach_and_keeps_the_best() {
     let chosen = &search.approaches[search.chosen];
     let evaluation = report.evaluation.as_ref().unwrap();
     assert_eq!(
-        evaluation.hold.iter().filter(|h| h.holds).count(),
+        evaluation.squeezed.iter().filter(|h| h.holds).count(),
         chosen.judgement.directions_held
     );
     assert_eq!(

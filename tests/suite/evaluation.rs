@@ -9,6 +9,7 @@ use grasp_viz::judge::contacts::Contact;
 use grasp_viz::judge::hold::{HoldProblem, TorqueBound};
 use grasp_viz::judge::q1::q1;
 use grasp_viz::judge::result_file::{evaluate_result_file, GraspFile};
+use grasp_viz::judge::squeeze::ServoBand;
 use grasp_viz::judge::{evaluate_grasp, Evaluation, EvaluationParams};
 use grasp_viz::model::collision::ObjectShape;
 use grasp_viz::model::kinematics::{link_poses, Configuration};
@@ -124,6 +125,7 @@ fn margins(contacts: &[Contact], bounds: &[TorqueBound], weight: f64, mu: f64) -
     HoldProblem {
         contacts,
         bounds,
+        servos: &[],
         centre: Point3::origin(),
         weight,
         friction: mu,
@@ -131,6 +133,55 @@ fn margins(contacts: &[Contact], bounds: &[TorqueBound], weight: f64, mu: f64) -
     }
     .margins()
     .unwrap()
+}
+
+/// Two fingers pinching a point object along x, each a servo pressing along its contact's
+/// inward normal in `[low, high]` N: the pinch is in equilibrium only when the two bands share
+/// a force, else the squeeze pushes the object out and nothing is carried.
+#[test]
+fn servo_bands_that_cannot_balance_carry_nothing() {
+    let contacts: Vec<Contact> = [1.0, -1.0]
+        .map(|side| Contact {
+            link: 0,
+            point: Point3::new(0.01 * side, 0.0, 0.0),
+            normal: Unit::new_normalize(Vector3::new(side, 0.0, 0.0)),
+        })
+        .into();
+    let band = |i: usize, low: f64, high: f64| ServoBand {
+        name: format!("finger {i}"),
+        // The finger moves its own contact inward and not the other.
+        gains: (0..2)
+            .map(|j| {
+                if i == j {
+                    -contacts[j].normal.into_inner()
+                } else {
+                    Vector3::zeros()
+                }
+            })
+            .collect(),
+        sign: 1.0,
+        low,
+        high,
+    };
+    let carried = |bands: &[ServoBand]| {
+        HoldProblem {
+            contacts: &contacts,
+            bounds: &[],
+            servos: bands,
+            centre: Point3::origin(),
+            weight: 1.0,
+            friction: 0.5,
+            cap: 1000.0,
+        }
+        .margins()
+        .unwrap()
+    };
+    // Overlapping bands: the pinch holds by friction, up to μ times the shared force over the
+    // weight (2 × 0.5 × 4 N at most, across the pinch axis).
+    let holds = carried(&[band(0, 2.0, 4.0), band(1, 3.0, 5.0)]);
+    assert!((holds[2] - 4.0).abs() < 1e-4, "{holds:?}");
+    // Disjoint bands: one finger always pushes harder; no equilibrium, nothing carried.
+    assert_eq!(carried(&[band(0, 5.0, 6.0), band(1, 1.0, 2.0)]), [0.0; 6]);
 }
 
 /// Two fingertips at (±a, 0, 0) pressing along x, each with its normal force bounded by F.
@@ -572,4 +623,47 @@ fn effort_limits_are_read_from_the_urdf() {
         message.contains("joint `j`") && message.contains("effort"),
         "{message}"
     );
+}
+
+/// The squeezed verdict ([`grasp_viz::judge::squeeze`]) against MuJoCo's on the two grasps of
+/// tools/validation that the static test calls alike: a planned Barrett pinch of a 24 cm disc
+/// at its rim (the static test carries 4.5 times the weight or more in every direction;
+/// MuJoCo's squeeze pushes the disc 118 mm out of the hand) fails it, the wrap round the
+/// cylinder (held in 6 of 6) passes it.
+#[test]
+fn the_squeezed_verdict_fails_a_pinch_that_squeezes_a_plate_out_and_passes_a_wrap() {
+    let validation = common::repo().join("tools/validation");
+    let pinch = evaluate_result_file(
+        &validation.join("barrett_disc_pinch.result.json"),
+        None,
+        None,
+    )
+    .unwrap();
+    assert!(
+        pinch.hold.iter().all(|h| h.holds),
+        "the static test holds it: {:?}",
+        pinch.hold
+    );
+    assert!(!pinch.holds, "{:?}", pinch.squeezed);
+    assert!(pinch.judgement().directions_held < 6);
+    let wrap = evaluate_result_file(
+        &validation.join("barrett_cylinder_wrap.result.json"),
+        None,
+        None,
+    )
+    .unwrap();
+    assert!(
+        wrap.holds && wrap.squeezed.iter().all(|h| h.holds),
+        "{:?}",
+        wrap.squeezed
+    );
+    // The servos can only take away: the squeezed multiple never exceeds the static one.
+    for e in [&pinch, &wrap] {
+        for (s, h) in e.squeezed.iter().zip(&e.hold) {
+            assert!(
+                s.weight_multiple <= h.weight_multiple * (1.0 + 1e-6) + 1e-9,
+                "{s:?} > {h:?}"
+            );
+        }
+    }
 }

@@ -55,11 +55,12 @@ use nalgebra::{Isometry3, Point3};
 use parry3d_f64::mass_properties::MassProperties;
 
 use super::tiles::{surface_tiles, TileError, TileParams, Tiling};
-use crate::judge::contacts::{contact_set, Contact, ContactError, ContactRule};
+use crate::judge::contacts::{contact_set, ContactError, ContactRule};
 use crate::judge::hold::GRAVITY;
 use crate::judge::mass::ObjectMass;
 use crate::judge::result_file::{GraspFile, ResultFileError};
-use crate::model::kinematics::{link_jacobians, link_poses, Configuration, BASE_DOFS};
+use crate::judge::squeeze::{closing_directions, SERVO_KP};
+use crate::model::kinematics::{link_poses, Configuration};
 use crate::model::mesh::{NormalizedMesh, TriMesh};
 use crate::model::robot::pairs::collision_pairs;
 use crate::model::robot::{Drive, JointKind, Robot};
@@ -68,14 +69,6 @@ use crate::util::atomic_write::write_atomically;
 /// Density given to the link hulls for their (nominal) inertia, kg/m³; the hand is gravity
 /// compensated and position controlled, so it only sets the servo dynamics.
 const LINK_DENSITY: f64 = 1000.0;
-
-/// A DOF counts as closing when at least this share of its contact-point motion points into
-/// the object. Low, so that the squeeze presses every joint whose contacts go into the object
-/// on balance, as a position-controlled hand squeezed past its grasp does: at one half, a
-/// finger whose contacts also slide along the surface was left unsqueezed, and the test then
-/// judged a hand that did not press (on `barrett_hammer` and `shadow_gear` no link touched the
-/// object after the squeeze).
-const CLOSING_SHARE: f64 = 0.1;
 
 /// What the exported scene needs besides the grasp.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -104,7 +97,7 @@ impl MjcfOptions {
             mass,
             friction,
             contact_tolerance: 0.001,
-            kp: 50.0,
+            kp: SERVO_KP,
             damping: 2.0,
             armature: 0.05,
             tiles: TileParams::default(),
@@ -290,34 +283,6 @@ pub fn export_mjcf_from_result(
         &options,
         out,
     )
-}
-
-/// Per independent DOF, +1 (or -1) when raising (lowering) it moves the contacts it drives
-/// into the object: `c_k = Σ_i ⟨-n_i, ∂x_i/∂q_k⟩` is at least `CLOSING_SHARE` of
-/// `Σ_i |∂x_i/∂q_k|`; 0 when the DOF drives no contact or mostly moves it sideways.
-pub fn closing_directions(robot: &Robot, cfg: &Configuration, contacts: &[Contact]) -> Vec<f64> {
-    let (_, jacobians) = link_jacobians(robot, cfg);
-    let mut inward = vec![0.0; robot.dofs.len()];
-    let mut total = vec![0.0; robot.dofs.len()];
-    for c in contacts {
-        let j = jacobians[c.link].point_jacobian(&c.point);
-        for k in 0..robot.dofs.len() {
-            let v = j.column(BASE_DOFS + k);
-            inward[k] -= c.normal.dot(&v);
-            total[k] += v.norm();
-        }
-    }
-    inward
-        .iter()
-        .zip(&total)
-        .map(|(&i, &t)| {
-            if t > 0.0 && i.abs() >= CLOSING_SHARE * t {
-                i.signum()
-            } else {
-                0.0
-            }
-        })
-        .collect()
 }
 
 struct Scene<'a> {
