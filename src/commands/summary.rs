@@ -35,7 +35,8 @@ pub struct Figures {
     pub q_inf: f64,
     /// Ferrari-Canny Q1 of the evaluation (`None` when the evaluation failed).
     pub q1: Option<f64>,
-    /// Gravity directions (of six) in which the grasp holds its weight.
+    /// Gravity directions (of six) in which the grasp holds its weight (squeezed by the servos;
+    /// by the static test in result files older than the squeezed one).
     pub hold_directions: Option<usize>,
     /// Whether the contacts hold the object without friction (`None`: not evaluated, or a
     /// result file older than the form-closure test).
@@ -129,6 +130,8 @@ struct ResultObject {
 struct ResultEvaluation {
     q1: f64,
     hold: Vec<ResultHold>,
+    #[serde(default)]
+    squeezed: Vec<ResultHold>,
     form_closure: Option<bool>,
 }
 
@@ -207,10 +210,15 @@ impl SummaryRow {
             figures: Some(Figures {
                 q_inf: r.q_inf.final_,
                 q1: r.evaluation.as_ref().map(|e| e.q1),
-                hold_directions: r
-                    .evaluation
-                    .as_ref()
-                    .map(|e| e.hold.iter().filter(|h| h.holds).count()),
+                hold_directions: r.evaluation.as_ref().map(|e| {
+                    // The verdict's test: the squeezed one, the static one in older files.
+                    let hold = if e.squeezed.is_empty() {
+                        &e.hold
+                    } else {
+                        &e.squeezed
+                    };
+                    hold.iter().filter(|h| h.holds).count()
+                }),
                 form_closure: r.evaluation.as_ref().and_then(|e| e.form_closure),
                 iterations: r.iterations,
                 time_s: r.timing.total_s,

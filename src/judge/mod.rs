@@ -215,14 +215,20 @@ pub struct Evaluation {
 }
 
 impl Evaluation {
-    /// How the planner ranks this grasp among its stage ends, approaches and refined states:
-    /// by the squeezed hold test (the static one for a result file older than it).
-    pub fn judgement(&self) -> Judgement {
-        let hold = if self.squeezed.is_empty() {
+    /// The margins the verdict reads: the squeezed hold test's (the static one's in a result
+    /// file older than it).
+    pub fn verdict_margins(&self) -> &[HoldMargin] {
+        if self.squeezed.is_empty() {
             &self.hold
         } else {
             &self.squeezed
-        };
+        }
+    }
+
+    /// How the planner ranks this grasp among its stage ends, approaches and refined states:
+    /// by the [verdict's margins](Self::verdict_margins).
+    pub fn judgement(&self) -> Judgement {
+        let hold = self.verdict_margins();
         Judgement {
             directions_held: hold.iter().filter(|h| h.holds).count(),
             form_closure: self.form_closure,

@@ -524,18 +524,19 @@ impl PlanReport {
 
 /// The evaluation's verdict as markdown lines: Q1, force closure and the hold margins.
 fn hold_verdict_markdown(e: &Evaluation) -> String {
-    let held = e.hold.iter().filter(|h| h.holds).count();
-    let margins: Vec<String> = e
-        .hold
+    let verdict = e.verdict_margins();
+    let held = verdict.iter().filter(|h| h.holds).count();
+    let margins: Vec<String> = verdict
         .iter()
         .map(|h| format!("{} {:.3}", h.gravity, h.weight_multiple))
         .collect();
     format!(
-        "- **{}**: holds its weight in {held} of {} gravity directions (weight multiples: {}), \
+        "- **{}**: squeezed by the servos, holds its weight in {held} of {} gravity directions \
+         (weight multiples: {}), \
          friction {}, mass {:.3} kg\n\
          - Q1 {:.4e}, force closure: {}, {} contacts on the exact mesh\n",
         if e.holds { "holds" } else { "does not hold" },
-        e.hold.len(),
+        verdict.len(),
         margins.join(", "),
         e.friction,
         e.mass_kg,

@@ -15,7 +15,7 @@
 //! | `result` | at the end | the final status and figures (text document) |
 //! | `evaluation/contacts` | at the end | the contact set on the exact mesh, coloured by link |
 //! | `evaluation/contacts/normals` | at the end | the object's outward normals at the contacts |
-//! | `evaluation/hold` | at the end | the six gravity directions from the centre of mass: green holds, red drops |
+//! | `evaluation/hold` | at the end | the six gravity directions from the centre of mass: green holds, red drops (the squeezed hold test, the verdict) |
 
 use nalgebra::{Point3, Vector3};
 
@@ -265,8 +265,8 @@ impl Logger {
             .with_origins(points),
         )?;
         let centre = evaluation.centre_of_mass_m.map(|x| x as f32);
-        let arrows: Vec<[f32; 3]> = evaluation
-            .hold
+        let verdict = evaluation.verdict_margins();
+        let arrows: Vec<[f32; 3]> = verdict
             .iter()
             .map(|h| {
                 let d = gravity_directions()
@@ -279,17 +279,14 @@ impl Logger {
         self.rec.log(
             "evaluation/hold",
             &rerun::Arrows3D::from_vectors(arrows)
-                .with_origins(std::iter::repeat_n(centre, evaluation.hold.len()))
-                .with_colors(evaluation.hold.iter().map(|h| {
-                    if h.holds {
-                        HOLDS_RGB
-                    } else {
-                        DROPS_RGB
-                    }
-                }))
+                .with_origins(std::iter::repeat_n(centre, verdict.len()))
+                .with_colors(
+                    verdict
+                        .iter()
+                        .map(|h| if h.holds { HOLDS_RGB } else { DROPS_RGB }),
+                )
                 .with_labels(
-                    evaluation
-                        .hold
+                    verdict
                         .iter()
                         .map(|h| format!("g {}: {:.3}x weight", h.gravity, h.weight_multiple)),
                 ),
