@@ -11,7 +11,9 @@
 //!    2 mm: every point of the patch lies within 2 mm of a sample), and a sample is kept when its
 //!    distance to the solid hull is at most `tolerance`. The closest object point to the hull is
 //!    always added, so a link within `tolerance` has at least one contact even when its patch is
-//!    smaller than the sample spacing (a rounded fingertip grazing a face).
+//!    smaller than the sample spacing (a rounded fingertip grazing a face). A sample whose face
+//!    turns more than 60° away from the direction to the link is left out (the link lies past
+//!    an edge of that face; the closest point then pushes along the direction to the link).
 //! 3. **Patch cells.** The samples of a link are binned into cubic cells of side `cell_size` (m,
 //!    default 5 mm, world frame); within a cell, samples whose outward normals differ by at most
 //!    `max_normal_angle` (rad, default 30°) form one group, so a patch folding over an edge keeps
@@ -229,50 +231,62 @@ fn touching_samples(
     };
     let dense = poisson_disk(&patch, rule.sample_spacing, seed)?;
     let inverse = pose.inverse();
-    let facing = |(p, n): Sample| {
-        let projection = hull.polyhedron.project_local_point(&(inverse * p), true);
-        let towards = pose * projection.point - p;
-        let distance = if projection.is_inside {
-            0.0
-        } else {
-            towards.norm()
-        };
-        if distance > rule.tolerance {
-            return Err(());
-        }
-        // Step 2b: a sample whose face turns away from the link (the link lies past an edge of
-        // the face, > 60° off its normal) does not touch it: a finger on the top of a plate's
-        // rim pushes along the top face's normal, not the side face's, as a simulator's contact
-        // between the two solids does. The closest point keeps its contact, along the
-        // direction to the link.
-        match Unit::try_new(towards, 1e-6 * rule.tolerance.max(1e-9)) {
-            Some(to_link) if distance > 0.0 && to_link.dot(&n) < FACING_COS => {
-                Ok((p, to_link, false))
-            }
-            _ => Ok((p, n, true)),
-        }
-    };
-    let mut samples = Vec::new();
-    if let Ok((p, n, _)) = facing(nearest) {
-        samples.push((p, n));
-    } else {
-        samples.push(nearest);
-    }
+    let touch = |(p, n): Sample| touch(hull, pose, &inverse, p, n, rule.tolerance);
+    // The closest point always touches: along the direction to the link if its face turns away.
+    let mut samples = vec![match touch(nearest) {
+        Touch::Facing => nearest,
+        Touch::TurnedAway(to_link) => (nearest.0, to_link),
+        Touch::Apart => nearest,
+    }];
     samples.extend(
         dense
             .points
             .into_iter()
             .zip(dense.normals)
-            .filter_map(|sample| match facing(sample) {
-                Ok((p, n, true)) => Some((p, n)),
-                _ => None,
-            }),
+            .filter(|&sample| touch(sample) == Touch::Facing),
     );
     Ok(samples)
 }
 
+/// How an object-surface sample relates to a link's hull (step 2b).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Touch {
+    /// Further than the tolerance.
+    Apart,
+    /// Within it, its face toward the link (or inside the hull).
+    Facing,
+    /// Within it, but its face turns more than 60° away from the direction to the link (given):
+    /// the link lies past an edge of the face. A finger on the top of a plate's rim pushes along
+    /// the top face's normal, not the side face's, as a simulator's contact of the two solids
+    /// does; such samples are left out.
+    TurnedAway(Unit<Vector3<f64>>),
+}
+
+fn touch(
+    hull: &ConvexHull,
+    pose: &Isometry3<f64>,
+    inverse: &Isometry3<f64>,
+    p: Point3<f64>,
+    n: Unit<Vector3<f64>>,
+    tolerance: f64,
+) -> Touch {
+    let projection = hull.polyhedron.project_local_point(&(inverse * p), true);
+    if projection.is_inside {
+        return Touch::Facing;
+    }
+    let towards = pose * projection.point - p;
+    if towards.norm() > tolerance {
+        return Touch::Apart;
+    }
+    // Within a nanometre of the hull there is no direction: the face's normal stands.
+    match Unit::try_new(towards, 1e-9) {
+        Some(to_link) if to_link.dot(&n) < FACING_COS => Touch::TurnedAway(to_link),
+        _ => Touch::Facing,
+    }
+}
+
 /// Cosine of the largest angle between a sample's face normal and the direction to the link
-/// for the sample to touch the link (60°, step 2b).
+/// for the sample to touch the link (60°, [`Touch`]).
 const FACING_COS: f64 = 0.5;
 
 /// Step 3: one contact per cell and normal group.
