@@ -389,6 +389,43 @@ mod tests {
         }
     }
 
+    /// A box's corners, for a hull and for an object.
+    fn cube(lo: [f64; 3], hi: [f64; 3]) -> Vec<Point3<f64>> {
+        (0..8)
+            .map(|i| {
+                let pick = |axis: usize| {
+                    if i >> axis & 1 == 0 {
+                        lo[axis]
+                    } else {
+                        hi[axis]
+                    }
+                };
+                Point3::new(pick(0), pick(1), pick(2))
+            })
+            .collect()
+    }
+
+    /// A link 0.5 mm above a box's top face and overhanging its edge at x = 0.02 touches the top
+    /// face only: the side face's points below the edge are within the tolerance but turned away.
+    #[test]
+    fn a_link_over_an_edge_touches_the_face_it_faces() {
+        let object = ConvexHull::from_points(&cube([-0.02, -0.02, -0.02], [0.02, 0.02, 0.02]))
+            .unwrap()
+            .mesh;
+        let link =
+            ConvexHull::from_points(&cube([0.01, -0.01, 0.0205], [0.03, 0.01, 0.03])).unwrap();
+        let rule = ContactRule::with_tolerance(0.001);
+        let samples = touching_samples(&link, &Isometry3::identity(), &object, &rule, 7).unwrap();
+        assert!(samples.len() > 10, "{}", samples.len());
+        for (p, n) in &samples {
+            assert!(n.z > 0.999, "{p:?} has the normal {n:?}");
+        }
+        // Without the rule the side face would touch: its points near the edge are within 1 mm.
+        let side = Point3::new(0.02, 0.0, 0.0198);
+        let projection = link.polyhedron.project_local_point(&side, true);
+        assert!((projection.point - side).norm() < 0.001);
+    }
+
     #[test]
     fn a_cell_splits_samples_by_normal() {
         // Four samples in one 5 mm cell: two on a top face, two on a side face (90° apart).
