@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use super::batch::BatchError;
 use super::bench::BenchError;
+use super::compare::CompareError;
 use super::overrides::OverrideError;
 use super::summary::SummaryError;
 use super::sweep::SweepError;
@@ -42,6 +43,8 @@ pub enum Error {
     Plan(#[from] PlanError),
     #[error(transparent)]
     Shape(#[from] ShapeError),
+    #[error(transparent)]
+    Compare(#[from] CompareError),
     #[error("cannot write {}: {source}; check that the folder exists and is writable", path.display())]
     Output {
         path: PathBuf,

@@ -4,6 +4,7 @@
 
 pub mod batch;
 pub mod bench;
+pub mod compare;
 mod error;
 pub mod evaluate;
 pub mod export;
@@ -69,6 +70,9 @@ pub enum Command {
     /// Write a complete scene for any hand (URDF) and object (mesh): the hand placed
     /// automatically, palm toward the object, and the sampling radius from its fingers.
     NewScene(new_scene::NewSceneArgs),
+    /// Two result files side by side: the set-up (scene, method, parameters, kernel, robot)
+    /// first, then the figures, every field that differs marked with `≠`.
+    Compare(compare::CompareArgs),
     /// Generate the benchmark of object families (meshes, a scene per hand and object, split
     /// into tuning and validation) for objects no setting was tuned on.
     Families(families::FamiliesArgs),
@@ -99,5 +103,6 @@ pub fn run(cli: Cli) -> Result<u8, Error> {
         Command::Inspect(args) => inspect::run(args),
         Command::NewScene(args) => new_scene::run(args),
         Command::Families(args) => families::run(args),
+        Command::Compare(args) => compare::run(args),
     }
 }

@@ -13,6 +13,7 @@ mod budgets;
 mod bundled;
 mod closing;
 mod collision;
+mod compare;
 mod evaluation;
 mod families;
 mod kernel;
