@@ -187,33 +187,42 @@ fn shape_of(family: &str, k: usize, s: f64, rng: &mut SplitMix64, span: f64) -> 
             diameter: lerp(0.08, 0.2, s),
             wall: lerp(0.003, 0.008, u()),
         },
-        "blob" => {
-            let d = lerp(0.04, 0.14, s);
-            let axes = [d, d * lerp(0.6, 1.0, u()), d * lerp(0.6, 1.0, u())];
-            let bumps = (0..6)
-                .map(|_| {
-                    let z = 2.0 * u() - 1.0;
-                    let phi = TAU * u();
-                    let r = (1.0 - z * z).sqrt();
-                    let dir = Vector3::new(r * phi.cos(), r * phi.sin(), z);
-                    (dir, lerp(-0.25, 0.35, u()))
-                })
-                .collect();
-            Shape::Blob { axes, bumps }
+        "blob" => blob(lerp(0.04, 0.14, s), &mut u),
+        _ => near_span(k, s, span, &mut u),
+    }
+}
+
+/// Variant `k` of the family "span": as long as the hand's span (0.8 to 1.1 times it, at
+/// `s`), to be wrapped across: a box (even `k`) or a cylinder.
+fn near_span(k: usize, s: f64, span: f64, u: &mut impl FnMut() -> f64) -> Shape {
+    if k.is_multiple_of(2) {
+        let long = span * lerp(0.8, 1.1, s);
+        let wide = span * lerp(0.3, 0.5, u());
+        Shape::Cuboid {
+            sides: [long, wide, wide * lerp(0.5, 1.0, u())],
         }
-        // "span": as long as the hand's span, to be wrapped across.
-        _ if k.is_multiple_of(2) => {
-            let long = span * lerp(0.8, 1.1, s);
-            let wide = span * lerp(0.3, 0.5, u());
-            Shape::Cuboid {
-                sides: [long, wide, wide * lerp(0.5, 1.0, u())],
-            }
-        }
-        _ => Shape::Cylinder {
+    } else {
+        Shape::Cylinder {
             diameter: span * lerp(0.3, 0.5, u()),
             length: span * lerp(0.8, 1.1, s),
-        },
+        }
     }
+}
+
+/// A blob `d` across (its other axes 0.6 to 1 times that) with six bumps in uniform random
+/// directions, heights −0.25 to 0.35 of the radius.
+fn blob(d: f64, u: &mut impl FnMut() -> f64) -> Shape {
+    let axes = [d, d * lerp(0.6, 1.0, u()), d * lerp(0.6, 1.0, u())];
+    let bumps = (0..6)
+        .map(|_| {
+            let z = 2.0 * u() - 1.0;
+            let phi = TAU * u();
+            let r = (1.0 - z * z).sqrt();
+            let dir = Vector3::new(r * phi.cos(), r * phi.sin(), z);
+            (dir, lerp(-0.25, 0.35, u()))
+        })
+        .collect();
+    Shape::Blob { axes, bumps }
 }
 
 impl fmt::Display for Generated {

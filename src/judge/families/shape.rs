@@ -90,30 +90,6 @@ pub enum ShapeError {
 impl Shape {
     /// The shape's closed, outward mesh (m), its centre near the origin; `name` names it in errors.
     pub fn mesh(&self, name: &str) -> Result<TriMesh, ShapeError> {
-        let positive = |shape, field, value: f64| {
-            if value.is_finite() && value > 0.0 {
-                Ok(value)
-            } else {
-                Err(ShapeError::Degenerate {
-                    shape,
-                    field,
-                    value,
-                    why: "must be finite and > 0",
-                })
-            }
-        };
-        let below = |shape, field, value: f64, limit: f64, why| {
-            if value < limit {
-                Ok(())
-            } else {
-                Err(ShapeError::Degenerate {
-                    shape,
-                    field,
-                    value,
-                    why,
-                })
-            }
-        };
         let p = Point2::new;
         let mesh = match *self {
             Shape::Cylinder { diameter, length } => {
@@ -154,27 +130,7 @@ impl Shape {
                 diameter,
                 wire,
                 sweep,
-            } => {
-                let major = positive("torus", "diameter", diameter)? / 2.0;
-                let minor = positive("torus", "wire", wire)? / 2.0;
-                below(
-                    "torus",
-                    "wire",
-                    wire,
-                    diameter,
-                    "must be below the diameter (or the torus crosses its axis)",
-                )?;
-                below(
-                    "torus",
-                    "sweep",
-                    positive("torus", "sweep", sweep)?,
-                    TAU + 1e-9,
-                    "must be at most 2π",
-                )?;
-                let section = circle(major, 0.0, minor, 0.0, TAU, 2 * ARC_STEPS, false);
-                let steps = ((SEGMENTS as f64 * sweep / TAU).ceil() as usize).max(4);
-                revolve(&section, steps, sweep, name)?
-            }
+            } => torus(diameter, wire, sweep, name)?,
             Shape::Sphere { diameter } => {
                 let r = positive("sphere", "diameter", diameter)? / 2.0;
                 revolve(
@@ -217,81 +173,9 @@ impl Shape {
                 diameter,
                 height,
                 wall,
-            } => {
-                let r = positive("cup", "diameter", diameter)? / 2.0;
-                let h = positive("cup", "height", height)?;
-                below(
-                    "cup",
-                    "wall",
-                    positive("cup", "wall", wall)?,
-                    r.min(h) / 4.0,
-                    "must be below a quarter of the radius and height",
-                )?;
-                // The bottom 80% as wide as the rim; the wall and floor `wall` thick.
-                let rb = 0.8 * r;
-                let profile = [
-                    p(0.0, 0.0),
-                    p(rb, 0.0),
-                    p(r, h),
-                    p(r - wall, h),
-                    p(rb - wall, wall),
-                    p(0.0, wall),
-                ];
-                revolve(&profile, SEGMENTS, TAU, name)?
-            }
-            Shape::Bowl { diameter, wall } => {
-                let r = positive("bowl", "diameter", diameter)? / 2.0;
-                below(
-                    "bowl",
-                    "wall",
-                    positive("bowl", "wall", wall)?,
-                    r / 4.0,
-                    "must be below a quarter of the radius",
-                )?;
-                let mut profile = circle(0.0, 0.0, r, -FRAC_PI_2, FRAC_PI_2, ARC_STEPS, true);
-                let inner = circle(0.0, 0.0, r - wall, -FRAC_PI_2, FRAC_PI_2, ARC_STEPS, true);
-                profile.extend(inner.into_iter().rev());
-                revolve(&profile, SEGMENTS, TAU, name)?
-            }
-            Shape::Blob { axes, ref bumps } => {
-                for (i, field) in ["axes[0]", "axes[1]", "axes[2]"].into_iter().enumerate() {
-                    positive("blob", field, axes[i])?;
-                }
-                for &(_, height) in bumps {
-                    below(
-                        "blob",
-                        "bump height",
-                        height.abs(),
-                        0.5,
-                        "must be within ±0.5 (or the surface folds)",
-                    )?;
-                }
-                let ball = revolve(
-                    &circle(0.0, 0.0, 1.0, -FRAC_PI_2, PI, 2 * ARC_STEPS, true),
-                    SEGMENTS,
-                    TAU,
-                    name,
-                )?;
-                let vertices = ball
-                    .vertices
-                    .iter()
-                    .map(|v| {
-                        // A star-shaped surface: the unit sphere's radius raised by Gaussian bumps.
-                        let dir = v.coords;
-                        let lift: f64 = bumps
-                            .iter()
-                            .map(|(c, height)| height * (-(1.0 - dir.dot(c)) / 0.15).exp())
-                            .sum();
-                        let r = (1.0 + lift).max(0.5);
-                        Point3::new(
-                            r * dir.x * axes[0] / 2.0,
-                            r * dir.y * axes[1] / 2.0,
-                            r * dir.z * axes[2] / 2.0,
-                        )
-                    })
-                    .collect();
-                TriMesh::from_parts(vertices, ball.triangles, name)?
-            }
+            } => cup(diameter, height, wall, name)?,
+            Shape::Bowl { diameter, wall } => bowl(diameter, wall, name)?,
+            Shape::Blob { axes, ref bumps } => blob(axes, bumps, name)?,
         };
         Ok(mesh)
     }
@@ -373,6 +257,145 @@ impl Shape {
             ),
         }
     }
+}
+
+/// `value` if it is finite and > 0, else the error naming the shape and field.
+fn positive(shape: &'static str, field: &'static str, value: f64) -> Result<f64, ShapeError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(ShapeError::Degenerate {
+            shape,
+            field,
+            value,
+            why: "must be finite and > 0",
+        })
+    }
+}
+
+/// Ok when `value < limit`, else the error naming the shape and field and `why`.
+fn below(
+    shape: &'static str,
+    field: &'static str,
+    value: f64,
+    limit: f64,
+    why: &'static str,
+) -> Result<(), ShapeError> {
+    if value < limit {
+        Ok(())
+    } else {
+        Err(ShapeError::Degenerate {
+            shape,
+            field,
+            value,
+            why,
+        })
+    }
+}
+
+/// A torus, or an arc of one with flat ends (`sweep < 2π`).
+fn torus(diameter: f64, wire: f64, sweep: f64, name: &str) -> Result<TriMesh, ShapeError> {
+    let major = positive("torus", "diameter", diameter)? / 2.0;
+    let minor = positive("torus", "wire", wire)? / 2.0;
+    below(
+        "torus",
+        "wire",
+        wire,
+        diameter,
+        "must be below the diameter (or the torus crosses its axis)",
+    )?;
+    below(
+        "torus",
+        "sweep",
+        positive("torus", "sweep", sweep)?,
+        TAU + 1e-9,
+        "must be at most 2π",
+    )?;
+    let section = circle(major, 0.0, minor, 0.0, TAU, 2 * ARC_STEPS, false);
+    let steps = ((SEGMENTS as f64 * sweep / TAU).ceil() as usize).max(4);
+    revolve(&section, steps, sweep, name).map_err(ShapeError::from)
+}
+
+/// An open cup: a frustum shell, its bottom 80% as wide as its rim.
+fn cup(diameter: f64, height: f64, wall: f64, name: &str) -> Result<TriMesh, ShapeError> {
+    let p = Point2::new;
+    let r = positive("cup", "diameter", diameter)? / 2.0;
+    let h = positive("cup", "height", height)?;
+    below(
+        "cup",
+        "wall",
+        positive("cup", "wall", wall)?,
+        r.min(h) / 4.0,
+        "must be below a quarter of the radius and height",
+    )?;
+    // The bottom 80% as wide as the rim; the wall and floor `wall` thick.
+    let rb = 0.8 * r;
+    let profile = [
+        p(0.0, 0.0),
+        p(rb, 0.0),
+        p(r, h),
+        p(r - wall, h),
+        p(rb - wall, wall),
+        p(0.0, wall),
+    ];
+    revolve(&profile, SEGMENTS, TAU, name).map_err(ShapeError::from)
+}
+
+/// An open hemispherical bowl.
+fn bowl(diameter: f64, wall: f64, name: &str) -> Result<TriMesh, ShapeError> {
+    let r = positive("bowl", "diameter", diameter)? / 2.0;
+    below(
+        "bowl",
+        "wall",
+        positive("bowl", "wall", wall)?,
+        r / 4.0,
+        "must be below a quarter of the radius",
+    )?;
+    let mut profile = circle(0.0, 0.0, r, -FRAC_PI_2, FRAC_PI_2, ARC_STEPS, true);
+    let inner = circle(0.0, 0.0, r - wall, -FRAC_PI_2, FRAC_PI_2, ARC_STEPS, true);
+    profile.extend(inner.into_iter().rev());
+    revolve(&profile, SEGMENTS, TAU, name).map_err(ShapeError::from)
+}
+
+/// A bumpy ellipsoid: star-shaped, so it cannot fold over itself.
+fn blob(axes: [f64; 3], bumps: &[(Vector3<f64>, f64)], name: &str) -> Result<TriMesh, ShapeError> {
+    for (i, field) in ["axes[0]", "axes[1]", "axes[2]"].into_iter().enumerate() {
+        positive("blob", field, axes[i])?;
+    }
+    for &(_, height) in bumps {
+        below(
+            "blob",
+            "bump height",
+            height.abs(),
+            0.5,
+            "must be within ±0.5 (or the surface folds)",
+        )?;
+    }
+    let ball = revolve(
+        &circle(0.0, 0.0, 1.0, -FRAC_PI_2, PI, 2 * ARC_STEPS, true),
+        SEGMENTS,
+        TAU,
+        name,
+    )?;
+    let vertices = ball
+        .vertices
+        .iter()
+        .map(|v| {
+            // A star-shaped surface: the unit sphere's radius raised by Gaussian bumps.
+            let dir = v.coords;
+            let lift: f64 = bumps
+                .iter()
+                .map(|(c, height)| height * (-(1.0 - dir.dot(c)) / 0.15).exp())
+                .sum();
+            let r = (1.0 + lift).max(0.5);
+            Point3::new(
+                r * dir.x * axes[0] / 2.0,
+                r * dir.y * axes[1] / 2.0,
+                r * dir.z * axes[2] / 2.0,
+            )
+        })
+        .collect();
+    TriMesh::from_parts(vertices, ball.triangles, name).map_err(ShapeError::from)
 }
 
 /// Points of the arc of the circle at `(cr, cz)` of radius `r` from angle `from` over `span`
