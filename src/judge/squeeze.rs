@@ -25,13 +25,13 @@ pub const SERVO_KP: f64 = 50.0;
 /// How far past the grasp the targets of the closing DOFs are set, rad (m).
 pub const SQUEEZE: f64 = 0.1;
 /// How far a servo may yield or close as the contacts settle, rad (m): the band's half-width
-/// over `k_p`, so that a closing DOF presses with between a tenth of its squeeze torque and
-/// 1.9 times it (or its effort). Calibrated against `tools/hold_in_mujoco.py` on the tuning
-/// split of the generated families (82 Barrett and Shadow grasps; the verdict, all six
-/// directions or not, agreed with MuJoCo on 49 of them at 0.02, 68 at 0.07, 73 at 0.09, 69
-/// at 0.1, where the band's lower end reaches 0 and the test is the static one but for the
-/// effort).
-pub const SERVO_YIELD: f64 = 0.09;
+/// over `k_p`, so that a closing DOF presses with between 2% of its squeeze torque (it must
+/// press) and 1.98 times it (or its effort). Calibrated against `tools/hold_in_mujoco.py` on
+/// the 150 grasps of the tuning split of the generated families (`grasp-viz families`, seed 0,
+/// planned before this test): the verdict (all six directions or not) agreed with MuJoCo on 127
+/// of them at 0.095, 131 at 0.097, 133 at 0.098, 131 at 0.099 and 127 at 0.1 and above (where
+/// the band's lower end reaches 0 and nothing need press); the static test agreed on 125.
+pub const SERVO_YIELD: f64 = 0.098;
 
 /// A DOF counts as closing when at least this share of its contact-point motion points into
 /// the object. Low, so that the squeeze presses every joint whose contacts go into the object

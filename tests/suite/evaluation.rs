@@ -627,9 +627,9 @@ fn effort_limits_are_read_from_the_urdf() {
 
 /// The squeezed verdict ([`grasp_viz::judge::squeeze`]) against MuJoCo's on the two grasps of
 /// tools/validation that the static test calls alike: a planned Barrett pinch of a 24 cm disc
-/// at its rim (the static test carries 4.5 times the weight or more in every direction;
-/// MuJoCo's squeeze pushes the disc 118 mm out of the hand) fails it, the wrap round the
-/// cylinder (held in 6 of 6) passes it.
+/// at its rim (the static test carries 4.5 times the weight or more in every direction, the
+/// squeezed one 0.4 times against +z; MuJoCo's squeeze pushes the disc 118 mm out of the hand)
+/// fails it, the wrap round the cylinder (held in 6 of 6) passes it.
 #[test]
 fn the_squeezed_verdict_fails_a_pinch_that_squeezes_a_plate_out_and_passes_a_wrap() {
     let validation = common::repo().join("tools/validation");
