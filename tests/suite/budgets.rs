@@ -350,7 +350,6 @@ fn command_line_counts_are_bounded_before_anything_is_planned() {
 
 #[test]
 fn a_scene_over_the_memory_budget_is_refused_before_it_is_sampled() {
-    let clock = Instant::now();
     // The mug at r = 2 mm with 4096 directions: a support table of about 0.3 GiB.
     let dir = tempfile::tempdir().unwrap();
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -366,7 +365,10 @@ fn a_scene_over_the_memory_budget_is_refused_before_it_is_sampled() {
     let path = dir.path().join("big.toml");
     std::fs::write(&path, render(&scene)).unwrap();
     let path = path.to_string_lossy().into_owned();
+    let clock = Instant::now();
     let (code, stderr) = grasp_viz(&["plan", &path, "--memory-budget", "0.1"]);
+    // Refused before the samples and the table are made (which take seconds).
+    assert!(clock.elapsed() < Duration::from_secs(10));
     assert_eq!(code, Some(2), "{stderr}");
     for named in [
         "wrench.count",
@@ -379,7 +381,6 @@ fn a_scene_over_the_memory_budget_is_refused_before_it_is_sampled() {
     // The same scene within the default budget plans (here only loaded and checked).
     let (code, stderr) = grasp_viz(&["inspect", &path]);
     assert_eq!(code, Some(0), "{stderr}");
-    assert!(clock.elapsed() < Duration::from_secs(30));
 }
 
 #[test]
