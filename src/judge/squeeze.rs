@@ -14,7 +14,7 @@
 //! The figures are those of the MuJoCo export ([`super::export::mjcf`]), so that the verdict
 //! predicts the simulation: `k_p` = 50 N·m/rad, `θ` = 0.1 rad.
 
-use nalgebra::Vector3;
+use nalgebra::{Matrix3xX, Vector3};
 
 use super::contacts::Contact;
 use crate::model::kinematics::{link_jacobians, Configuration, BASE_DOFS};
@@ -45,12 +45,32 @@ const CLOSING_SHARE: f64 = 0.1;
 /// into the object: `c_k = Σ_i ⟨-n_i, ∂x_i/∂q_k⟩` is at least `CLOSING_SHARE` of
 /// `Σ_i |∂x_i/∂q_k|`; 0 when the DOF drives no contact or mostly moves it sideways.
 pub fn closing_directions(robot: &Robot, cfg: &Configuration, contacts: &[Contact]) -> Vec<f64> {
+    closing_from(
+        &contact_jacobians(robot, cfg, contacts),
+        contacts,
+        robot.dofs.len(),
+    )
+}
+
+/// Each contact point's Jacobian (3 × (6 + DOFs)) at `cfg`.
+fn contact_jacobians(
+    robot: &Robot,
+    cfg: &Configuration,
+    contacts: &[Contact],
+) -> Vec<Matrix3xX<f64>> {
     let (_, jacobians) = link_jacobians(robot, cfg);
-    let mut inward = vec![0.0; robot.dofs.len()];
-    let mut total = vec![0.0; robot.dofs.len()];
-    for c in contacts {
-        let j = jacobians[c.link].point_jacobian(&c.point);
-        for k in 0..robot.dofs.len() {
+    contacts
+        .iter()
+        .map(|c| jacobians[c.link].point_jacobian(&c.point))
+        .collect()
+}
+
+/// [`closing_directions`] from the contacts' point Jacobians.
+fn closing_from(jacobians: &[Matrix3xX<f64>], contacts: &[Contact], dofs: usize) -> Vec<f64> {
+    let mut inward = vec![0.0; dofs];
+    let mut total = vec![0.0; dofs];
+    for (c, j) in contacts.iter().zip(jacobians) {
+        for k in 0..dofs {
             let v = j.column(BASE_DOFS + k);
             inward[k] -= c.normal.dot(&v);
             total[k] += v.norm();
@@ -86,8 +106,8 @@ pub struct ServoBand {
 /// The servo bands of the closing DOFs of `robot` at `cfg` for `contacts` (see the module
 /// documentation); a DOF that closes nothing holds its position and gets none.
 pub fn servo_bands(robot: &Robot, cfg: &Configuration, contacts: &[Contact]) -> Vec<ServoBand> {
-    let closing = closing_directions(robot, cfg, contacts);
-    let (_, jacobians) = link_jacobians(robot, cfg);
+    let jacobians = contact_jacobians(robot, cfg, contacts);
+    let closing = closing_from(&jacobians, contacts, robot.dofs.len());
     let mut bands = Vec::new();
     for (k, dof) in robot.dofs.iter().enumerate() {
         let effort = robot.joints[dof.joint].effort;
@@ -100,14 +120,9 @@ pub fn servo_bands(robot: &Robot, cfg: &Configuration, contacts: &[Contact]) -> 
         let low = (SERVO_KP * (SQUEEZE - SERVO_YIELD))
             .min(press.min(effort))
             .max(0.0);
-        let gains = contacts
+        let gains = jacobians
             .iter()
-            .map(|c| {
-                jacobians[c.link]
-                    .point_jacobian(&c.point)
-                    .column(BASE_DOFS + k)
-                    .into_owned()
-            })
+            .map(|j| j.column(BASE_DOFS + k).into_owned())
             .collect();
         bands.push(ServoBand {
             name: dof.name.clone(),

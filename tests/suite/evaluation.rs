@@ -122,10 +122,20 @@ fn q1_is_zero_when_some_wrench_cannot_be_resisted() {
 // The hold test on contact sets
 
 fn margins(contacts: &[Contact], bounds: &[TorqueBound], weight: f64, mu: f64) -> [f64; 6] {
+    squeezed_margins(contacts, bounds, &[], weight, mu)
+}
+
+fn squeezed_margins(
+    contacts: &[Contact],
+    bounds: &[TorqueBound],
+    servos: &[ServoBand],
+    weight: f64,
+    mu: f64,
+) -> [f64; 6] {
     HoldProblem {
         contacts,
         bounds,
-        servos: &[],
+        servos,
         centre: Point3::origin(),
         weight,
         friction: mu,
@@ -163,19 +173,7 @@ fn servo_bands_that_cannot_balance_carry_nothing() {
         low,
         high,
     };
-    let carried = |bands: &[ServoBand]| {
-        HoldProblem {
-            contacts: &contacts,
-            bounds: &[],
-            servos: bands,
-            centre: Point3::origin(),
-            weight: 1.0,
-            friction: 0.5,
-            cap: 1000.0,
-        }
-        .margins()
-        .unwrap()
-    };
+    let carried = |bands: &[ServoBand]| squeezed_margins(&contacts, &[], bands, 1.0, 0.5);
     // Overlapping bands: the pinch holds by friction, up to μ times the shared force over the
     // weight (2 × 0.5 × 4 N at most, across the pinch axis).
     let holds = carried(&[band(0, 2.0, 4.0), band(1, 3.0, 5.0)]);
