@@ -52,7 +52,7 @@ fn run() -> Result<(), String> {
     let rows = kernel_bench(&scene, &densities, &methods).map_err(|e| e.to_string())?;
     print!("{}", to_table(&rows));
     if let Some(path) = csv {
-        grasp_viz::util::atomic_write::write_atomically(&path, &to_csv(&rows))
+        grasp_viz::util::atomic_write::write_atomically(&path, to_csv(&rows))
             .map_err(|e| format!("{}: {e}", path.display()))?;
     }
     Ok(())

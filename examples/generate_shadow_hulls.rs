@@ -335,7 +335,7 @@ fn write_hulls(fixture: &Robot, out: &Path) -> Result<Vec<Written>, String> {
             part.file, part.fixture_link
         );
         let path = out.join("hulls").join(format!("{}.obj", part.file));
-        write_atomically(&path, &obj_text(&hull, &what))
+        write_atomically(&path, obj_text(&hull, &what))
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
         written.push(Written {
             part,
@@ -474,7 +474,7 @@ fn main() -> Result<(), String> {
         (true, "shadow_hand_right_coupled.urdf"),
     ] {
         let path = out.join(file);
-        write_atomically(&path, &urdf_text(coupled, &written))
+        write_atomically(&path, urdf_text(coupled, &written))
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
     println!("| hull | from dex-urdf link | vertices (original) | volume m^3 (original) | error mm | mass kg |");

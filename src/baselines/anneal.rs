@@ -34,7 +34,6 @@
 
 use crate::model::robot::posture::{PostureError, PostureSpace};
 
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use nalgebra::{Isometry3, Point3};
@@ -48,8 +47,10 @@ use crate::model::kinematics::{link_poses, Configuration};
 use crate::model::robot::pairs::{meeting_pairs, MEETING_MARGIN};
 use crate::model::scene::AnnealSpec;
 use crate::plan::closing::{Closer, ClosingSettings, DofClosing};
+use crate::plan::control::Control;
+use crate::plan::iterate::Iterate;
 use crate::plan::pipeline::{self, Driver, PlanError};
-use crate::plan::planner::{Iterate, Outcome, Status};
+use crate::plan::planner::{Outcome, Status};
 use crate::plan::refine::{base_move, closed_iterate};
 use crate::plan::selection::Judge as StageJudge;
 use crate::plan::setup::Setup;
@@ -180,20 +181,20 @@ impl Driver for Annealing {
         &self,
         setup: &Setup,
         _judge: StageJudge,
-        stop: &AtomicBool,
+        control: &Control,
         observer: &mut dyn FnMut(&Iterate),
     ) -> Result<Outcome, PlanError> {
-        let mut outcome = run(setup, stop, observer)?;
+        let mut outcome = run(setup, control, observer)?;
         pipeline::measure_q_inf(setup, &mut outcome);
         Ok(outcome)
     }
 }
 
-/// Anneals `setup` (see the module documentation); `stop` ends it after the current state and
+/// Anneals `setup` (see the module documentation); `control`'s stop ends it after the current state and
 /// `observer` sees every accepted state. Only the posture file can make it fail to start.
 pub fn run(
     setup: &Setup,
-    stop: &AtomicBool,
+    control: &Control,
     observer: &mut dyn FnMut(&Iterate),
 ) -> Result<Outcome, PostureError> {
     let clock = Instant::now();
@@ -221,7 +222,7 @@ pub fn run(
     let mut status = Status::MaxIterations;
     let mut tried = 0;
     for k in 0..spec.states {
-        if stop.load(Ordering::Relaxed) {
+        if control.stopped() {
             status = Status::Interrupted;
             break;
         }

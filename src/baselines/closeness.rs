@@ -30,11 +30,12 @@ use crate::model::collision::{contact_proximity, ObjectShape};
 use crate::model::kinematics::LinkJacobian;
 use crate::model::mesh::SurfaceSamples;
 use crate::model::robot::Robot;
+use crate::plan::control::Control;
+use crate::plan::iterate::Iterate;
 use crate::plan::pipeline::{self, Driver, PlanError};
-use crate::plan::planner::{Iterate, Outcome};
+use crate::plan::planner::Outcome;
 use crate::plan::selection::Judge;
 use crate::plan::setup::Setup;
-use std::sync::atomic::AtomicBool;
 
 /// The closeness energy's `G_1 = -E` (see the module documentation).
 pub struct Closeness<'a> {
@@ -184,7 +185,7 @@ impl Driver for ClosenessSqp {
         &self,
         setup: &Setup,
         judge: Judge,
-        stop: &AtomicBool,
+        control: &Control,
         observer: &mut dyn FnMut(&Iterate),
     ) -> Result<Outcome, PlanError> {
         let objective = || {
@@ -197,7 +198,7 @@ impl Driver for ClosenessSqp {
                 setup.scene.wrench.torque_length,
             )
         };
-        let mut outcome = pipeline::plan_sqp(setup, objective, judge, stop, observer)?;
+        let mut outcome = pipeline::plan_sqp(setup, objective, judge, control, observer)?;
         pipeline::measure_q_inf(setup, &mut outcome);
         Ok(outcome)
     }

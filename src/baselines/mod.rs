@@ -6,11 +6,10 @@
 pub mod anneal;
 pub mod closeness;
 
-use std::sync::atomic::AtomicBool;
-
 use crate::model::scene::PlanMethod;
+use crate::plan::control::Control;
+use crate::plan::iterate::Iterate;
 use crate::plan::pipeline::{self, Driver, Ipcc, PlanError};
-use crate::plan::planner::Iterate;
 use crate::plan::report::PlanReport;
 use crate::plan::setup::Setup;
 
@@ -26,17 +25,17 @@ pub fn driver(method: PlanMethod) -> &'static dyn Driver {
 /// [`pipeline::plan`] with the planner the scene names.
 pub fn plan(
     setup: &Setup,
-    stop: &AtomicBool,
+    control: &Control,
     observer: &mut dyn FnMut(&Iterate),
 ) -> Result<PlanReport, PlanError> {
-    pipeline::plan(setup, driver(setup.scene.method), stop, observer)
+    pipeline::plan(setup, driver(setup.scene.method), control, observer)
 }
 
 /// [`pipeline::plan_on_the_pool`] with the planner the scene names.
 pub fn plan_on_the_pool(
     setup: &Setup,
-    stop: &AtomicBool,
+    control: &Control,
     observer: &mut (dyn FnMut(&Iterate) + Send),
 ) -> Result<PlanReport, PlanError> {
-    pipeline::plan_on_the_pool(setup, driver(setup.scene.method), stop, observer)
+    pipeline::plan_on_the_pool(setup, driver(setup.scene.method), control, observer)
 }

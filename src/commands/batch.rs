@@ -4,7 +4,8 @@
 //! ([`crate::commands::summary`]), so a resumed run, a shard and `summarize` agree.
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
 use std::sync::Mutex;
 
 use super::output::{check_writable, create_folder, write_report};
@@ -13,6 +14,7 @@ use super::summary::{self, write_summary, ErrorRecord, SummaryRow, ERROR_SUFFIX,
 use super::{catch_interrupts, exit, load, Error, OverrideError, Overrides, INTERRUPTED};
 use crate::baselines;
 use crate::model::scene::PlanMethod;
+use crate::plan::control::Control;
 use crate::util::atomic_write::write_atomically;
 use crate::viz;
 
@@ -187,12 +189,12 @@ pub fn check_names(jobs: &[Job]) -> Result<(), BatchError> {
 }
 
 /// Runs `jobs` with `options.jobs` workers; `on_start` and `on_done` see each job as it starts
-/// and ends. A job that fails is recorded and the rest go on; `stop` ends the batch after the
+/// and ends. A job that fails is recorded and the rest go on; `control`'s stop ends the batch after the
 /// running plans (which are written, interrupted). Returns the runs in the order of `jobs`.
 pub fn run_jobs(
     jobs: &[Job],
     options: &BatchOptions,
-    stop: &AtomicBool,
+    control: &Control,
     on_start: &(dyn Fn(&Job) + Sync),
     on_done: &(dyn Fn(&Job, &SceneRun) + Sync),
 ) -> Result<Vec<SceneRun>, BatchError> {
@@ -206,11 +208,11 @@ pub fn run_jobs(
         for _ in 0..options.jobs.min(jobs.len()) {
             s.spawn(|| loop {
                 let i = next.fetch_add(1, Ordering::SeqCst);
-                if i >= jobs.len() || stop.load(Ordering::Relaxed) {
+                if i >= jobs.len() || control.stopped() {
                     break;
                 }
                 on_start(&jobs[i]);
-                let outcome = run_job(&jobs[i], options, stop);
+                let outcome = run_job(&jobs[i], options, control);
                 on_done(&jobs[i], &outcome);
                 runs.lock().expect("a worker panicked")[i] = Some(outcome);
             });
@@ -221,7 +223,7 @@ pub fn run_jobs(
 }
 
 /// Plans one job into `options.out`, or skips it when its complete result is there.
-fn run_job(job: &Job, options: &BatchOptions, stop: &AtomicBool) -> SceneRun {
+fn run_job(job: &Job, options: &BatchOptions, control: &Control) -> SceneRun {
     let name = job.name.clone();
     let result_path = options.out.join(format!("{name}{RESULT_SUFFIX}"));
     let error_path = options.out.join(format!("{name}{ERROR_SUFFIX}"));
@@ -232,7 +234,7 @@ fn run_job(job: &Job, options: &BatchOptions, stop: &AtomicBool) -> SceneRun {
             }
         }
     }
-    match plan_job(job, &result_path, options, stop) {
+    match plan_job(job, &result_path, options, control) {
         Ok(()) => {
             // A job that failed before and now ran leaves no stale error record.
             let _ = std::fs::remove_file(&error_path);
@@ -261,7 +263,7 @@ fn plan_job(
     job: &Job,
     result_path: &Path,
     options: &BatchOptions,
-    stop: &AtomicBool,
+    control: &Control,
 ) -> Result<(), Error> {
     let mut setup = load(&job.scene, &job.overrides, options.jobs)?;
     setup.scene.name = job.name.clone();
@@ -274,14 +276,14 @@ fn plan_job(
         };
         let (streams, mut warnings) = viz::recording(&job.name, &sinks);
         let (report, more) =
-            viz::plan_with_recording(&setup, streams, stop, &mut |_| {}, Some(&rrd));
+            viz::plan_with_recording(&setup, streams, control, &mut |_| {}, Some(&rrd));
         warnings.extend(more);
         for w in warnings {
             eprintln!("warning: {}: {w}", job.name);
         }
         report?
     } else {
-        baselines::plan(&setup, stop, &mut |_| {})?
+        baselines::plan(&setup, control, &mut |_| {})?
     };
     write_report(&report, result_path)
 }
@@ -409,7 +411,7 @@ pub fn run_with_progress(jobs: &[Job], options: &BatchOptions) -> Result<Vec<Sum
 
 /// The exit code of a batch of `expected` jobs that gave `rows`.
 pub fn exit_code(rows: &[SummaryRow], expected: usize) -> u8 {
-    if INTERRUPTED.load(Ordering::Relaxed) {
+    if INTERRUPTED.stopped() {
         exit::INTERRUPTED
     } else if rows.len() == expected && rows.iter().all(SummaryRow::succeeded) {
         exit::SUCCESS

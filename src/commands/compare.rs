@@ -58,10 +58,7 @@ pub fn run(args: CompareArgs) -> Result<u8, Error> {
 /// The comparison as text: a line per field, `≠` before a field that differs, then the count.
 pub fn table(a_path: &Path, a: &Fields, b_path: &Path, b: &Fields, changed_only: bool) -> String {
     let mut names: Vec<&String> = a.keys().chain(b.keys()).collect();
-    names.sort_by_key(|n| {
-        let section = n.split('.').next().unwrap_or("");
-        (!SETUP.contains(&section), n.as_str())
-    });
+    names.sort_by_key(|n| (!is_setup(n), n.as_str()));
     names.dedup();
     let width = names.iter().map(|n| n.chars().count()).max().unwrap_or(5);
     let missing = ("–".to_string(), "–".to_string());
@@ -93,11 +90,7 @@ pub fn table(a_path: &Path, a: &Fields, b_path: &Path, b: &Fields, changed_only:
             if marked { "≠" } else { " " }
         );
     }
-    let setup: Vec<&str> = differ
-        .iter()
-        .copied()
-        .filter(|n| SETUP.contains(&n.split('.').next().unwrap_or("")))
-        .collect();
+    let setup: Vec<&str> = differ.iter().copied().filter(|n| is_setup(n)).collect();
     let _ = writeln!(
         out,
         "{} of the fields differ; in the set-up: {}",
@@ -109,6 +102,30 @@ pub fn table(a_path: &Path, a: &Fields, b_path: &Path, b: &Fields, changed_only:
         }
     );
     out
+}
+
+/// The set-up fields that differ between `a` and `b`, each as `name A -> B` (`–` where a file
+/// has no such field): what was changed between two runs.
+pub fn setup_differences(a: &Fields, b: &Fields) -> Vec<String> {
+    let missing = ("–".to_string(), "–".to_string());
+    let mut names: Vec<&String> = a.keys().chain(b.keys()).filter(|n| is_setup(n)).collect();
+    names.sort();
+    names.dedup();
+    names
+        .into_iter()
+        .filter_map(|name| {
+            let (x, y) = (
+                a.get(name).unwrap_or(&missing),
+                b.get(name).unwrap_or(&missing),
+            );
+            (x.0 != y.0).then(|| format!("{name} {} -> {}", x.1, y.1))
+        })
+        .collect()
+}
+
+/// Whether the field at dotted path `name` says how the run was set up ([`SETUP`]).
+fn is_setup(name: &str) -> bool {
+    SETUP.contains(&name.split('.').next().unwrap_or(""))
 }
 
 /// A result file's fields by dotted path: the value in full (compared) and as shown.

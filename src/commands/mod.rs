@@ -14,14 +14,14 @@ pub mod new_scene;
 pub mod output;
 mod overrides;
 pub mod plan;
+pub mod steer;
 pub mod summary;
 pub mod sweep;
 pub mod watch;
 
-use std::sync::atomic::{AtomicBool, Ordering};
-
 use clap::{Parser, Subcommand};
 
+use crate::plan::control::Control;
 pub use error::{exit, Error};
 pub use overrides::{load, positive_flag, OverrideError, Overrides};
 
@@ -78,13 +78,14 @@ pub enum Command {
     Families(families::FamiliesArgs),
 }
 
-/// Set by Ctrl-C: the planner stops at the end of the current iteration.
-static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+/// The requests to the running plan: Ctrl-C stops it at the end of the current iteration,
+/// and the default command's `--watch` steers it from standard input.
+static INTERRUPTED: Control = Control::new();
 
 /// Installs the Ctrl-C handler that sets [`INTERRUPTED`]. A handler that cannot be installed
 /// (a second run in one process) leaves the default.
 fn catch_interrupts() {
-    let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::Relaxed));
+    let _ = ctrlc::set_handler(|| INTERRUPTED.stop());
 }
 
 /// Runs a command and returns the exit code ([`exit`]); the error is a message for the user.

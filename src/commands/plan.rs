@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use super::output::{check_writable, default_output, write_report};
 use super::{catch_interrupts, exit, load, Error, Overrides, INTERRUPTED};
 use crate::baselines;
-use crate::plan::planner::Iterate;
+use crate::plan::iterate::Iterate;
 use crate::plan::report::PlanReport;
 use crate::plan::setup::Setup;
 

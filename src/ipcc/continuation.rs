@@ -60,6 +60,16 @@ impl Continuation {
         self.iterations_in_stage = 0;
         (before, self.alpha)
     }
+
+    /// Moves to a stage at `alpha` (m^2) chosen by the caller rather than the schedule; the
+    /// stages after it shrink on from it, and it is the last if it is at or below `alpha_min`.
+    /// Returns the alphas before and after.
+    pub fn advance_to(&mut self, alpha: f64) -> (f64, f64) {
+        let before = self.alpha;
+        self.alpha = alpha;
+        self.iterations_in_stage = 0;
+        (before, self.alpha)
+    }
 }
 
 #[cfg(test)]
@@ -106,6 +116,21 @@ mod tests {
             !c.stage_exhausted(),
             "the last stage runs until the iteration limit"
         );
+    }
+
+    #[test]
+    fn a_chosen_alpha_starts_a_stage_the_schedule_shrinks_on_from() {
+        let mut c = Continuation::new(schedule());
+        c.count_iteration();
+        assert_eq!(c.advance_to(8e-4), (1e-3, 8e-4));
+        assert!(
+            !c.stage_exhausted(),
+            "the chosen stage starts with no iterations"
+        );
+        assert_eq!(c.advance(), (8e-4, 4e-4));
+        // Below the floor: the user's value stands, and that stage is the last.
+        assert_eq!(c.advance_to(1e-4), (4e-4, 1e-4));
+        assert!(c.is_last_stage());
     }
 
     #[test]

@@ -221,5 +221,9 @@ pub struct Attempt {
     pub initial: Configuration,
     /// Accepted SQP iterations of this approach's plan.
     pub iterations: usize,
+    /// The grasp kept from it, and its judgement.
+    pub grasp: Configuration,
     pub judgement: Judgement,
+    /// The viewer's timeline (`Iterate::iteration`) when its plan ended.
+    pub reported: usize,
 }

@@ -7,6 +7,8 @@
 
 pub mod approach;
 pub mod closing;
+pub mod control;
+pub mod iterate;
 pub mod memory;
 pub mod pipeline;
 pub mod placement;

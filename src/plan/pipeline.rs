@@ -3,7 +3,6 @@
 //! grasp, gathered in the result file's [`PlanReport`]. The command line, the viewer, the
 //! batch and the benchmarks all go through it.
 
-use std::sync::atomic::AtomicBool;
 use std::sync::Mutex;
 use std::time::Duration;
 
@@ -14,21 +13,24 @@ use crate::judge::{evaluate_grasp, Evaluation, EvaluationError, EvaluationParams
 use crate::model::kinematics::{link_poses, Configuration};
 use crate::model::robot::posture::PostureError;
 use crate::plan::approach::{self, Attempt};
-use crate::plan::planner::{Iterate, Outcome, PlanInput, Planner, Status};
+use crate::plan::control::Control;
+use crate::plan::iterate::Iterate;
+use crate::plan::planner::{Outcome, PlanInput, Planner, Status};
 use crate::plan::refine::refine;
 use crate::plan::report::PlanReport;
 use crate::plan::selection::Judge;
 use crate::plan::setup::Setup;
 
 /// A planner: from a prepared scene to a planned grasp. `judge` ranks closed grasps (the
-/// stage ends, the approaches' grasps); `observer` sees every accepted iterate; `stop` ends the
-/// run at the end of an iteration (the outcome is then marked interrupted).
+/// stage ends, the approaches' grasps); `observer` sees every accepted iterate; `control`'s
+/// requests ([`Control`]) are met at the end of an iteration (a stop marks the outcome
+/// interrupted).
 pub trait Driver: Sync {
     fn plan(
         &self,
         setup: &Setup,
         judge: Judge,
-        stop: &AtomicBool,
+        control: &Control,
         observer: &mut dyn FnMut(&Iterate),
     ) -> Result<Outcome, PlanError>;
 }
@@ -42,10 +44,10 @@ impl Driver for Ipcc {
         &self,
         setup: &Setup,
         judge: Judge,
-        stop: &AtomicBool,
+        control: &Control,
         observer: &mut dyn FnMut(&Iterate),
     ) -> Result<Outcome, PlanError> {
-        plan_sqp(setup, || q_inf_objective(setup), judge, stop, observer)
+        plan_sqp(setup, || q_inf_objective(setup), judge, control, observer)
     }
 }
 
@@ -73,19 +75,19 @@ pub enum PlanError {
 pub fn plan_on_the_pool(
     setup: &Setup,
     driver: &dyn Driver,
-    stop: &AtomicBool,
+    control: &Control,
     observer: &mut (dyn FnMut(&Iterate) + Send),
 ) -> Result<PlanReport, PlanError> {
-    rayon::join(|| plan(setup, driver, stop, observer), || ()).0
+    rayon::join(|| plan(setup, driver, control, observer), || ()).0
 }
 
 /// Plans `setup` with `driver` and measures the result: the refinement about the planned grasp
 /// ([`refine`]), the collision figures and the evaluation of the kept grasp. `observer` sees
-/// every accepted iterate and `stop` ends the run at the end of an iteration.
+/// every accepted iterate and `control` steers the run ([`Control`]).
 pub fn plan(
     setup: &Setup,
     driver: &dyn Driver,
-    stop: &AtomicBool,
+    control: &Control,
     observer: &mut dyn FnMut(&Iterate),
 ) -> Result<PlanReport, PlanError> {
     let judged = Judged::default();
@@ -98,15 +100,15 @@ pub fn plan(
     // A stage that ends where the last one did (closeness, whose energy does not depend on
     // alpha, ends most stages so) closes to the grasp judged before: its evaluation is reused.
     let judge = |cfg: &Configuration| judged.judgement(setup, cfg);
-    let mut outcome = driver.plan(setup, &judge, stop, &mut planning)?;
+    let mut outcome = driver.plan(setup, &judge, control, &mut planning)?;
     if setup.scene.refine.states > 0 && outcome.status.is_finished() {
         let planned = judge(&outcome.configuration);
-        let refinement = refine(
+        let mut refinement = refine(
             setup,
             &mut outcome,
             planned,
             &judge,
-            stop,
+            control,
             &mut |it: &Iterate| {
                 let mut it = it.clone();
                 it.iteration += last_iteration;
@@ -115,6 +117,9 @@ pub fn plan(
         );
         if refinement.improved > 0 {
             measure_q_inf_final(setup, &mut outcome);
+        }
+        for state in &mut refinement.accepted {
+            state.reported += last_iteration;
         }
         outcome.refinement = Some(refinement);
     }
@@ -205,12 +210,12 @@ pub fn plan_sqp<O: Objective>(
     setup: &Setup,
     objective: impl Fn() -> O,
     judge: Judge,
-    stop: &AtomicBool,
+    control: &Control,
     observer: &mut dyn FnMut(&Iterate),
 ) -> Result<Outcome, PlanError> {
     let count = setup.scene.search.approaches;
     if count <= 1 {
-        return plan_from(setup, &setup.initial, objective(), judge, stop, observer);
+        return plan_from(setup, &setup.initial, objective(), judge, control, observer);
     }
     let approaches = approach::approaches(
         &setup.robot,
@@ -225,24 +230,9 @@ pub fn plan_sqp<O: Objective>(
     let (mut reported, mut iterations, mut total_time, mut kernel_time) =
         (0, 0, Duration::ZERO, Duration::ZERO);
     for (k, approach) in approaches.iter().enumerate() {
-        let mut opening = best.as_ref().map(|&(b, _)| {
-            let j = &attempts[b].judgement;
-            format!(
-                "approach {} of {} ({}): the best grasp so far holds in {} of 6 directions on {} \
-                 of {} fingers, {}",
-                k + 1,
-                approaches.len(),
-                approach.label,
-                j.directions_held,
-                j.fingers_touching,
-                j.fingers,
-                if j.form_closure {
-                    "in form closure"
-                } else {
-                    "by friction only"
-                }
-            )
-        });
+        let mut opening = best
+            .as_ref()
+            .map(|&(b, _)| opening_note(k, approaches.len(), approach.label, &attempts[b]));
         // The viewer's timeline runs on through the approaches.
         let offset = reported;
         let mut numbered = |it: &Iterate| {
@@ -254,14 +244,17 @@ pub fn plan_sqp<O: Objective>(
             reported = it.iteration;
             observer(&it);
         };
-        let outcome = plan_from(
+        let mut outcome = plan_from(
             setup,
             &approach.initial,
             objective(),
             judge,
-            stop,
+            control,
             &mut numbered,
         )?;
+        for candidate in &mut outcome.candidates {
+            candidate.reported += offset;
+        }
         let judgement = match outcome.chosen {
             Some(c) => outcome.candidates[c].judgement,
             None => judge(&outcome.configuration),
@@ -273,7 +266,9 @@ pub fn plan_sqp<O: Objective>(
             label: approach.label,
             initial: approach.initial.clone(),
             iterations: outcome.iterations,
+            grasp: outcome.configuration.clone(),
             judgement,
+            reported,
         });
         interrupted = outcome.status == Status::Interrupted;
         if best
@@ -298,13 +293,31 @@ pub fn plan_sqp<O: Objective>(
     Ok(outcome)
 }
 
+/// The log's note as approach `k` (from 0) of `count` starts: the best grasp so far.
+fn opening_note(k: usize, count: usize, label: &str, best: &Attempt) -> String {
+    let j = &best.judgement;
+    format!(
+        "approach {} of {count} ({label}): the best grasp so far holds in {} of 6 directions on \
+         {} of {} fingers, {}",
+        k + 1,
+        j.directions_held,
+        j.fingers_touching,
+        j.fingers,
+        if j.form_closure {
+            "in form closure"
+        } else {
+            "by friction only"
+        }
+    )
+}
+
 /// One plan from `initial`: the SQP through the continuation, then the closing stage.
 fn plan_from<O: Objective>(
     setup: &Setup,
     initial: &Configuration,
     objective: O,
     judge: Judge,
-    stop: &AtomicBool,
+    control: &Control,
     observer: &mut dyn FnMut(&Iterate),
 ) -> Result<Outcome, PlanError> {
     let params = &setup.params;
@@ -327,7 +340,7 @@ fn plan_from<O: Objective>(
         object_normals: &setup.object_samples.normals,
         judge: setup.scene.closing.keep_best.then_some(judge),
     };
-    Ok(Planner::new(input, params.clone(), problem).run(stop, observer))
+    Ok(Planner::new(input, params.clone(), problem).run(control, observer))
 }
 
 /// The Q_inf fields of an outcome whose objective was not Q_inf, measured at its initial and

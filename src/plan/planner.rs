@@ -2,22 +2,21 @@
 //! ([`crate::ipcc::problem`]) through the alpha continuation ([`crate::ipcc::continuation`]). One [`Iterate`]
 //! is reported per accepted step; the run ends in an [`Outcome`].
 
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::Arc;
 use std::thread::{Scope, ScopedJoinHandle};
 use std::time::{Duration, Instant};
 
-use nalgebra::{Isometry3, Point3, Vector3};
+use nalgebra::{Point3, Vector3};
 
-use crate::ipcc::barrier::LinkPair;
 use crate::ipcc::continuation::{Continuation, Schedule};
-use crate::ipcc::kernel::{Cell, Structure};
+use crate::ipcc::kernel::Structure;
 use crate::ipcc::problem::{BarrierSettings, GraspProblem, Objective, State};
 use crate::ipcc::sqp::{merit, min, Point, Progress, Sqp, SqpSettings, SqpState};
 use crate::ipcc::wrench::{contact_forces, WrenchDirections};
 use crate::model::kinematics::Configuration;
 use crate::plan::approach::Attempt;
 use crate::plan::closing::{Closer, ClosingSettings, DofClosing};
+use crate::plan::control::Control;
+use crate::plan::iterate::{ContactForce, Iterate};
 use crate::plan::refine::Refinement;
 use crate::plan::selection::{self, Candidate, Judge};
 
@@ -71,75 +70,6 @@ impl Status {
     /// nor failed.
     pub fn is_finished(&self) -> bool {
         matches!(self, Status::Converged | Status::MaxIterations)
-    }
-}
-
-/// A contact force at an object sample, for display.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ContactForce {
-    /// The object sample, m.
-    pub point: Point3<f64>,
-    /// The optimal cone force of the binding direction (Eq. 5, unit normal force) times the
-    /// normalised contact strength.
-    pub force: Vector3<f64>,
-}
-
-/// One accepted SQP iterate, as reported to observers (the viewer, the progress line).
-#[derive(Clone, Debug)]
-pub struct Iterate {
-    pub iteration: usize,
-    /// Kernel width of this iterate's stage, m^2.
-    pub alpha: f64,
-    pub configuration: Configuration,
-    /// World pose of every link.
-    pub link_poses: Vec<Isometry3<f64>>,
-    /// `Q_inf = min_d G_d` in the paper's units, and the binding direction `d` (`NaN` for the
-    /// annealing, which does not compute it per state: `baselines::anneal`).
-    pub q_inf: f64,
-    pub binding_direction: usize,
-    pub merit: f64,
-    /// Step length factor accepted by the line search.
-    pub step: f64,
-    pub rho: f64,
-    pub barrier_object: f64,
-    pub barrier_self: f64,
-    /// The smallest object-barrier distance (object sample or hull vertex to the other side),
-    /// m, when some is within the barrier's reach `d0`; `None` when everything is farther.
-    pub closest_within_reach: Option<f64>,
-    /// Normalised contact strength `c(x) / (pi alpha)` of every object sample (1 for a flat
-    /// hand surface touching it).
-    pub contact_strength: Vec<f64>,
-    /// The contact forces of the binding direction at the samples in contact.
-    pub contact_forces: Vec<ContactForce>,
-    /// The separating planes between link pairs.
-    pub planes: Vec<LinkPair>,
-    /// The kernel evaluator's cells in this iteration.
-    pub kernel_cells: Arc<Vec<Cell>>,
-    /// Changes whenever `kernel_cells` do.
-    pub kernel_generation: u64,
-    /// Time spent in kernel sums since the plan from this approach started (zero for a
-    /// planner without them).
-    pub kernel_time: Duration,
-    /// Notable events of this iteration (line-search trouble, stage changes), for the log.
-    pub notes: Vec<String>,
-}
-
-impl Iterate {
-    /// One line: iteration, Q_inf, merit, step, alpha and the closest approach.
-    pub fn summary(&self) -> String {
-        let closest = match self.closest_within_reach {
-            Some(d) => format!("closest {:.3} mm", d * 1e3),
-            None => "nothing within the barrier's reach".to_string(),
-        };
-        let q_inf = if self.q_inf.is_nan() {
-            "not computed".to_string()
-        } else {
-            format!("{:.4e}", self.q_inf)
-        };
-        format!(
-            "iteration {:>5}: Q_inf {q_inf}, merit {:+.6e}, step {:.3}, alpha {:.2e} m^2, {closest}",
-            self.iteration, self.merit, self.step, self.alpha
-        )
     }
 }
 
@@ -286,9 +216,9 @@ impl<'a, O: Objective> Planner<'a, O> {
         }
     }
 
-    /// Runs Algorithm 2 from the initial configuration. `stop` is checked at the end of every
-    /// iteration; `observer` sees every accepted iterate.
-    pub fn run(&mut self, stop: &AtomicBool, observer: &mut dyn FnMut(&Iterate)) -> Outcome {
+    /// Runs Algorithm 2 from the initial configuration. `control` ([`Control`]: stop, end
+    /// the stage, the next alpha) is read at the end of every iteration; `observer` sees every accepted iterate.
+    pub fn run(&mut self, control: &Control, observer: &mut dyn FnMut(&Iterate)) -> Outcome {
         let clock = Instant::now();
         let initial = self.input.initial.clone();
         let Some(mut state) = self.sqp.start(&mut self.problem, &initial) else {
@@ -308,7 +238,7 @@ impl<'a, O: Objective> Planner<'a, O> {
             candidates: Vec::new(),
         };
         run.stage_started(self.continuation.alpha(), self.problem.objective.method());
-        std::thread::scope(|scope| self.run_stages(&mut state, &mut run, stop, observer, scope));
+        std::thread::scope(|scope| self.run_stages(&mut state, &mut run, control, observer, scope));
         let finished = matches!(run.status, Status::Converged | Status::MaxIterations);
         let (cfg, closing) = match self.params.closing {
             Some(settings) if finished => {
@@ -336,7 +266,7 @@ impl<'a, O: Objective> Planner<'a, O> {
         &mut self,
         state: &mut SqpState<State<O::State>>,
         run: &mut Run,
-        stop: &AtomicBool,
+        control: &Control,
         observer: &mut dyn FnMut(&Iterate),
         scope: &'scope Scope<'scope, '_>,
     ) where
@@ -345,18 +275,18 @@ impl<'a, O: Objective> Planner<'a, O> {
         let mut next_stage = false;
         let mut judging: Option<ScopedJoinHandle<'_, Candidate>> = None;
         while run.iteration < self.params.max_iterations {
-            if std::mem::take(&mut next_stage) && !self.next_stage(state, run) {
+            if std::mem::take(&mut next_stage) && !self.next_stage(state, run, control) {
                 break;
             }
             let next = match self.sqp.iterate(&mut self.problem, state) {
                 Err(e) => Next::Stop(Status::Failed(e.to_string())),
-                Ok(Progress::Stalled { .. }) if stop.load(Ordering::Relaxed) => {
+                Ok(Progress::Stalled { .. }) if control.stopped() => {
                     Next::Stop(Status::Interrupted)
                 }
                 Ok(Progress::Stalled { converged }) => {
                     run.failures += 1;
                     if converged || run.failures >= 2 {
-                        self.stage_done()
+                        self.stage_done(control)
                     } else {
                         run.notes.push("line search failed: Hessian reset".into());
                         self.sqp.reset_hessian(state);
@@ -365,10 +295,10 @@ impl<'a, O: Objective> Planner<'a, O> {
                 }
                 Ok(Progress::Accepted { step }) => {
                     self.accepted(state, step, run, observer);
-                    if stop.load(Ordering::Relaxed) {
+                    if control.stopped() {
                         Next::Stop(Status::Interrupted)
-                    } else if self.stalled(run) {
-                        self.stage_done()
+                    } else if self.stalled(run) || asked_to_end_stage(control, run) {
+                        self.stage_done(control)
                     } else if self.continuation.stage_exhausted() {
                         Next::AdvanceAlpha
                     } else {
@@ -447,14 +377,19 @@ impl<'a, O: Objective> Planner<'a, O> {
         }
         let (robot, object) = (self.problem.robot(), self.problem.object_shape());
         let pairs = self.problem.self_collision_pairs();
-        let (from, alpha, iteration) =
-            (state.cfg.clone(), self.continuation.alpha(), run.iteration);
+        let (from, alpha, iteration, reported) = (
+            state.cfg.clone(),
+            self.continuation.alpha(),
+            run.iteration,
+            run.iteration_reported,
+        );
         Some(scope.spawn(move || {
             let closer = Closer::new(robot, object, &pairs, settings);
             let (configuration, closing) = closer.close(&from, &mut |_| {});
             Candidate {
                 alpha,
                 iteration,
+                reported,
                 judgement: judge(&configuration),
                 configuration,
                 closing,
@@ -479,6 +414,7 @@ impl<'a, O: Objective> Planner<'a, O> {
         run.candidates.push(Candidate {
             alpha: self.continuation.alpha(),
             iteration: run.iteration,
+            reported: run.iteration_reported,
             judgement: judge(&cfg),
             configuration: cfg,
             closing,
@@ -526,9 +462,10 @@ impl<'a, O: Objective> Planner<'a, O> {
         observer(&it);
     }
 
-    /// No more progress at this alpha: the next stage of the continuation, or done.
-    fn stage_done(&self) -> Next {
-        if self.continuation.is_last_stage() {
+    /// No more progress at this alpha: the next stage of the continuation (the schedule's, or
+    /// the one `control` asks for), or done.
+    fn stage_done(&self, control: &Control) -> Next {
+        if self.continuation.is_last_stage() && control.next_alpha().is_none() {
             Next::Stop(Status::Converged)
         } else {
             Next::AdvanceAlpha
@@ -563,9 +500,18 @@ impl<'a, O: Objective> Planner<'a, O> {
     /// Moves the continuation to its next alpha and restarts the SQP there; `false` (with the
     /// run marked failed) when the configuration is no longer feasible, which would be a bug:
     /// feasibility does not depend on alpha.
-    fn next_stage(&mut self, state: &mut SqpState<State<O::State>>, run: &mut Run) -> bool {
-        let (from, to) = self.continuation.advance();
-        run.notes.push(format!("alpha {from:.3e} -> {to:.3e} m^2"));
+    fn next_stage(
+        &mut self,
+        state: &mut SqpState<State<O::State>>,
+        run: &mut Run,
+        control: &Control,
+    ) -> bool {
+        let ((from, to), why) = match control.take_next_alpha() {
+            Some(alpha) => (self.continuation.advance_to(alpha), ", as asked"),
+            None => (self.continuation.advance(), ""),
+        };
+        run.notes
+            .push(format!("alpha {from:.3e} -> {to:.3e} m^2{why}"));
         run.stage_merits.clear();
         self.problem.objective.set_alpha(to);
         run.stage_started(to, self.problem.objective.method());
@@ -676,6 +622,15 @@ impl<'a, O: Objective> Planner<'a, O> {
             kernel_time: self.problem.objective.kernel_time(),
         }
     }
+}
+
+/// Whether `control` asks to end the stage now (taking the request), with a note for the log.
+fn asked_to_end_stage(control: &Control, run: &mut Run) -> bool {
+    let asked = control.take_end_stage();
+    if asked {
+        run.notes.push("the stage ends here, as asked".into());
+    }
+    asked
 }
 
 /// The stage end a judging thread produced; a panic there is the planner's own.

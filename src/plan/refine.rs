@@ -25,7 +25,6 @@
 //! states improve nothing, so the walk runs on two cores, and it is the serial walk to the bit
 //! (a batch's plans, side by side on their own threads, walk one state at a time).
 
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
@@ -39,7 +38,9 @@ use crate::model::robot::pairs::{meeting_pairs, MEETING_MARGIN};
 use crate::model::robot::Robot;
 use crate::model::scene::RefineSpec;
 use crate::plan::closing::{Closer, ClosingSettings, DofClosing};
-use crate::plan::planner::{Iterate, Outcome, Status};
+use crate::plan::control::Control;
+use crate::plan::iterate::{GraspKind, Iterate, JudgedGrasp};
+use crate::plan::planner::{Outcome, Status};
 use crate::plan::selection::Judge;
 use crate::plan::setup::Setup;
 use crate::util::rng::normal;
@@ -57,6 +58,10 @@ pub struct Refinement {
     /// the other timings).
     #[serde(skip)]
     pub seconds: f64,
+    /// Every state that replaced the best before it, in order, for the viewer (the result file
+    /// has the kept one as its grasp).
+    #[serde(skip)]
+    pub accepted: Vec<JudgedGrasp>,
 }
 
 /// The standard normal draws of one state: six for the base move, one per joint variable.
@@ -182,14 +187,14 @@ fn moved_clear(
 const MOVE_BISECTIONS: usize = 10;
 
 /// Refines the outcome's grasp (see the module documentation) by `judge`, which has judged the
-/// planned grasp as `planned`; `stop` ends the search after the current state and `observer`
+/// planned grasp as `planned`; `control`'s stop ends the search after the current state and `observer`
 /// sees every grasp it improved to, numbered from 1.
 pub fn refine(
     setup: &Setup,
     outcome: &mut Outcome,
     planned: Judgement,
     judge: Judge,
-    stop: &AtomicBool,
+    control: &Control,
     observer: &mut dyn FnMut(&Iterate),
 ) -> Refinement {
     let clock = Instant::now();
@@ -220,11 +225,12 @@ pub fn refine(
             q1_planned: planned.q1,
             q1_kept: planned.q1,
             seconds: 0.0,
+            accepted: Vec::new(),
         },
     };
     let mut k = 0;
     while k < spec.states {
-        if stop.load(Ordering::Relaxed) {
+        if control.stopped() {
             outcome.status = Status::Interrupted;
             break;
         }
@@ -242,7 +248,7 @@ pub fn refine(
         };
         let replaced = walk.consider(setup, outcome, k, first_visit, observer);
         if let Some(draws) = &second {
-            if stop.load(Ordering::Relaxed) {
+            if control.stopped() {
                 outcome.status = Status::Interrupted;
                 break;
             }
@@ -293,6 +299,17 @@ impl Walk {
         }
         self.refinement.improved += 1;
         self.best = visited.judgement;
+        // Numbered as its iterate below; the last one accepted is the one kept.
+        if let Some(before) = self.refinement.accepted.last_mut() {
+            before.kept = false;
+        }
+        self.refinement.accepted.push(JudgedGrasp {
+            kind: GraspKind::Refined { state: state + 1 },
+            kept: true,
+            reported: self.refinement.improved,
+            configuration: visited.configuration.clone(),
+            judgement: visited.judgement,
+        });
         outcome.configuration = visited.configuration;
         outcome.closing = visited.closing;
         outcome.closing_rounds = visited.rounds;

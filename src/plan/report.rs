@@ -11,6 +11,7 @@ use crate::judge::{Evaluation, EvaluationError, GraspMetrics};
 use crate::model::robot::{AllowReason, Robot};
 use crate::model::scene::Scene;
 use crate::plan::closing::Stop;
+use crate::plan::iterate::{GraspKind, JudgedGrasp};
 use crate::plan::planner::Outcome;
 use crate::plan::refine::Refinement;
 use crate::plan::setup::Setup;
@@ -55,6 +56,51 @@ pub struct PlanReport {
     /// Why the grasp could not be evaluated, when it could not.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub evaluation_error: Option<String>,
+    /// Every grasp the run judged on its way, with its configuration, for the viewer (the file
+    /// lists their judgements under `selection`, `search` and `refinement`).
+    #[serde(skip)]
+    pub judged: Vec<JudgedGrasp>,
+}
+
+/// The stage ends of the kept approach, the approaches, and the refinement's accepted states.
+fn judged_grasps(outcome: &Outcome) -> Vec<JudgedGrasp> {
+    let stages = outcome.candidates.iter().enumerate().map(|(k, c)| {
+        let kernel = outcome
+            .kernel_stages
+            .iter()
+            .find(|stage| stage.alpha == c.alpha)
+            .map_or_else(String::new, |stage| stage.method.clone());
+        JudgedGrasp {
+            kind: GraspKind::Stage {
+                index: k,
+                alpha: c.alpha,
+                kernel,
+            },
+            kept: outcome.chosen == Some(k),
+            reported: c.reported,
+            configuration: c.configuration.clone(),
+            judgement: c.judgement,
+        }
+    });
+    let approaches = outcome
+        .approaches
+        .iter()
+        .enumerate()
+        .map(|(k, a)| JudgedGrasp {
+            kind: GraspKind::Approach {
+                index: k,
+                label: a.label,
+            },
+            kept: outcome.chosen_approach == Some(k),
+            reported: a.reported,
+            configuration: a.grasp.clone(),
+            judgement: a.judgement,
+        });
+    let refined = outcome
+        .refinement
+        .iter()
+        .flat_map(|r| r.accepted.iter().cloned());
+    stages.chain(approaches).chain(refined).collect()
 }
 
 /// Q_inf = min_d G_d (Eq. 1, 6), in the paper's units.
@@ -482,6 +528,7 @@ impl PlanReport {
             refinement: outcome.refinement.clone(),
             evaluation_error: evaluation.as_ref().err().map(ToString::to_string),
             evaluation: evaluation.ok(),
+            judged: judged_grasps(outcome),
         }
     }
 

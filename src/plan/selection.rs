@@ -26,6 +26,8 @@ pub struct Candidate {
     pub alpha: f64,
     /// Accepted SQP iterations when the stage ended.
     pub iteration: usize,
+    /// The viewer's timeline (`Iterate::iteration`) when the stage ended.
+    pub reported: usize,
     pub judgement: Judgement,
     /// The closed grasp and what the closing did per joint variable.
     pub configuration: Configuration,

@@ -16,15 +16,17 @@
 //! | `evaluation/contacts` | at the end | the contact set on the exact mesh, coloured by link |
 //! | `evaluation/contacts/normals` | at the end | the object's outward normals at the contacts |
 //! | `evaluation/hold` | at the end | the six gravity directions from the centre of mass: green holds, red drops (the squeezed hold test, the verdict) |
+//! | `stages/<k>`, `approaches/<k>`, `refinement/<k>` | at the iteration each was judged | ghost hands of the grasps judged on the way (each stage's closed grasp, each approach's, each accepted refinement state): green the kept one, grey the others that hold, red those that drop; `<path>/label` says which and its verdict |
 
-use nalgebra::{Point3, Vector3};
+use nalgebra::{Isometry3, Point3, Vector3};
 
 use super::colormap::viridis;
+use super::ghosts::Ghost;
 use super::scene_data::{plane_quad, SceneData};
 use crate::judge::hold::gravity_directions;
 use crate::judge::Evaluation;
 use crate::model::mesh::TriMesh;
-use crate::plan::planner::Iterate;
+use crate::plan::iterate::Iterate;
 
 /// The timeline of SQP iterations.
 pub const TIMELINE: &str = "iteration";
@@ -50,6 +52,11 @@ const GRAVITY_ARROW_LENGTH: f64 = 0.05;
 const HOLDS_RGB: [u8; 3] = [40, 200, 80];
 const DROPS_RGB: [u8; 3] = [230, 50, 40];
 
+/// Colours of the ghost hands: translucent, so that several overlap legibly.
+const GHOST_KEPT_RGBA: [u8; 4] = [40, 200, 80, 110];
+const GHOST_HOLDS_RGBA: [u8; 4] = [150, 150, 165, 70];
+const GHOST_DROPS_RGBA: [u8; 4] = [230, 80, 60, 70];
+
 pub struct Logger {
     rec: rerun::RecordingStream,
     scene: SceneData,
@@ -71,6 +78,16 @@ fn mesh3d(mesh: &TriMesh, rgba: [u8; 4]) -> rerun::Mesh3D {
         .with_albedo_factor(rerun::Rgba32::from_unmultiplied_rgba(
             rgba[0], rgba[1], rgba[2], rgba[3],
         ))
+}
+
+/// A link's world pose as a Rerun transform.
+fn transform(pose: &Isometry3<f64>) -> rerun::Transform3D {
+    let t = pose.translation.vector;
+    let q = pose.rotation.coords;
+    rerun::Transform3D::from_translation_rotation(
+        [t.x as f32, t.y as f32, t.z as f32],
+        rerun::Quaternion::from_xyzw([q.x as f32, q.y as f32, q.z as f32, q.w as f32]),
+    )
 }
 
 impl Logger {
@@ -128,15 +145,7 @@ impl Logger {
         let rec = &self.rec;
         rec.set_time_sequence(TIMELINE, it.iteration as i64);
         for (link, pose) in self.scene.links.iter().zip(&it.link_poses) {
-            let t = pose.translation.vector;
-            let q = pose.rotation.coords;
-            rec.log(
-                format!("hand/{}", link.name),
-                &rerun::Transform3D::from_translation_rotation(
-                    [t.x as f32, t.y as f32, t.z as f32],
-                    rerun::Quaternion::from_xyzw([q.x as f32, q.y as f32, q.z as f32, q.w as f32]),
-                ),
-            )?;
+            rec.log(format!("hand/{}", link.name), &transform(pose))?;
         }
         // Contact strength on one fixed scale [0, 1] for the whole run, whatever alpha the
         // continuation is at (the iterate carries it normalised).
@@ -217,11 +226,13 @@ impl Logger {
     }
 
     /// Logs the final status and figures and, when the grasp was evaluated, its contact set and
-    /// hold verdict (at the last iteration's time, so they appear with the final pose).
+    /// hold verdict (at the last iteration's time, so they appear with the final pose); then
+    /// the ghosts, each at its own time.
     pub fn finish(
         &self,
         summary: &str,
         evaluation: Option<&Evaluation>,
+        ghosts: &[Ghost],
     ) -> rerun::RecordingStreamResult<()> {
         self.rec.log_static(
             "result",
@@ -234,6 +245,44 @@ impl Logger {
             "log",
             &rerun::TextLog::new(summary.lines().next().unwrap_or("done").to_string())
                 .with_level(rerun::TextLogLevel::INFO),
+        )?;
+        ghosts.iter().try_for_each(|ghost| self.ghost(ghost))
+    }
+
+    /// A ghost hand at the time it was judged: every link's hull (its visual meshes when it has
+    /// none) at its pose, and a label at the base.
+    fn ghost(&self, ghost: &Ghost) -> rerun::RecordingStreamResult<()> {
+        let rec = &self.rec;
+        rec.set_time_sequence(TIMELINE, ghost.iteration as i64);
+        let rgba = match (ghost.kept, ghost.holds) {
+            (true, _) => GHOST_KEPT_RGBA,
+            (false, true) => GHOST_HOLDS_RGBA,
+            (false, false) => GHOST_DROPS_RGBA,
+        };
+        for (link, pose) in self.scene.links.iter().zip(&ghost.link_poses) {
+            let path = format!("{}/{}", ghost.path, link.name);
+            rec.log(path.clone(), &transform(pose))?;
+            let meshes = link.hull.iter().chain(if link.hull.is_none() {
+                link.visual.as_slice()
+            } else {
+                &[]
+            });
+            for (i, mesh) in meshes.enumerate() {
+                rec.log(format!("{path}/mesh/{i}"), &mesh3d(mesh, rgba))?;
+            }
+        }
+        let base = ghost
+            .link_poses
+            .first()
+            .map_or([0.0; 3], |p| p.translation.vector.map(|x| x as f32).into());
+        rec.log(
+            format!("{}/label", ghost.path),
+            &rerun::Points3D::new([base])
+                .with_radii([rerun::Radius::new_ui_points(4.0)])
+                .with_colors([rerun::Color::from_unmultiplied_rgba(
+                    rgba[0], rgba[1], rgba[2], 255,
+                )])
+                .with_labels([ghost.label.clone()]),
         )
     }
 

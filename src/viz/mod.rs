@@ -7,17 +7,18 @@
 //! result nor the planner's timing beyond the cost of building the event.
 
 mod colormap;
+mod ghosts;
 mod logger;
 mod scene_data;
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use crossbeam_channel::{bounded, unbounded, Receiver, Sender};
 
 pub use colormap::viridis;
+pub use ghosts::{ghosts, Ghost};
 pub use logger::{Logger, METRICS, TIMELINE};
 /// The address `--connect` streams to when none is given.
 pub use rerun::DEFAULT_CONNECT_URL;
@@ -25,8 +26,9 @@ pub use scene_data::{plane_quad, SceneData};
 
 use crate::baselines;
 use crate::judge::Evaluation;
+use crate::plan::control::Control;
+use crate::plan::iterate::Iterate;
 use crate::plan::pipeline::PlanError;
-use crate::plan::planner::Iterate;
 use crate::plan::report::PlanReport;
 use crate::plan::setup::Setup;
 
@@ -81,8 +83,8 @@ pub fn viewer_available() -> bool {
 pub fn blueprint() -> rerun::blueprint::Blueprint {
     use rerun::blueprint::components::{PanelState, PlayState};
     use rerun::blueprint::{
-        Blueprint, BlueprintPanel, Grid, Horizontal, SelectionPanel, Spatial3DView, TextLogView,
-        TimePanel, TimeSeriesView, Vertical,
+        Blueprint, BlueprintPanel, Grid, Horizontal, SelectionPanel, Spatial3DView, Tabs,
+        TextLogView, TimePanel, TimeSeriesView, Vertical,
     };
     // One plot per metric: their scales differ by orders of magnitude.
     let curves = Grid::new(METRICS.iter().map(|m| {
@@ -93,17 +95,30 @@ pub fn blueprint() -> rerun::blueprint::Blueprint {
     .with_grid_columns(2);
     Blueprint::new(
         Horizontal::new([
-            Spatial3DView::new("grasp")
-                .with_origin("/")
-                .with_contents([
-                    "/hand/**",
-                    "/object/**",
-                    "/fgt/**",
-                    "/planes/**",
-                    "/contacts/**",
-                    "/evaluation/**",
-                ])
-                .into(),
+            // The run as it goes, and beside it (a tab) the grasps it judged on the way.
+            Tabs::new([
+                Spatial3DView::new("grasp")
+                    .with_origin("/")
+                    .with_contents([
+                        "/hand/**",
+                        "/object/**",
+                        "/fgt/**",
+                        "/planes/**",
+                        "/contacts/**",
+                        "/evaluation/**",
+                    ])
+                    .into(),
+                Spatial3DView::new("judged grasps")
+                    .with_origin("/")
+                    .with_contents([
+                        "/object/mesh",
+                        "/stages/**",
+                        "/approaches/**",
+                        "/refinement/**",
+                    ])
+                    .into(),
+            ])
+            .into(),
             Vertical::new([
                 curves.into(),
                 TextLogView::new("log").with_origin("/log").into(),
@@ -194,8 +209,9 @@ fn partial_path(path: &Path) -> PathBuf {
 #[derive(Clone)]
 enum Event {
     Iterate(Arc<Iterate>),
-    /// The summary (markdown) and the grasp's evaluation, sent last.
-    Finished(Arc<String>, Option<Arc<Evaluation>>),
+    /// The summary (markdown), the grasp's evaluation and the ghosts of the grasps judged on
+    /// the way, sent last.
+    Finished(Arc<String>, Option<Arc<Evaluation>>, Arc<Vec<Ghost>>),
 }
 
 /// One viz thread: the channel to it, and where it hands back its warnings when it has
@@ -257,9 +273,14 @@ impl Viewer {
         self,
         summary: String,
         evaluation: Option<&Evaluation>,
+        ghosts: Vec<Ghost>,
         saved: Option<&Path>,
     ) -> Vec<String> {
-        let finished = Event::Finished(Arc::new(summary), evaluation.cloned().map(Arc::new));
+        let finished = Event::Finished(
+            Arc::new(summary),
+            evaluation.cloned().map(Arc::new),
+            Arc::new(ghosts),
+        );
         let deadline = Instant::now() + FLUSH_TIMEOUT + SHUTDOWN_GRACE;
         let mut warnings = Vec::new();
         for w in self.workers {
@@ -301,8 +322,8 @@ fn log_events(
             for event in events {
                 let result = match event {
                     Event::Iterate(it) => logger.iterate(&it),
-                    Event::Finished(summary, evaluation) => {
-                        logger.finish(&summary, evaluation.as_deref())
+                    Event::Finished(summary, evaluation, ghosts) => {
+                        logger.finish(&summary, evaluation.as_deref(), &ghosts)
                     }
                 };
                 if let Err(e) = result {
@@ -328,22 +349,26 @@ fn log_events(
 pub fn plan_with_recording(
     setup: &Setup,
     streams: Vec<Stream>,
-    stop: &AtomicBool,
+    control: &Control,
     observer: &mut (dyn FnMut(&Iterate) + Send),
     saved: Option<&Path>,
 ) -> (Result<PlanReport, PlanError>, Vec<String>) {
     let viewer = Viewer::start(streams, SceneData::new(setup));
     let report = {
         let mut to_viewer = viewer.observer();
-        baselines::plan_on_the_pool(setup, stop, &mut |it: &Iterate| {
+        baselines::plan_on_the_pool(setup, control, &mut |it: &Iterate| {
             to_viewer(it);
             observer(it);
         })
     };
-    let (summary, evaluation) = match &report {
-        Ok(r) => (r.summary_markdown(&setup.scene.name), r.evaluation.as_ref()),
-        Err(e) => (format!("{}: {e}", setup.scene.name), None),
+    let (summary, evaluation, ghosts) = match &report {
+        Ok(r) => (
+            r.summary_markdown(&setup.scene.name),
+            r.evaluation.as_ref(),
+            ghosts(&setup.robot, &r.judged),
+        ),
+        Err(e) => (format!("{}: {e}", setup.scene.name), None, Vec::new()),
     };
-    let warnings = viewer.finish(summary, evaluation, saved);
+    let warnings = viewer.finish(summary, evaluation, ghosts, saved);
     (report, warnings)
 }

@@ -3,14 +3,13 @@
 
 use crate::common;
 
-use std::sync::atomic::AtomicBool;
-
 use grasp_viz::baselines::plan;
 use grasp_viz::model::kinematics::link_poses;
 use grasp_viz::model::robot::{Fingers, Robot};
 use grasp_viz::model::scene::Scene;
 use grasp_viz::model::scene::MAX_APPROACHES;
 use grasp_viz::plan::approach::approaches;
+use grasp_viz::plan::control::Control;
 use grasp_viz::plan::setup::Setup;
 
 fn fingers_of(path: &std::path::Path) -> (Robot, Fingers) {
@@ -161,7 +160,7 @@ fn the_search_plans_each_approach_and_keeps_the_best() {
     // The search itself: the refinement after it would move the kept grasp.
     setup.scene.refine.states = 0;
     let mut numbers = Vec::new();
-    let report = plan(&setup, &AtomicBool::new(false), &mut |it| {
+    let report = plan(&setup, &Control::new(), &mut |it| {
         numbers.push(it.iteration)
     })
     .unwrap();
@@ -186,7 +185,7 @@ fn the_search_plans_each_approach_and_keeps_the_best() {
     }
 
     setup.scene.search.approaches = 1;
-    let single = plan(&setup, &AtomicBool::new(false), &mut |_| {}).unwrap();
+    let single = plan(&setup, &Control::new(), &mut |_| {}).unwrap();
     assert!(single.search.is_none());
     assert_eq!(single.iterations, search.approaches[0].iterations);
 }
@@ -199,7 +198,7 @@ fn an_exhaustive_search_goes_on_past_a_grasp_that_is_enough() {
     let mut setup = load_setup("barrett_mug.toml", 0.01);
     setup.scene.search.approaches = 2;
     setup.scene.refine.states = 0;
-    let stopping = plan(&setup, &AtomicBool::new(false), &mut |_| {}).unwrap();
+    let stopping = plan(&setup, &Control::new(), &mut |_| {}).unwrap();
     let stopping = stopping.search.expect("a search section");
     assert_eq!(stopping.approaches.len(), 1);
     let first = &stopping.approaches[0].judgement;
@@ -210,7 +209,7 @@ fn an_exhaustive_search_goes_on_past_a_grasp_that_is_enough() {
     );
 
     setup.scene.search.exhaustive = true;
-    let all = plan(&setup, &AtomicBool::new(false), &mut |_| {}).unwrap();
+    let all = plan(&setup, &Control::new(), &mut |_| {}).unwrap();
     let all = all.search.expect("a search section");
     assert_eq!(all.approaches.len(), 2);
     let json = |a: &grasp_viz::plan::report::SearchApproach| serde_json::to_string(a).unwrap();

@@ -5,12 +5,12 @@
 use crate::common;
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::AtomicBool;
 
 use grasp_viz::commands::batch::{self, BatchError, BatchOptions, Job, SceneRun, Shard};
 use grasp_viz::commands::summary::{self, SummaryRow};
 use grasp_viz::commands::Overrides;
 use grasp_viz::model::scene::DEFAULT_APPROACHES;
+use grasp_viz::plan::control::Control;
 
 /// Copies of bundled scenes with absolute paths, and a corrupt one, in `dir`.
 fn scenes(dir: &Path, names: &[&str]) -> Vec<PathBuf> {
@@ -55,7 +55,7 @@ fn jobs(scenes: &[PathBuf]) -> Vec<Job> {
 fn run(scenes: &[PathBuf], options: &BatchOptions) -> Vec<SceneRun> {
     std::fs::create_dir_all(&options.out).unwrap();
     let jobs = jobs(scenes);
-    batch::run_jobs(&jobs, options, &AtomicBool::new(false), &|_| {}, &|_, _| {}).unwrap()
+    batch::run_jobs(&jobs, options, &Control::new(), &|_| {}, &|_, _| {}).unwrap()
 }
 
 /// The summary CSV without its time column (times differ between runs).

@@ -32,5 +32,7 @@ mod scene;
 mod selection;
 mod shadow;
 mod sqp;
+mod steer;
+mod sweep_plot;
 mod viz;
 mod wrench;

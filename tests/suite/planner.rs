@@ -3,12 +3,11 @@
 
 use crate::common;
 
-use std::sync::atomic::AtomicBool;
-
 use grasp_viz::baselines::plan;
 use grasp_viz::model::robot::Fingers;
 use grasp_viz::model::scene::{Scene, DEFAULT_APPROACHES};
-use grasp_viz::plan::planner::Iterate;
+use grasp_viz::plan::control::Control;
+use grasp_viz::plan::iterate::Iterate;
 use grasp_viz::plan::setup::Setup;
 
 fn setup(scene: &str, radius: f64, iterations: usize) -> Setup {
@@ -38,7 +37,7 @@ fn check_every_iterate(name: &str, iterations: usize) {
         );
         checked += 1;
     };
-    let report = plan(&setup, &AtomicBool::new(false), &mut check).unwrap();
+    let report = plan(&setup, &Control::new(), &mut check).unwrap();
     // The observer sees every SQP iteration, then every closing round, then the grasp of an
     // earlier stage when that one is kept, then every grasp the refinement improved to.
     let improved = report.refinement.as_ref().map_or(0, |r| r.improved);
@@ -86,7 +85,7 @@ fn every_accepted_iterate_is_collision_free_on_every_scene() {
 #[ignore = "slow tier: `cargo test --release -- --ignored` (CI runs it)"]
 fn the_default_scene_ends_in_a_touching_grasp() {
     let setup = setup("barrett_mug.toml", 0.005, 300);
-    let report = plan(&setup, &AtomicBool::new(false), &mut |_| {}).unwrap();
+    let report = plan(&setup, &Control::new(), &mut |_| {}).unwrap();
     assert!(
         report.status == "converged" || report.status == "max_iterations",
         "{}",
@@ -123,7 +122,7 @@ fn without_timing(json: &str) -> String {
 #[test]
 fn the_default_scene_result_is_pinned() {
     let setup = setup("barrett_mug.toml", 0.01, 40);
-    let json = plan(&setup, &AtomicBool::new(false), &mut |_| {})
+    let json = plan(&setup, &Control::new(), &mut |_| {})
         .unwrap()
         .to_json();
     let mut v: serde_json::Value = serde_json::from_str(&json).unwrap();
@@ -148,7 +147,7 @@ fn the_default_scene_result_is_pinned() {
 fn same_scene_and_seed_give_the_same_result() {
     let run = || {
         let setup = setup("barrett_torus.toml", 0.012, 15);
-        plan(&setup, &AtomicBool::new(false), &mut |_| {})
+        plan(&setup, &Control::new(), &mut |_| {})
             .unwrap()
             .to_json()
     };
@@ -158,7 +157,9 @@ fn same_scene_and_seed_give_the_same_result() {
 #[test]
 fn a_stop_request_ends_the_run_after_one_iteration() {
     let setup = setup("barrett_bottle.toml", 0.012, 50);
-    let report = plan(&setup, &AtomicBool::new(true), &mut |_| {}).unwrap();
+    let control = Control::new();
+    control.stop();
+    let report = plan(&setup, &control, &mut |_| {}).unwrap();
     assert_eq!(report.status, "interrupted");
     assert_eq!(report.iterations, 1);
 }

@@ -4,10 +4,9 @@
 
 use crate::common;
 
-use std::sync::atomic::AtomicBool;
-
 use grasp_viz::baselines::{plan, plan_on_the_pool};
 use grasp_viz::model::scene::Scene;
+use grasp_viz::plan::control::Control;
 use grasp_viz::plan::report::PlanReport;
 use grasp_viz::plan::setup::Setup;
 
@@ -27,7 +26,7 @@ fn the_refine_table_sets_the_budget_and_names_a_bad_step() {
 
 /// The default scene, coarse and short, with `states` refinement states.
 fn coarse_plan(states: usize) -> PlanReport {
-    plan(&coarse_setup(states), &AtomicBool::new(false), &mut |_| {}).unwrap()
+    plan(&coarse_setup(states), &Control::new(), &mut |_| {}).unwrap()
 }
 
 fn coarse_setup(states: usize) -> Setup {
@@ -81,8 +80,8 @@ fn a_refined_grasp_is_free_deterministic_and_ranks_at_least_as_high_as_the_plan(
 fn two_states_at_a_time_walk_as_one_at_a_time() {
     let setup = coarse_setup(16);
     let (one, two) = (
-        plan(&setup, &AtomicBool::new(false), &mut |_| {}).unwrap(),
-        plan_on_the_pool(&setup, &AtomicBool::new(false), &mut |_| {}).unwrap(),
+        plan(&setup, &Control::new(), &mut |_| {}).unwrap(),
+        plan_on_the_pool(&setup, &Control::new(), &mut |_| {}).unwrap(),
     );
     let r = one.refinement.as_ref().unwrap();
     assert!(

@@ -2,11 +2,10 @@
 
 use crate::common;
 
-use std::sync::atomic::AtomicBool;
-
 use grasp_viz::baselines::plan;
 use grasp_viz::judge::{Judgement, AMPLE_MULTIPLE, MULTIPLE_TIE};
 use grasp_viz::model::scene::Scene;
+use grasp_viz::plan::control::Control;
 use grasp_viz::plan::selection::{best, Candidate};
 use grasp_viz::plan::setup::Setup;
 
@@ -41,6 +40,7 @@ fn candidates(judgements: &[Judgement]) -> Vec<Candidate> {
         .map(|(i, &judgement)| Candidate {
             alpha: 1e-3 / (1 << i) as f64,
             iteration: 10 * i,
+            reported: 10 * i,
             judgement,
             configuration: pose.clone(),
             closing: Vec::new(),
@@ -142,7 +142,7 @@ fn a_plan_reports_the_best_judged_stage_end() {
     scene.solver.max_iterations = 24;
     scene.kernel.alpha_stage_iterations = 8;
     let setup = Setup::load(scene).unwrap();
-    let report = plan(&setup, &AtomicBool::new(false), &mut |_| {}).unwrap();
+    let report = plan(&setup, &Control::new(), &mut |_| {}).unwrap();
     let selection = report.selection.as_ref().expect("a selection section");
     assert!(selection.candidates.len() >= 3, "one candidate per stage");
     let evaluation = report.evaluation.as_ref().unwrap();
@@ -191,11 +191,6 @@ fn keep_best_can_be_switched_off() {
     assert!(!scene.closing.keep_best);
     scene.sampling.radius = 0.015;
     scene.solver.max_iterations = 2;
-    let report = plan(
-        &Setup::load(scene).unwrap(),
-        &AtomicBool::new(false),
-        &mut |_| {},
-    )
-    .unwrap();
+    let report = plan(&Setup::load(scene).unwrap(), &Control::new(), &mut |_| {}).unwrap();
     assert!(report.selection.is_none());
 }

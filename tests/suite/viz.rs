@@ -5,11 +5,11 @@
 use crate::common;
 
 use std::collections::{BTreeMap, BTreeSet};
-use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
 
 use grasp_viz::baselines::plan;
 use grasp_viz::model::scene::Scene;
+use grasp_viz::plan::control::Control;
 use grasp_viz::plan::setup::Setup;
 use grasp_viz::viz::{SceneData, Stream, Viewer, METRICS};
 
@@ -40,17 +40,19 @@ fn a_recorded_plan_holds_every_entity() {
     let mut observed = 0;
     let report = {
         let mut to_viewer = viewer.observer();
-        plan(&setup, &AtomicBool::new(false), &mut |it| {
+        plan(&setup, &Control::new(), &mut |it| {
             observed += 1;
             to_viewer(it)
         })
         .unwrap()
     };
     let with_viewer = report.to_json();
+    let ghosts = grasp_viz::viz::ghosts(&setup.robot, &report.judged);
     assert!(viewer
         .finish(
             report.summary_markdown("test"),
             report.evaluation.as_ref(),
+            ghosts.clone(),
             None
         )
         .is_empty());
@@ -99,6 +101,21 @@ fn a_recorded_plan_holds_every_entity() {
         assert_eq!(rows.get(entity), Some(&1), "{entity}: {rows:?}");
     }
 
+    // A ghost hand per grasp judged on the way (every stage end, every approach, every
+    // accepted refinement state), each link posed once, labelled once.
+    assert!(
+        ghosts.iter().any(|g| g.path.starts_with("stages/")),
+        "{ghosts:?}"
+    );
+    for ghost in &ghosts {
+        let label = format!("/{}/label", ghost.path);
+        assert_eq!(rows.get(&label), Some(&1), "{label}: {rows:?}");
+        for link in &setup.robot.links {
+            let pose = format!("/{}/{}", ghost.path, link.name);
+            assert_eq!(rows.get(&pose), Some(&1), "{pose}: {rows:?}");
+        }
+    }
+
     let mut once: BTreeSet<String> = ["/object/mesh", "/object/samples", "/result"]
         .map(String::from)
         .into();
@@ -115,7 +132,7 @@ fn a_recorded_plan_holds_every_entity() {
     }
 
     // The same plan without a viewer gives the same result.
-    let without = plan(&setup, &AtomicBool::new(false), &mut |_| {})
+    let without = plan(&setup, &Control::new(), &mut |_| {})
         .unwrap()
         .to_json();
     assert_eq!(without_timing(&with_viewer), without_timing(&without));

@@ -19,13 +19,13 @@
 //! Jacobian from the moments, the QP, the BFGS update and the stage changes.
 
 use std::fmt::Write as _;
-use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
 
 use super::{load_at_density, BenchError};
 use crate::baselines;
 use crate::model::scene::KernelMethod;
 use crate::model::scene::Scene;
+use crate::plan::control::Control;
 use crate::plan::pipeline::PlanError;
 use crate::plan::report::PlanReport;
 use crate::plan::setup::Setup;
@@ -104,7 +104,7 @@ pub fn plan_bench(
 /// the module docs).
 fn timed_plan(setup: &Setup) -> Result<(PlanReport, Option<(f64, f64)>), PlanError> {
     let mut accepted: Vec<(Instant, Duration)> = Vec::new();
-    let report = baselines::plan_on_the_pool(setup, &AtomicBool::new(false), &mut |it| {
+    let report = baselines::plan_on_the_pool(setup, &Control::new(), &mut |it| {
         accepted.push((Instant::now(), it.kernel_time))
     })?;
     let n = report.iterations.min(accepted.len());
