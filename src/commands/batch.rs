@@ -189,8 +189,9 @@ pub fn check_names(jobs: &[Job]) -> Result<(), BatchError> {
 }
 
 /// Runs `jobs` with `options.jobs` workers; `on_start` and `on_done` see each job as it starts
-/// and ends. A job that fails is recorded and the rest go on; `control`'s stop ends the batch after the
-/// running plans (which are written, interrupted). Returns the runs in the order of `jobs`.
+/// and ends. A job that fails is recorded and the rest go on; `control`'s stop ends the batch
+/// after the running plans (which are written, interrupted). Returns the runs in the order of
+/// `jobs`.
 pub fn run_jobs(
     jobs: &[Job],
     options: &BatchOptions,

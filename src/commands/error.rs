@@ -76,7 +76,7 @@ impl Error {
             Error::Output { .. }
             | Error::Export(ExportError::Io { .. })
             | Error::Summary(SummaryError::Read { .. })
-            | Error::Sweep(SweepError::Write { .. }) => exit::OUTPUT,
+            | Error::Sweep(SweepError::Write { .. } | SweepError::Figures(_)) => exit::OUTPUT,
             _ => exit::BAD_INPUT,
         }
     }

@@ -24,6 +24,9 @@ pub struct Ghost {
     pub holds: bool,
     /// World pose of every link.
     pub link_poses: Vec<Isometry3<f64>>,
+    /// The ghost this one takes the place of from its time on: each refinement state replaces
+    /// the one before (it replaced it as the best), so the timeline shows one at a time.
+    pub replaces: Option<String>,
 }
 
 /// The ghosts of `judged`, posed by `robot`'s kinematics.
@@ -32,7 +35,7 @@ pub fn ghosts(robot: &Robot, judged: &[JudgedGrasp]) -> Vec<Ghost> {
     judged
         .iter()
         .map(|grasp| {
-            let (path, what) = match &grasp.kind {
+            let (path, what, replaces) = match &grasp.kind {
                 GraspKind::Stage {
                     index,
                     alpha,
@@ -40,16 +43,19 @@ pub fn ghosts(robot: &Robot, judged: &[JudgedGrasp]) -> Vec<Ghost> {
                 } => (
                     format!("stages/{index}"),
                     format!("stage {}, alpha {alpha:.2e} m^2 ({kernel})", index + 1),
+                    None,
                 ),
                 GraspKind::Approach { index, label } => (
                     format!("approaches/{index}"),
                     format!("approach {} ({label})", index + 1),
+                    None,
                 ),
                 GraspKind::Refined { state } => {
                     refined += 1;
                     (
                         format!("refinement/{}", refined - 1),
                         format!("refinement state {state}"),
+                        (refined > 1).then(|| format!("refinement/{}", refined - 2)),
                     )
                 }
             };
@@ -66,6 +72,7 @@ pub fn ghosts(robot: &Robot, judged: &[JudgedGrasp]) -> Vec<Ghost> {
                 kept: grasp.kept,
                 holds: j.directions_held == 6,
                 link_poses: link_poses(robot, &grasp.configuration),
+                replaces,
             }
         })
         .collect()

@@ -16,7 +16,7 @@
 //! | `evaluation/contacts` | at the end | the contact set on the exact mesh, coloured by link |
 //! | `evaluation/contacts/normals` | at the end | the object's outward normals at the contacts |
 //! | `evaluation/hold` | at the end | the six gravity directions from the centre of mass: green holds, red drops (the squeezed hold test, the verdict) |
-//! | `stages/<k>`, `approaches/<k>`, `refinement/<k>` | at the iteration each was judged | ghost hands of the grasps judged on the way (each stage's closed grasp, each approach's, each accepted refinement state): green the kept one, grey the others that hold, red those that drop; `<path>/label` says which and its verdict |
+//! | `stages/<k>`, `approaches/<k>`, `refinement/<k>` | at the iteration each was judged | ghost hands of the grasps judged on the way (each stage's closed grasp, each approach's, each accepted refinement state, which clears the one before): green the kept one, grey the others that hold, red those that drop; `<path>/label` says which and its verdict |
 
 use nalgebra::{Isometry3, Point3, Vector3};
 
@@ -254,6 +254,9 @@ impl Logger {
     fn ghost(&self, ghost: &Ghost) -> rerun::RecordingStreamResult<()> {
         let rec = &self.rec;
         rec.set_time_sequence(TIMELINE, ghost.iteration as i64);
+        if let Some(before) = &ghost.replaces {
+            rec.log(before.as_str(), &rerun::Clear::recursive())?;
+        }
         let rgba = match (ghost.kept, ghost.holds) {
             (true, _) => GHOST_KEPT_RGBA,
             (false, true) => GHOST_HOLDS_RGBA,

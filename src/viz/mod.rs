@@ -7,6 +7,7 @@
 //! result nor the planner's timing beyond the cost of building the event.
 
 mod colormap;
+mod figures;
 mod ghosts;
 mod logger;
 mod scene_data;
@@ -18,6 +19,7 @@ use std::time::{Duration, Instant};
 use crossbeam_channel::{bounded, unbounded, Receiver, Sender};
 
 pub use colormap::viridis;
+pub use figures::{save_figures, Figure, FiguresError};
 pub use ghosts::{ghosts, Ghost};
 pub use logger::{Logger, METRICS, TIMELINE};
 /// The address `--connect` streams to when none is given.

@@ -224,6 +224,7 @@ fn a_sweep_runs_its_grid_and_draws_its_plots() {
             "0.014,0.012",
             "--max-iters",
             "2",
+            "--save-rrd",
         ])
         .arg("--out")
         .arg(&out)
@@ -233,6 +234,25 @@ fn a_sweep_runs_its_grid_and_draws_its_plots() {
     assert_eq!(result.status.code(), Some(0), "{stderr}");
     let rows = summary::summarize(std::slice::from_ref(&out)).unwrap();
     assert_eq!(rows.len(), 4);
+    // Recorded: a recording per run, and the figures in one of their own, which holds the
+    // PNGs whole (where a font let them be drawn).
+    let recordings = std::fs::read_dir(&out)
+        .unwrap()
+        .filter(|e| {
+            e.as_ref()
+                .unwrap()
+                .path()
+                .extension()
+                .is_some_and(|x| x == "rrd")
+        })
+        .count();
+    assert_eq!(recordings, 5, "four runs and the figures");
+    let pngs: u64 = ["q_inf", "q1", "iterations", "time"]
+        .iter()
+        .filter_map(|m| std::fs::metadata(out.join(format!("sweep_{m}.png"))).ok())
+        .map(|m| m.len())
+        .sum();
+    assert!(std::fs::metadata(out.join("sweep.rrd")).unwrap().len() > pngs);
     let mut grid: Vec<(f64, f64)> = rows
         .iter()
         .map(|r| {

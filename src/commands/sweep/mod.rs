@@ -16,6 +16,7 @@ use super::summary::SummaryRow;
 use super::{Error, Overrides};
 use crate::model::scene::PlanMethod;
 use crate::util::atomic_write::write_atomically;
+use crate::viz;
 use plot::{render_png, render_svg, Figure, METRICS};
 
 mod plot;
@@ -106,7 +107,39 @@ pub fn run(args: SweepArgs) -> Result<u8, Error> {
     if let Some(warning) = &plots.warning {
         eprintln!("warning: {warning}");
     }
+    if options.save_rrd {
+        let path = options.out.join("sweep.rrd");
+        record_figures(&path, &scene_name(&args.scene), &plots, &options.out)?;
+        println!("the figures in the viewer: rerun {}", path.display());
+    }
     Ok(batch::exit_code(&rows, runs.len()))
+}
+
+/// The sweep's PNG figures and its summary table as the recording `path`, beside the runs'.
+fn record_figures(path: &Path, scene: &str, plots: &Plots, folder: &Path) -> Result<(), Error> {
+    let read = |file: &Path| {
+        std::fs::read(file).map_err(|source| SweepError::Read {
+            path: file.to_path_buf(),
+            source,
+        })
+    };
+    let figures = plots
+        .files
+        .iter()
+        .filter(|f| f.extension().is_some_and(|e| e == "png"))
+        .map(|f| {
+            Ok(viz::Figure {
+                name: f
+                    .file_stem()
+                    .map_or_else(String::new, |s| s.to_string_lossy().into_owned()),
+                png: read(f)?,
+            })
+        })
+        .collect::<Result<Vec<_>, SweepError>>()?;
+    let table = String::from_utf8_lossy(&read(&folder.join("summary.md"))?).into_owned();
+    viz::save_figures(path, &format!("sweep {scene}"), &figures, &table)
+        .map_err(SweepError::Figures)?;
+    Ok(())
 }
 
 /// The grid of a sweep.
@@ -130,6 +163,13 @@ pub enum SweepError {
     TooManyRuns { runs: usize },
     #[error("cannot draw {}: {message}", path.display())]
     Plot { path: PathBuf, message: String },
+    #[error("cannot read {}: {source}", path.display())]
+    Read {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error(transparent)]
+    Figures(viz::FiguresError),
     #[error("cannot write {}: {source}", path.display())]
     Write {
         path: PathBuf,
