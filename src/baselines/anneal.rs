@@ -305,5 +305,6 @@ fn outcome(
         refinement: None,
         total_time,
         kernel_time: Duration::ZERO,
+        phases: Default::default(),
     }
 }

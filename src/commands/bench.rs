@@ -7,10 +7,13 @@
 //! all directions). Times are the best of several repetitions after a warm-up.
 //!
 //! The plan benchmark (`grasp-viz bench plan`, [`plan_bench`]) plans the scene with every
-//! method at every density: the paper's Figures 3 and 4.
+//! method at every density: the paper's Figures 3 and 4. The grasp benchmark (`grasp-viz bench
+//! grasp`, [`grasp_bench`]) plans whole grasps and splits each one's time by phase.
 
+mod grasp;
 mod plan;
 
+pub use grasp::{grasp_bench, grasp_csv, grasp_table, GraspBenchRow};
 pub use plan::{plan_bench, plan_csv, plan_table, PlanBenchRow, PLAN_BRUTE_MAX_PAIRS};
 
 use std::fmt::Write as _;
@@ -105,6 +108,19 @@ pub enum Bench {
         #[command(flatten)]
         options: BenchOptions,
     },
+    /// Whole grasps, one at a time, as `plan` makes them: each one's time split by phase
+    /// (sampling, search, SQP, stage ends, closing, selection, refinement, evaluation, rest),
+    /// its iterations, approaches and verdict; medians per hand.
+    Grasp {
+        /// The scene files.
+        #[arg(required = true)]
+        scenes: Vec<PathBuf>,
+        /// Write the rows as CSV here (written whole).
+        #[arg(long)]
+        csv: Option<PathBuf>,
+        #[command(flatten)]
+        overrides: super::Overrides,
+    },
 }
 
 /// What both benchmarks take.
@@ -127,29 +143,35 @@ pub struct BenchOptions {
 
 /// Runs a benchmark, prints its table and writes its CSV.
 pub fn run(bench: Bench) -> Result<u8, Error> {
-    let (scene, options) = match &bench {
-        Bench::Kernel { scene, options } | Bench::Plan { scene, options, .. } => (scene, options),
-    };
-    let scene = Scene::load(scene)?;
-    let (table, csv) = match &bench {
-        Bench::Kernel { .. } => {
+    let (table, csv, path) = match bench {
+        Bench::Kernel { scene, options } => {
+            let scene = Scene::load(&scene)?;
             let rows =
                 kernel_bench(&scene, &options.densities, &options.methods).map_err(Box::new)?;
-            (to_table(&rows), to_csv(&rows))
+            (to_table(&rows), to_csv(&rows), options.csv)
         }
-        Bench::Plan { max_iterations, .. } => {
-            let rows = plan_bench(
-                &scene,
-                &options.densities,
-                &options.methods,
-                *max_iterations,
-            )
-            .map_err(Box::new)?;
-            (plan_table(&rows), plan_csv(&rows))
+        Bench::Plan {
+            scene,
+            max_iterations,
+            options,
+        } => {
+            let scene = Scene::load(&scene)?;
+            let rows = plan_bench(&scene, &options.densities, &options.methods, max_iterations)
+                .map_err(Box::new)?;
+            (plan_table(&rows), plan_csv(&rows), options.csv)
+        }
+        Bench::Grasp {
+            scenes,
+            csv,
+            overrides,
+        } => {
+            overrides.check()?;
+            let rows = grasp_bench(&scenes, &overrides)?;
+            (grasp_table(&rows), grasp_csv(&rows), csv)
         }
     };
     print!("{table}");
-    if let Some(path) = &options.csv {
+    if let Some(path) = &path {
         write_output(path, &csv)?;
     }
     Ok(exit::SUCCESS)

@@ -4,7 +4,7 @@
 //! batch and the benchmarks all go through it.
 
 use std::sync::Mutex;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use crate::ipcc::kernel;
 use crate::ipcc::problem::{GraspProblem, Objective, ProblemError, QInf};
@@ -15,7 +15,7 @@ use crate::model::robot::posture::PostureError;
 use crate::plan::approach::{self, Attempt};
 use crate::plan::control::Control;
 use crate::plan::iterate::Iterate;
-use crate::plan::planner::{Outcome, PlanInput, Planner, Status};
+use crate::plan::planner::{Outcome, Phases, PlanInput, Planner, Status};
 use crate::plan::refine::refine;
 use crate::plan::report::PlanReport;
 use crate::plan::selection::Judge;
@@ -123,6 +123,7 @@ pub fn plan(
         }
         outcome.refinement = Some(refinement);
     }
+    let clock = Instant::now();
     let tolerance = setup.scene.solver.contact_tolerance;
     let metrics = setup.grasp_metrics(&outcome.configuration, tolerance);
     let evaluation = match judged.take(&outcome.configuration) {
@@ -134,6 +135,8 @@ pub fn plan(
             &EvaluationParams::from_scene(&setup.scene),
         ),
     };
+    outcome.phases.evaluation = clock.elapsed();
+    outcome.total_time += outcome.phases.evaluation;
     Ok(PlanReport::new(setup, &outcome, &metrics, evaluation))
 }
 
@@ -217,6 +220,7 @@ pub fn plan_sqp<O: Objective>(
     if count <= 1 {
         return plan_from(setup, &setup.initial, objective(), judge, control, observer);
     }
+    let clock = Instant::now();
     let approaches = approach::approaches(
         &setup.robot,
         &setup.object_shape,
@@ -224,11 +228,13 @@ pub fn plan_sqp<O: Objective>(
         &setup.initial,
         count,
     );
+    let search = clock.elapsed();
     let mut attempts: Vec<Attempt> = Vec::new();
     let mut best: Option<(usize, Outcome)> = None;
     let mut interrupted = false;
     let (mut reported, mut iterations, mut total_time, mut kernel_time) =
         (0, 0, Duration::ZERO, Duration::ZERO);
+    let mut phases = Phases::default();
     for (k, approach) in approaches.iter().enumerate() {
         let mut opening = best
             .as_ref()
@@ -262,6 +268,7 @@ pub fn plan_sqp<O: Objective>(
         iterations += outcome.iterations;
         total_time += outcome.total_time;
         kernel_time += outcome.kernel_time;
+        phases.add(&outcome.phases);
         attempts.push(Attempt {
             label: approach.label,
             initial: approach.initial.clone(),
@@ -290,6 +297,9 @@ pub fn plan_sqp<O: Objective>(
     outcome.iterations = iterations;
     outcome.total_time = total_time;
     outcome.kernel_time = kernel_time;
+    outcome.phases = phases;
+    outcome.phases.search = search;
+    outcome.total_time += search;
     Ok(outcome)
 }
 

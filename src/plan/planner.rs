@@ -107,6 +107,8 @@ pub struct Outcome {
     pub refinement: Option<Refinement>,
     pub total_time: Duration,
     pub kernel_time: Duration,
+    /// How `total_time` divides (an SQP planner's; zero for the annealing).
+    pub phases: Phases,
 }
 
 /// One alpha stage and the kernel evaluator that computed it.
@@ -116,6 +118,37 @@ pub struct KernelStage {
     pub alpha: f64,
     /// [`crate::ipcc::kernel::KernelEvaluator::name`] (`auto:grid`, `brute`, ...).
     pub method: String,
+}
+
+/// Where a plan's wall time went (`grasp-viz bench grasp` splits a grasp's time by it).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Phases {
+    /// The SQP's steps (Algorithm 2), the kernel sums in them, and its restarts between stages.
+    pub sqp: Duration,
+    /// What closing and judging the stage ends added: they run beside the SQP, so this is the
+    /// time the SQP waited for them (its thread's, not theirs).
+    pub stage_ends: Duration,
+    /// Closing the fingers at the end of the run.
+    pub closing: Duration,
+    /// Judging the final grasp and keeping the best stage end.
+    pub selection: Duration,
+    /// Making the search's approaches ([`crate::plan::approach`]).
+    pub search: Duration,
+    /// The collision figures and the evaluation of the kept grasp, when it was not judged
+    /// before ([`crate::plan::pipeline::plan`]).
+    pub evaluation: Duration,
+}
+
+impl Phases {
+    /// The sum, phase by phase.
+    pub fn add(&mut self, other: &Phases) {
+        self.sqp += other.sqp;
+        self.stage_ends += other.stage_ends;
+        self.closing += other.closing;
+        self.selection += other.selection;
+        self.search += other.search;
+        self.evaluation += other.evaluation;
+    }
 }
 
 /// What the planner needs besides the problem: the data an iterate reports.
@@ -172,6 +205,7 @@ struct Run {
     kernel_stages: Vec<KernelStage>,
     /// The stage ends closed and judged so far.
     candidates: Vec<Candidate>,
+    phases: Phases,
 }
 
 impl Run {
@@ -236,6 +270,7 @@ impl<'a, O: Objective> Planner<'a, O> {
             notes: Vec::new(),
             kernel_stages: Vec::new(),
             candidates: Vec::new(),
+            phases: Phases::default(),
         };
         run.stage_started(self.continuation.alpha(), self.problem.objective.method());
         std::thread::scope(|scope| self.run_stages(&mut state, &mut run, control, observer, scope));
@@ -243,9 +278,14 @@ impl<'a, O: Objective> Planner<'a, O> {
         let (cfg, closing) = match self.params.closing {
             Some(settings) if finished => {
                 run.notes.push("closing the fingers".into());
+                let clock = Instant::now();
                 let (cfg, closing) =
                     self.close_fingers(&state.cfg, state.rho, settings, &mut run, &mut *observer);
-                self.keep_best(cfg, closing, &state, &mut run, observer)
+                run.phases.closing += clock.elapsed();
+                let clock = Instant::now();
+                let kept = self.keep_best(cfg, closing, &state, &mut run, observer);
+                run.phases.selection += clock.elapsed();
+                kept
             }
             _ => (state.cfg, Vec::new()),
         };
@@ -255,6 +295,7 @@ impl<'a, O: Objective> Planner<'a, O> {
         outcome.kernel_stages = run.kernel_stages;
         outcome.chosen = selection::best(&run.candidates);
         outcome.candidates = run.candidates;
+        outcome.phases = run.phases;
         outcome
     }
 
@@ -275,10 +316,13 @@ impl<'a, O: Objective> Planner<'a, O> {
         let mut next_stage = false;
         let mut judging: Option<ScopedJoinHandle<'_, Candidate>> = None;
         while run.iteration < self.params.max_iterations {
+            let clock = Instant::now();
             if std::mem::take(&mut next_stage) && !self.next_stage(state, run, control) {
                 break;
             }
-            let next = match self.sqp.iterate(&mut self.problem, state) {
+            let step = self.sqp.iterate(&mut self.problem, state);
+            run.phases.sqp += clock.elapsed();
+            let next = match step {
                 Err(e) => Next::Stop(Status::Failed(e.to_string())),
                 Ok(Progress::Stalled { .. }) if control.stopped() => {
                     Next::Stop(Status::Interrupted)
@@ -311,7 +355,8 @@ impl<'a, O: Objective> Planner<'a, O> {
                 Next::AdvanceAlpha => {
                     if let Some(job) = self.judge_stage_end(state, run, scope) {
                         if let Some(previous) = judging.replace(job) {
-                            run.record_stage_end(joined(previous));
+                            let candidate = joined(previous, &mut run.phases);
+                            run.record_stage_end(candidate);
                         }
                     }
                     next_stage = true;
@@ -323,7 +368,8 @@ impl<'a, O: Objective> Planner<'a, O> {
             }
         }
         if let Some(job) = judging {
-            run.record_stage_end(joined(job));
+            let candidate = joined(job, &mut run.phases);
+            run.record_stage_end(candidate);
         }
     }
 
@@ -620,6 +666,7 @@ impl<'a, O: Objective> Planner<'a, O> {
             refinement: None,
             total_time: clock.elapsed(),
             kernel_time: self.problem.objective.kernel_time(),
+            phases: Phases::default(),
         }
     }
 }
@@ -633,8 +680,13 @@ fn asked_to_end_stage(control: &Control, run: &mut Run) -> bool {
     asked
 }
 
-/// The stage end a judging thread produced; a panic there is the planner's own.
-fn joined(job: ScopedJoinHandle<'_, Candidate>) -> Candidate {
-    job.join()
-        .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+/// The stage end a judging thread produced, the wait for it counted in `phases`; a panic
+/// there is the planner's own.
+fn joined(job: ScopedJoinHandle<'_, Candidate>, phases: &mut Phases) -> Candidate {
+    let clock = Instant::now();
+    let candidate = job
+        .join()
+        .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+    phases.stage_ends += clock.elapsed();
+    candidate
 }

@@ -320,6 +320,21 @@ pub struct Timing {
     pub mean_iteration_ms: f64,
     /// Share of the total spent in the kernel sums.
     pub kernel_share: f64,
+    /// How the total divides, s (the rest is the observers, the approaches' set-up and
+    /// bookkeeping).
+    pub phases: PhaseSeconds,
+}
+
+/// [`crate::plan::planner::Phases`] in seconds.
+#[derive(Serialize)]
+pub struct PhaseSeconds {
+    pub search_s: f64,
+    pub sqp_s: f64,
+    pub stage_ends_s: f64,
+    pub closing_s: f64,
+    pub selection_s: f64,
+    pub refinement_s: f64,
+    pub evaluation_s: f64,
 }
 
 /// How the kernel sums were computed: the scene's request and, per alpha stage, the
@@ -379,6 +394,7 @@ impl Timing {
     fn of(outcome: &Outcome) -> Timing {
         let total = outcome.total_time.as_secs_f64();
         let refining = outcome.refinement.as_ref().map_or(0.0, |r| r.seconds);
+        let p = &outcome.phases;
         Timing {
             total_s: total,
             refinement_s: refining,
@@ -391,6 +407,15 @@ impl Timing {
                 outcome.kernel_time.as_secs_f64() / total
             } else {
                 0.0
+            },
+            phases: PhaseSeconds {
+                search_s: p.search.as_secs_f64(),
+                sqp_s: p.sqp.as_secs_f64(),
+                stage_ends_s: p.stage_ends.as_secs_f64(),
+                closing_s: p.closing.as_secs_f64(),
+                selection_s: p.selection.as_secs_f64(),
+                refinement_s: refining,
+                evaluation_s: p.evaluation.as_secs_f64(),
             },
         }
     }

@@ -9,6 +9,7 @@ mod approach;
 mod barrier;
 mod baselines;
 mod batch;
+mod bench;
 mod budgets;
 mod bundled;
 mod closing;

@@ -1,0 +1,56 @@
+//! `bench grasp`: a whole grasp's time split by phase, the phases within the total, the table's
+//! medians and the CSV's columns.
+
+use crate::common::repo;
+
+use grasp_viz::commands::bench::{grasp_bench, grasp_csv, grasp_table};
+use grasp_viz::commands::Overrides;
+
+#[test]
+fn a_grasp_is_timed_phase_by_phase_within_its_total() {
+    let overrides = Overrides {
+        max_iterations: Some(12),
+        radius: Some(0.012),
+        refine_states: Some(4),
+        ..Overrides::default()
+    };
+    let rows = grasp_bench(&[repo().join("scenes/barrett_torus.toml")], &overrides).unwrap();
+    assert_eq!(rows.len(), 1);
+    let r = &rows[0];
+    let phases = [
+        r.sampling_s,
+        r.search_s,
+        r.sqp_s,
+        r.stage_ends_s,
+        r.closing_s,
+        r.selection_s,
+        r.refinement_s,
+        r.evaluation_s,
+        r.rest_s,
+    ];
+    assert!(phases.iter().all(|&t| t >= 0.0), "{r:?}");
+    assert!(
+        r.sqp_s > 0.0 && r.sampling_s > 0.0 && r.evaluation_s >= 0.0,
+        "{r:?}"
+    );
+    // The phases inside the plan are disjoint stretches of its wall time.
+    let inside: f64 = phases[1..8].iter().sum();
+    let wall = r.total_s - r.sampling_s;
+    assert!(
+        inside <= wall + 1e-6,
+        "{inside} s of phases in {wall} s: {r:?}"
+    );
+    let sum: f64 = phases.iter().sum();
+    assert!((sum - r.total_s).abs() <= 1e-9 * r.total_s, "{r:?}");
+    assert!(
+        r.iterations > 0 && r.approaches >= 1 && r.held.is_some(),
+        "{r:?}"
+    );
+    let table = grasp_table(&rows);
+    assert!(table.contains("median, barrett_bh282 (1)"), "{table}");
+    let csv = grasp_csv(&rows);
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines.len(), 2, "{csv}");
+    assert_eq!(lines[0].split(',').count(), lines[1].split(',').count());
+    assert!(lines[0].starts_with("scene,hand,status,total_s,sampling_s"));
+}
