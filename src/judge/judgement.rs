@@ -20,6 +20,31 @@ pub struct Judgement {
 }
 
 impl Judgement {
+    /// The judgement of a grasp whose verdict's margins are `hold`, in form closure or not,
+    /// with `fingers_touching` of its `fingers` touching, weight multiples capped at `cap`
+    /// and Q1 `q1`.
+    pub fn of(
+        hold: &[super::HoldMargin],
+        form_closure: bool,
+        fingers_touching: usize,
+        fingers: usize,
+        cap: f64,
+        q1: f64,
+    ) -> Judgement {
+        Judgement {
+            directions_held: hold.iter().filter(|h| h.holds).count(),
+            form_closure,
+            fingers_touching,
+            fingers,
+            weakest_multiple: hold
+                .iter()
+                .map(|h| h.weight_multiple)
+                .fold(f64::INFINITY, f64::min)
+                .min(cap),
+            q1,
+        }
+    }
+
     /// The judgement of a grasp that cannot be evaluated: it holds nothing.
     pub const NOTHING: Judgement = Judgement {
         directions_held: 0,

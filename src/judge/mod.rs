@@ -21,10 +21,12 @@ mod judgement;
 pub mod mass;
 pub mod q1;
 pub mod result_file;
+pub mod screen;
 pub mod squeeze;
 
 pub use clearance::GraspMetrics;
 
+use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
 
 use crate::model::kinematics::{link_poses, Configuration};
@@ -212,6 +214,10 @@ pub struct Evaluation {
     pub torque_length_m: f64,
     pub cone_edges: usize,
     pub hold_cap: f64,
+    /// The outward normals of the wrench hull's facets nearest the origin, where Q1 is decided:
+    /// [`screen::evaluate_against`] bounds a nearby grasp's Q1 by them. Not in the file.
+    #[serde(skip)]
+    pub q1_probes: Vec<Vector6<f64>>,
 }
 
 impl Evaluation {
@@ -228,19 +234,14 @@ impl Evaluation {
     /// How the planner ranks this grasp among its stage ends, approaches and refined states:
     /// by the [verdict's margins](Self::verdict_margins).
     pub fn judgement(&self) -> Judgement {
-        let hold = self.verdict_margins();
-        Judgement {
-            directions_held: hold.iter().filter(|h| h.holds).count(),
-            form_closure: self.form_closure,
-            fingers_touching: self.fingers_in_contact.len(),
-            fingers: self.fingers,
-            weakest_multiple: hold
-                .iter()
-                .map(|h| h.weight_multiple)
-                .fold(f64::INFINITY, f64::min)
-                .min(self.hold_cap),
-            q1: self.q1,
-        }
+        Judgement::of(
+            self.verdict_margins(),
+            self.form_closure,
+            self.fingers_in_contact.len(),
+            self.fingers,
+            self.hold_cap,
+            self.q1,
+        )
     }
 }
 
@@ -253,74 +254,139 @@ pub fn evaluate_grasp(
     cfg: &Configuration,
     params: &EvaluationParams,
 ) -> Result<Evaluation, EvaluationError> {
-    params.validate()?;
-    let mass = ObjectMass::of(object).ok_or(EvaluationError::NoVolume)?;
-    let poses = link_poses(robot, cfg);
-    let rule = ContactRule::with_tolerance(params.contact_tolerance);
-    let set = contact_set(robot, &poses, &object.mesh, &rule).map_err(EvaluationError::Contacts)?;
-    let contacts = set.contacts;
+    Verdict::of(robot, object, cfg, params)?.evaluation(robot, params)
+}
 
-    let q1 = q1::q1(
-        &contacts,
-        &mass.centre,
-        params.friction,
-        params.cone_edges,
-        params.torque_length,
-    )
-    .map_err(EvaluationError::Q1)?;
-    let q1_frictionless = q1::q1(
-        &contacts,
-        &mass.centre,
-        0.0,
-        params.cone_edges,
-        params.torque_length,
-    )
-    .map_err(EvaluationError::Q1)?;
+/// The part of an evaluation that its [`Judgement`] reads before Q1: the contact set, form
+/// closure and the squeezed hold test (the verdict). [`screen::evaluate_against`] stops here
+/// when the grasp cannot rank above a bar whatever its Q1.
+struct Verdict {
+    mass: ObjectMass,
+    contacts: Vec<Contact>,
+    bounds: Vec<hold::TorqueBound>,
+    cell_size: f64,
+    q1_frictionless: f64,
+    squeezed: Vec<HoldMargin>,
+    fingers_in_contact: Vec<String>,
+    fingers: usize,
+}
 
-    let mass_kg = params.density * mass.volume;
-    let bounds = torque_bounds(robot, cfg, &contacts);
-    let problem = HoldProblem {
-        contacts: &contacts,
-        bounds: &bounds,
-        servos: &[],
-        centre: mass.centre,
-        weight: mass_kg * GRAVITY,
-        friction: params.friction,
-        cap: params.hold_cap,
-    };
-    let hold = hold_margins(problem.margins().map_err(EvaluationError::Hold)?);
-    let servos = servo_bands(robot, cfg, &contacts);
-    let squeezed = HoldProblem {
-        servos: &servos,
-        ..problem
-    };
-    let squeezed = hold_margins(squeezed.margins().map_err(EvaluationError::Hold)?);
+impl Verdict {
+    fn of(
+        robot: &Robot,
+        object: &NormalizedMesh,
+        cfg: &Configuration,
+        params: &EvaluationParams,
+    ) -> Result<Verdict, EvaluationError> {
+        params.validate()?;
+        let mass = ObjectMass::of(object).ok_or(EvaluationError::NoVolume)?;
+        let poses = link_poses(robot, cfg);
+        let rule = ContactRule::with_tolerance(params.contact_tolerance);
+        let set =
+            contact_set(robot, &poses, &object.mesh, &rule).map_err(EvaluationError::Contacts)?;
+        let contacts = set.contacts;
+        let q1_frictionless = q1::q1(
+            &contacts,
+            &mass.centre,
+            0.0,
+            params.cone_edges,
+            params.torque_length,
+        )
+        .map_err(EvaluationError::Q1)?;
+        let bounds = torque_bounds(robot, cfg, &contacts);
+        let servos = servo_bands(robot, cfg, &contacts);
+        let squeezed = Verdict::hold_problem(&mass, &contacts, &bounds, params, &servos)
+            .margins()
+            .map_err(EvaluationError::Hold)?;
+        let fingers = Fingers::of(robot);
+        Ok(Verdict {
+            fingers_in_contact: fingers.touching(contacts.iter().map(|c| c.link)),
+            fingers: fingers.names.len(),
+            squeezed: hold_margins(squeezed),
+            mass,
+            contacts,
+            bounds,
+            cell_size: set.cell_size,
+            q1_frictionless,
+        })
+    }
 
-    let fingers = Fingers::of(robot);
-    Ok(Evaluation {
-        contacts: contacts.iter().map(|c| contact_point(robot, c)).collect(),
-        links_in_contact: links_in_contact(robot, &contacts),
-        fingers_in_contact: fingers.touching(contacts.iter().map(|c| c.link)),
-        fingers: fingers.names.len(),
-        contact_cell_m: set.cell_size,
-        q1,
-        force_closure: q1 > 0.0,
-        q1_frictionless,
-        form_closure: q1_frictionless > 0.0,
-        holds: squeezed.iter().all(|h| h.holds),
-        hold,
-        squeezed,
-        mass_kg,
-        volume_m3: mass.volume,
-        volume_from_hull: mass.from_hull,
-        centre_of_mass_m: mass.centre.coords.into(),
-        friction: params.friction,
-        density_kg_m3: params.density,
-        contact_tolerance_m: params.contact_tolerance,
-        torque_length_m: params.torque_length,
-        cone_edges: params.cone_edges,
-        hold_cap: params.hold_cap,
-    })
+    /// The hold test of the object's weight on `contacts`, with the servos' bands `servos`
+    /// (none: the static test).
+    fn hold_problem<'a>(
+        mass: &ObjectMass,
+        contacts: &'a [Contact],
+        bounds: &'a [hold::TorqueBound],
+        params: &EvaluationParams,
+        servos: &'a [squeeze::ServoBand],
+    ) -> HoldProblem<'a> {
+        HoldProblem {
+            contacts,
+            bounds,
+            servos,
+            centre: mass.centre,
+            weight: params.density * mass.volume * GRAVITY,
+            friction: params.friction,
+            cap: params.hold_cap,
+        }
+    }
+
+    /// The judgement of the grasp with Q1 `q1`.
+    fn judgement(&self, params: &EvaluationParams, q1: f64) -> Judgement {
+        Judgement::of(
+            &self.squeezed,
+            self.q1_frictionless > 0.0,
+            self.fingers_in_contact.len(),
+            self.fingers,
+            params.hold_cap,
+            q1,
+        )
+    }
+
+    /// The whole evaluation: Q1 and the static hold test added.
+    fn evaluation(
+        self,
+        robot: &Robot,
+        params: &EvaluationParams,
+    ) -> Result<Evaluation, EvaluationError> {
+        let wrenches = q1::edge_wrenches(
+            &self.contacts,
+            &self.mass.centre,
+            params.friction,
+            params.cone_edges,
+            params.torque_length,
+        );
+        let (q1, probes) = q1::epsilon_and_probes(&wrenches).map_err(EvaluationError::Q1)?;
+        let hold = Verdict::hold_problem(&self.mass, &self.contacts, &self.bounds, params, &[])
+            .margins()
+            .map_err(EvaluationError::Hold)?;
+        let contacts = &self.contacts;
+        Ok(Evaluation {
+            contacts: contacts.iter().map(|c| contact_point(robot, c)).collect(),
+            links_in_contact: links_in_contact(robot, contacts),
+            fingers_in_contact: self.fingers_in_contact,
+            fingers: self.fingers,
+            contact_cell_m: self.cell_size,
+            q1,
+            force_closure: q1 > 0.0,
+            q1_frictionless: self.q1_frictionless,
+            form_closure: self.q1_frictionless > 0.0,
+            holds: self.squeezed.iter().all(|h| h.holds),
+            hold: hold_margins(hold),
+            squeezed: self.squeezed,
+            mass_kg: params.density * self.mass.volume,
+            volume_m3: self.mass.volume,
+            volume_from_hull: self.mass.from_hull,
+            centre_of_mass_m: self.mass.centre.coords.into(),
+            friction: params.friction,
+            density_kg_m3: params.density,
+            contact_tolerance_m: params.contact_tolerance,
+            torque_length_m: params.torque_length,
+            cone_edges: params.cone_edges,
+            hold_cap: params.hold_cap,
+            q1_probes: probes,
+        })
+    }
 }
 
 fn hold_margins(margins: [f64; 6]) -> Vec<HoldMargin> {

@@ -76,8 +76,14 @@ pub enum Q1Error {
 /// here (1.06 s against 1.33 s for 384 wrenches of a mug grasp). The joggle's random seed is
 /// Qhull's fixed default, so the result is deterministic.
 pub fn epsilon(wrenches: &[Vector6<f64>]) -> Result<f64, Q1Error> {
+    epsilon_and_probes(wrenches).map(|(q1, _)| q1)
+}
+
+/// [`epsilon`], and the outward unit normals of the (at most [`PROBES`]) facets nearest the
+/// origin: the directions in which Q1 is decided, for [`upper_bound`] on nearby grasps.
+pub fn epsilon_and_probes(wrenches: &[Vector6<f64>]) -> Result<(f64, Vec<Vector6<f64>>), Q1Error> {
     if wrenches.len() < 7 || is_flat(wrenches) {
-        return Ok(0.0);
+        return Ok((0.0, Vec::new()));
     }
     let coords: Vec<f64> = wrenches.iter().flat_map(|w| w.iter().copied()).collect();
     let qh = qhull::Qh::builder()
@@ -89,15 +95,44 @@ pub fn epsilon(wrenches: &[Vector6<f64>]) -> Result<f64, Q1Error> {
     // Qhull's facet planes are `normal · w + offset = 0` with unit outward normals, so the
     // origin is inside a facet's half-space when `offset < 0`, at distance `-offset`.
     let mut radius = f64::INFINITY;
+    let mut nearest: Vec<(f64, Vector6<f64>)> = Vec::new();
     for facet in qh.facets() {
-        radius = radius.min(-facet.offset());
+        let distance = -facet.offset();
+        radius = radius.min(distance);
+        if let Some(normal) = facet.normal().filter(|n| n.len() == 6) {
+            nearest.push((distance, Vector6::from_column_slice(normal)));
+        }
     }
+    nearest.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let probes = nearest.into_iter().take(PROBES).map(|(_, n)| n).collect();
     let largest = wrenches.iter().map(|w| w.norm()).fold(0.0, f64::max);
-    Ok(if radius.is_finite() && radius > ZERO_RATIO * largest {
+    let q1 = if radius.is_finite() && radius > ZERO_RATIO * largest {
         radius
     } else {
         0.0
-    })
+    };
+    Ok((q1, probes))
+}
+
+/// How many facet normals [`epsilon_and_probes`] keeps.
+pub const PROBES: usize = 16;
+
+/// An upper bound on [`epsilon`] of `wrenches` from unit directions `probes`, cheap (no hull):
+/// a ball of radius r about the origin inside `conv(W)` has `r <= max_i u · w_i` for every unit
+/// `u`, so Q1 is at most the smallest of these support values (0 when one is negative: the
+/// origin is outside). The facet normals of a nearby grasp's hull make it tight; `INFINITY`
+/// without probes. The joggle moves Q1 by about 1e-11 of the wrenches' size beyond the exact
+/// radius this bounds, which [`screen`](super::screen) allows for.
+pub fn upper_bound(wrenches: &[Vector6<f64>], probes: &[Vector6<f64>]) -> f64 {
+    if wrenches.len() < 7 || is_flat(wrenches) {
+        return 0.0;
+    }
+    let support = |u: &Vector6<f64>| wrenches.iter().map(|w| u.dot(w)).fold(f64::MIN, f64::max);
+    probes
+        .iter()
+        .map(support)
+        .fold(f64::INFINITY, f64::min)
+        .max(0.0)
 }
 
 /// Q1 of a contact set (see the module documentation).

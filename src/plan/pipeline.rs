@@ -9,6 +9,7 @@ use std::time::{Duration, Instant};
 use crate::ipcc::kernel;
 use crate::ipcc::problem::{GraspProblem, Objective, ProblemError, QInf};
 use crate::ipcc::sqp::min;
+use crate::judge::screen::{evaluate_against, Screened};
 use crate::judge::{evaluate_grasp, Evaluation, EvaluationError, EvaluationParams, Judgement};
 use crate::model::kinematics::{link_poses, Configuration};
 use crate::model::robot::posture::PostureError;
@@ -103,11 +104,12 @@ pub fn plan(
     let mut outcome = driver.plan(setup, &judge, control, &mut planning)?;
     if setup.scene.refine.states > 0 && outcome.status.is_finished() {
         let planned = judge(&outcome.configuration);
+        let screen = |cfg: &Configuration, bar: &Configuration| judged.above(setup, cfg, bar);
         let mut refinement = refine(
             setup,
             &mut outcome,
             planned,
-            &judge,
+            &screen,
             control,
             &mut |it: &Iterate| {
                 let mut it = it.clone();
@@ -170,6 +172,30 @@ impl Judged {
                 .as_ref()
                 .map_or(Judgement::NOTHING, |e| e.judgement())
         })
+    }
+
+    /// The judgement of the grasp at `cfg` when it may rank above the grasp at `bar` (judged
+    /// before), else `None`: [`evaluate_against`] spares what cannot change that answer. A
+    /// grasp that cannot be evaluated holds nothing.
+    fn above(&self, setup: &Setup, cfg: &Configuration, bar: &Configuration) -> Option<Judgement> {
+        let bar = self
+            .lock()
+            .iter()
+            .find(|(c, _)| c == bar)
+            .map(|(_, e)| (e.judgement(), e.q1_probes.clone()));
+        let Some((bar, probes)) = bar else {
+            return Some(self.judgement(setup, cfg));
+        };
+        let params = EvaluationParams::from_scene(&setup.scene);
+        match evaluate_against(&setup.robot, &setup.object, cfg, &params, &bar, &probes) {
+            Ok(Screened::Evaluated(evaluation)) => {
+                let judgement = evaluation.judgement();
+                self.lock().push((cfg.clone(), *evaluation));
+                Some(judgement)
+            }
+            Ok(Screened::Below) => None,
+            Err(_) => Some(Judgement::NOTHING),
+        }
     }
 
     /// The evaluation made at exactly `cfg`, if any.

@@ -41,7 +41,6 @@ use crate::plan::closing::{Closer, ClosingSettings, DofClosing};
 use crate::plan::control::Control;
 use crate::plan::iterate::{GraspKind, Iterate, JudgedGrasp};
 use crate::plan::planner::{Outcome, Status};
-use crate::plan::selection::Judge;
 use crate::plan::setup::Setup;
 use crate::util::rng::normal;
 
@@ -108,20 +107,25 @@ fn neighbour(
 }
 
 /// A closed grasp the walk visited: the configuration, what the closing did, its rounds and
-/// the judge's verdict.
+/// the judge's verdict (`None`: it ranks no higher than the grasp it was drawn from).
 struct Visited {
     configuration: Configuration,
     closing: Vec<DofClosing>,
     rounds: usize,
-    judgement: Judgement,
+    judgement: Option<Judgement>,
 }
+
+/// Judges a closed grasp against the grasp it was drawn from (judged before): its judgement,
+/// or `None` when it cannot rank above that one ([`crate::judge::screen`], which spares the
+/// states that lose their Q1 hull).
+pub type Screen<'a> = &'a (dyn Fn(&Configuration, &Configuration) -> Option<Judgement> + Sync);
 
 /// One state of the walk from the grasp `cfg` (closed by `closing`): moved by `draws`, kept
 /// clear of the object, closed and judged; `None` when its start is not free.
 fn visit(
     closer: &Closer,
     setup: &Setup,
-    judge: Judge,
+    judge: Screen,
     (cfg, closing): (&Configuration, &[DofClosing]),
     draws: &Draws,
 ) -> Option<Visited> {
@@ -132,7 +136,7 @@ fn visit(
     let mut rounds = 0;
     let (configuration, closing) = closer.close(&pre, &mut |_| rounds += 1);
     Some(Visited {
-        judgement: judge(&configuration),
+        judgement: judge(&configuration, cfg),
         configuration,
         closing,
         rounds,
@@ -187,13 +191,13 @@ fn moved_clear(
 const MOVE_BISECTIONS: usize = 10;
 
 /// Refines the outcome's grasp (see the module documentation) by `judge`, which has judged the
-/// planned grasp as `planned`; `control`'s stop ends the search after the current state, and
+/// planned grasp as `planned` and judges each state against the grasp it was drawn from; `control`'s stop ends the search after the current state, and
 /// `observer` sees every grasp it improved to, numbered from 1.
 pub fn refine(
     setup: &Setup,
     outcome: &mut Outcome,
     planned: Judgement,
-    judge: Judge,
+    judge: Screen,
     control: &Control,
     observer: &mut dyn FnMut(&Iterate),
 ) -> Refinement {
@@ -294,11 +298,11 @@ impl Walk {
         let Some(visited) = visited else {
             return false;
         };
-        if !visited.judgement.better_than(&self.best) {
+        let Some(judgement) = visited.judgement.filter(|j| j.better_than(&self.best)) else {
             return false;
-        }
+        };
         self.refinement.improved += 1;
-        self.best = visited.judgement;
+        self.best = judgement;
         // Numbered as its iterate below; the last one accepted is the one kept.
         if let Some(before) = self.refinement.accepted.last_mut() {
             before.kept = false;
@@ -308,7 +312,7 @@ impl Walk {
             kept: true,
             reported: self.refinement.improved,
             configuration: visited.configuration.clone(),
-            judgement: visited.judgement,
+            judgement,
         });
         outcome.configuration = visited.configuration;
         outcome.closing = visited.closing;

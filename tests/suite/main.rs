@@ -30,6 +30,7 @@ mod refine;
 mod robot_fixtures;
 mod robot_urdf;
 mod scene;
+mod screen;
 mod selection;
 mod shadow;
 mod sqp;
