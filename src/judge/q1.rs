@@ -95,16 +95,22 @@ pub fn epsilon_and_probes(wrenches: &[Vector6<f64>]) -> Result<(f64, Vec<Vector6
     // Qhull's facet planes are `normal · w + offset = 0` with unit outward normals, so the
     // origin is inside a facet's half-space when `offset < 0`, at distance `-offset`.
     let mut radius = f64::INFINITY;
-    let mut nearest: Vec<(f64, Vector6<f64>)> = Vec::new();
+    // The nearest facets, nearest first; a 6-D hull of a few hundred wrenches has some
+    // hundred thousand facets, so only these few are kept, not sorted from all.
+    let mut nearest: Vec<(f64, Vector6<f64>)> = Vec::with_capacity(PROBES + 1);
     for facet in qh.facets() {
         let distance = -facet.offset();
         radius = radius.min(distance);
+        if nearest.len() == PROBES && distance >= nearest[PROBES - 1].0 {
+            continue;
+        }
         if let Some(normal) = facet.normal().filter(|n| n.len() == 6) {
-            nearest.push((distance, Vector6::from_column_slice(normal)));
+            let at = nearest.partition_point(|(d, _)| *d <= distance);
+            nearest.insert(at, (distance, Vector6::from_column_slice(normal)));
+            nearest.truncate(PROBES);
         }
     }
-    nearest.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let probes = nearest.into_iter().take(PROBES).map(|(_, n)| n).collect();
+    let probes = nearest.into_iter().map(|(_, n)| n).collect();
     let largest = wrenches.iter().map(|w| w.norm()).fold(0.0, f64::max);
     let q1 = if radius.is_finite() && radius > ZERO_RATIO * largest {
         radius

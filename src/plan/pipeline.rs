@@ -178,11 +178,19 @@ impl Judged {
     /// before), else `None`: [`evaluate_against`] spares what cannot change that answer. A
     /// grasp that cannot be evaluated holds nothing.
     fn above(&self, setup: &Setup, cfg: &Configuration, bar: &Configuration) -> Option<Judgement> {
-        let bar = self
-            .lock()
-            .iter()
-            .find(|(c, _)| c == bar)
-            .map(|(_, e)| (e.judgement(), e.q1_probes.clone()));
+        // A state often closes back onto a grasp judged before (its move blocked at once).
+        let (made, bar) = {
+            let kept = self.lock();
+            let judged = |at: &Configuration| kept.iter().find(|(c, _)| c == at).map(|(_, e)| e);
+            let made = judged(cfg).map(Evaluation::judgement);
+            (
+                made,
+                judged(bar).map(|e| (e.judgement(), e.q1_probes.clone())),
+            )
+        };
+        if made.is_some() {
+            return made;
+        }
         let Some((bar, probes)) = bar else {
             return Some(self.judgement(setup, cfg));
         };
