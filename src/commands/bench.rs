@@ -13,7 +13,7 @@
 mod grasp;
 mod plan;
 
-pub use grasp::{grasp_bench, grasp_csv, grasp_table, GraspBenchRow};
+pub use grasp::{grasp_bench, grasp_csv, grasp_table, Against, GraspBenchRow};
 pub use plan::{plan_bench, plan_csv, plan_table, PlanBenchRow, PLAN_BRUTE_MAX_PAIRS};
 
 use std::fmt::Write as _;
@@ -78,6 +78,12 @@ pub enum BenchError {
     },
     #[error("benchmark: density {0} is not in 1..=64")]
     Density(u32),
+    #[error("bench grasp --against {}: {} on {}: {message}", binary.display(), binary.display(), scene.display())]
+    Against {
+        binary: PathBuf,
+        scene: PathBuf,
+        message: String,
+    },
     #[error("plan benchmark at density {density} with kernel {method}: {source}")]
     Plan {
         density: u32,
@@ -118,6 +124,10 @@ pub enum Bench {
         /// Write the rows as CSV here (written whole).
         #[arg(long)]
         csv: Option<PathBuf>,
+        /// Another grasp-viz binary (the build before a change): it plans every scene too,
+        /// alternating with this one, and the table sets the two side by side.
+        #[arg(long, value_name = "BINARY")]
+        against: Option<PathBuf>,
         #[command(flatten)]
         overrides: super::Overrides,
     },
@@ -163,10 +173,11 @@ pub fn run(bench: Bench) -> Result<u8, Error> {
         Bench::Grasp {
             scenes,
             csv,
+            against,
             overrides,
         } => {
             overrides.check()?;
-            let rows = grasp_bench(&scenes, &overrides)?;
+            let rows = grasp_bench(&scenes, &overrides, against.as_deref())?;
             (grasp_table(&rows), grasp_csv(&rows), csv)
         }
     };

@@ -101,6 +101,29 @@ pub fn count_flag(
 }
 
 impl Overrides {
+    /// The flags that give these values, for another grasp-viz to run with (`bench grasp
+    /// --against`); floats in Rust's shortest round-trip form, so they parse back to the bit.
+    pub fn to_args(&self) -> Vec<String> {
+        let mut args = Vec::new();
+        let mut flag = |name: &str, value: Option<String>| {
+            if let Some(value) = value {
+                args.extend([name.to_string(), value]);
+            }
+        };
+        flag("--max-iters", self.max_iterations.map(|n| n.to_string()));
+        flag("--alpha", self.alpha.map(|a| a.to_string()));
+        flag("--radius", self.radius.map(|r| r.to_string()));
+        flag("--seed", self.seed.map(|s| s.to_string()));
+        flag("--kernel", self.kernel.map(|k| k.name().to_string()));
+        flag("--method", self.method.map(|m| m.name().to_string()));
+        flag("--refine-states", self.refine_states.map(|n| n.to_string()));
+        flag("--memory-budget", self.memory_budget.map(|g| g.to_string()));
+        if self.search_all {
+            args.push("--search-all".to_string());
+        }
+        args
+    }
+
     /// Checks every value against its range; a batch or sweep checks before its first plan,
     /// not once per scene.
     pub fn check(&self) -> Result<(), OverrideError> {
@@ -169,4 +192,34 @@ pub fn load(path: &Path, overrides: &Overrides, plans_at_once: usize) -> Result<
     overrides.apply(&mut scene)?;
     let budget = overrides.memory_budget()?.share(plans_at_once);
     Ok(Setup::load_within(scene, budget)?)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::Parser;
+
+    #[derive(Parser)]
+    struct Flags {
+        #[command(flatten)]
+        overrides: Overrides,
+    }
+
+    #[test]
+    fn the_flags_of_overrides_parse_back_to_them() {
+        let overrides = Overrides {
+            max_iterations: Some(40),
+            alpha: Some(2.5e-4 + 1e-19),
+            radius: Some(0.007),
+            seed: Some(3),
+            kernel: Some(KernelMethod::Grid),
+            method: Some(PlanMethod::Closeness),
+            refine_states: Some(0),
+            search_all: true,
+            memory_budget: Some(1.5),
+        };
+        let args = std::iter::once("x".to_string()).chain(overrides.to_args());
+        assert_eq!(Flags::parse_from(args).overrides, overrides);
+        assert!(Overrides::default().to_args().is_empty());
+    }
 }
