@@ -326,7 +326,7 @@ pub struct Timing {
 }
 
 /// [`crate::plan::planner::Phases`] in seconds.
-#[derive(Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct PhaseSeconds {
     pub search_s: f64,
     pub sqp_s: f64,

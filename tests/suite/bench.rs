@@ -24,18 +24,18 @@ fn a_grasp_is_timed_phase_by_phase_within_its_total() {
     let r = &rows[0];
     let phases = [
         r.sampling_s,
-        r.search_s,
-        r.sqp_s,
-        r.stage_ends_s,
-        r.closing_s,
-        r.selection_s,
-        r.refinement_s,
-        r.evaluation_s,
+        r.phases.search_s,
+        r.phases.sqp_s,
+        r.phases.stage_ends_s,
+        r.phases.closing_s,
+        r.phases.selection_s,
+        r.phases.refinement_s,
+        r.phases.evaluation_s,
         r.rest_s,
     ];
     assert!(phases.iter().all(|&t| t >= 0.0), "{r:?}");
     assert!(
-        r.sqp_s > 0.0 && r.sampling_s > 0.0 && r.evaluation_s >= 0.0,
+        r.phases.sqp_s > 0.0 && r.sampling_s > 0.0 && r.phases.evaluation_s >= 0.0,
         "{r:?}"
     );
     // The phases inside the plan are disjoint stretches of its wall time.

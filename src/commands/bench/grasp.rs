@@ -15,7 +15,7 @@ use super::BenchError;
 use crate::baselines;
 use crate::commands::{load, Error, Overrides};
 use crate::plan::control::Control;
-use crate::plan::report::PlanReport;
+use crate::plan::report::{PhaseSeconds, PlanReport};
 
 /// One grasp's figures; times in s.
 #[derive(Clone, Debug, PartialEq)]
@@ -27,13 +27,8 @@ pub struct GraspBenchRow {
     pub total_s: f64,
     /// Loading the scene, the hand and the object, and sampling them.
     pub sampling_s: f64,
-    pub search_s: f64,
-    pub sqp_s: f64,
-    pub stage_ends_s: f64,
-    pub closing_s: f64,
-    pub selection_s: f64,
-    pub refinement_s: f64,
-    pub evaluation_s: f64,
+    /// The plan's phases (its result file's `timing.phases`).
+    pub phases: PhaseSeconds,
     /// The plan's wall time that no phase accounts for (observers, bookkeeping).
     pub rest_s: f64,
     pub iterations: usize,
@@ -71,15 +66,16 @@ const PHASES: [&str; 9] = [
 
 impl GraspBenchRow {
     fn phases(&self) -> [f64; 9] {
+        let p = &self.phases;
         [
             self.sampling_s,
-            self.search_s,
-            self.sqp_s,
-            self.stage_ends_s,
-            self.closing_s,
-            self.selection_s,
-            self.refinement_s,
-            self.evaluation_s,
+            p.search_s,
+            p.sqp_s,
+            p.stage_ends_s,
+            p.closing_s,
+            p.selection_s,
+            p.refinement_s,
+            p.evaluation_s,
             self.rest_s,
         ]
     }
@@ -126,7 +122,7 @@ fn measured(path: &Path, overrides: &Overrides) -> Result<(GraspBenchRow, PlanRe
     let planning = Instant::now();
     let report = baselines::plan_on_the_pool(&setup, &Control::new(), &mut |_| {})?;
     let wall = planning.elapsed().as_secs_f64();
-    let p = &report.timing.phases;
+    let p = report.timing.phases.clone();
     let accounted = p.search_s
         + p.sqp_s
         + p.stage_ends_s
@@ -140,13 +136,7 @@ fn measured(path: &Path, overrides: &Overrides) -> Result<(GraspBenchRow, PlanRe
         status: report.status.clone(),
         total_s: sampling_s + wall,
         sampling_s,
-        search_s: p.search_s,
-        sqp_s: p.sqp_s,
-        stage_ends_s: p.stage_ends_s,
-        closing_s: p.closing_s,
-        selection_s: p.selection_s,
-        refinement_s: p.refinement_s,
-        evaluation_s: p.evaluation_s,
+        phases: p,
         rest_s: (wall - accounted).max(0.0),
         iterations: report.iterations,
         approaches: report.search.as_ref().map_or(1, |s| s.approaches.len()),
@@ -281,14 +271,17 @@ fn against_table(rows: &[GraspBenchRow]) -> String {
             a.this_total_s,
             a.total_s / a.this_total_s,
             a.refinement_s,
-            r.refinement_s,
-            a.refinement_s / r.refinement_s,
+            r.phases.refinement_s,
+            a.refinement_s / r.phases.refinement_s,
             if a.same_result { "yes" } else { "NO" }
         );
     }
     let sum = |f: &dyn Fn(&(&GraspBenchRow, &Against)) -> f64| pairs.iter().map(f).sum::<f64>();
     let (other, this) = (sum(&|p| p.1.total_s), sum(&|p| p.1.this_total_s));
-    let (other_r, this_r) = (sum(&|p| p.1.refinement_s), sum(&|p| p.0.refinement_s));
+    let (other_r, this_r) = (
+        sum(&|p| p.1.refinement_s),
+        sum(&|p| p.0.phases.refinement_s),
+    );
     let same = pairs.iter().filter(|p| p.1.same_result).count();
     let _ = writeln!(
         out,
