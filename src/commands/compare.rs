@@ -57,11 +57,12 @@ pub fn run(args: CompareArgs) -> Result<u8, Error> {
 
 /// The comparison as text: a line per field, `≠` before a field that differs, then the count.
 pub fn table(a_path: &Path, a: &Fields, b_path: &Path, b: &Fields, changed_only: bool) -> String {
-    let mut names: Vec<&String> = a.keys().chain(b.keys()).collect();
-    names.sort_by_key(|n| (!is_setup(n), n.as_str()));
-    names.dedup();
-    let width = names.iter().map(|n| n.chars().count()).max().unwrap_or(5);
-    let missing = ("–".to_string(), "–".to_string());
+    let rows = rows(a, b);
+    let width = rows
+        .iter()
+        .map(|r| r.name.chars().count())
+        .max()
+        .unwrap_or(5);
     let value_width = a
         .values()
         .map(|v| v.1.chars().count())
@@ -71,30 +72,25 @@ pub fn table(a_path: &Path, a: &Fields, b_path: &Path, b: &Fields, changed_only:
     let mut out = String::new();
     let _ = writeln!(out, "  {:width$}  A: {}", "", a_path.display());
     let _ = writeln!(out, "  {:width$}  B: {}", "", b_path.display());
-    let mut differ = Vec::new();
-    for name in names {
-        let (x, y) = (
-            a.get(name).unwrap_or(&missing),
-            b.get(name).unwrap_or(&missing),
-        );
-        let marked = x.0 != y.0;
-        let (x, y) = (&x.1, &y.1);
-        if marked {
-            differ.push(name.as_str());
-        } else if changed_only {
-            continue;
-        }
+    for row in rows.iter().filter(|r| r.differs || !changed_only) {
         let _ = writeln!(
             out,
-            "{} {name:width$}  {x:value_width$}  {y}",
-            if marked { "≠" } else { " " }
+            "{} {:width$}  {:value_width$}  {}",
+            if row.differs { "≠" } else { " " },
+            row.name,
+            row.a,
+            row.b
         );
     }
-    let setup: Vec<&str> = differ.iter().copied().filter(|n| is_setup(n)).collect();
+    let differ = rows.iter().filter(|r| r.differs).count();
+    let setup: Vec<&str> = rows
+        .iter()
+        .filter(|r| r.differs && is_setup(r.name))
+        .map(|r| r.name)
+        .collect();
     let _ = writeln!(
         out,
-        "{} of the fields differ; in the set-up: {}",
-        differ.len(),
+        "{differ} of the fields differ; in the set-up: {}",
         if setup.is_empty() {
             "none".to_string()
         } else {
@@ -107,18 +103,38 @@ pub fn table(a_path: &Path, a: &Fields, b_path: &Path, b: &Fields, changed_only:
 /// The set-up fields that differ between `a` and `b`, each as `name A -> B` (`–` where a file
 /// has no such field): what was changed between two runs.
 pub fn setup_differences(a: &Fields, b: &Fields) -> Vec<String> {
-    let missing = ("–".to_string(), "–".to_string());
-    let mut names: Vec<&String> = a.keys().chain(b.keys()).filter(|n| is_setup(n)).collect();
-    names.sort();
+    rows(a, b)
+        .into_iter()
+        .filter(|r| r.differs && is_setup(r.name))
+        .map(|r| format!("{} {} -> {}", r.name, r.a, r.b))
+        .collect()
+}
+
+/// A field of two files: its name, the values as shown (`–` where a file has none), and
+/// whether the full values differ.
+struct Row<'a> {
+    name: &'a str,
+    a: &'a str,
+    b: &'a str,
+    differs: bool,
+}
+
+/// Every field of either file, the set-up first, then by name.
+fn rows<'a>(a: &'a Fields, b: &'a Fields) -> Vec<Row<'a>> {
+    let mut names: Vec<&String> = a.keys().chain(b.keys()).collect();
+    names.sort_by_key(|n| (!is_setup(n), n.as_str()));
     names.dedup();
+    let shown = |v: Option<&'a (String, String)>| v.map_or("–", |v| v.1.as_str());
     names
         .into_iter()
-        .filter_map(|name| {
-            let (x, y) = (
-                a.get(name).unwrap_or(&missing),
-                b.get(name).unwrap_or(&missing),
-            );
-            (x.0 != y.0).then(|| format!("{name} {} -> {}", x.1, y.1))
+        .map(|name| {
+            let (x, y) = (a.get(name), b.get(name));
+            Row {
+                name,
+                a: shown(x),
+                b: shown(y),
+                differs: x.map(|v| &v.0) != y.map(|v| &v.0),
+            }
         })
         .collect()
 }

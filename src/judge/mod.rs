@@ -254,7 +254,9 @@ pub fn evaluate_grasp(
     cfg: &Configuration,
     params: &EvaluationParams,
 ) -> Result<Evaluation, EvaluationError> {
-    Verdict::of(robot, object, cfg, params)?.evaluation(robot, params)
+    let verdict = Verdict::of(robot, object, cfg, params)?;
+    let wrenches = verdict.wrenches(params);
+    verdict.evaluation(robot, params, &wrenches)
 }
 
 /// The part of an evaluation that its [`Judgement`] reads before Q1: the contact set, form
@@ -343,20 +345,26 @@ impl Verdict {
         )
     }
 
-    /// The whole evaluation: Q1 and the static hold test added.
-    fn evaluation(
-        self,
-        robot: &Robot,
-        params: &EvaluationParams,
-    ) -> Result<Evaluation, EvaluationError> {
-        let wrenches = q1::edge_wrenches(
+    /// The contacts' friction-cone edge wrenches, whose hull Q1 is measured on.
+    fn wrenches(&self, params: &EvaluationParams) -> Vec<Vector6<f64>> {
+        q1::edge_wrenches(
             &self.contacts,
             &self.mass.centre,
             params.friction,
             params.cone_edges,
             params.torque_length,
-        );
-        let (q1, probes) = q1::epsilon_and_probes(&wrenches).map_err(EvaluationError::Q1)?;
+        )
+    }
+
+    /// The whole evaluation: Q1 (on `wrenches`, [`Verdict::wrenches`]) and the static hold
+    /// test added.
+    fn evaluation(
+        self,
+        robot: &Robot,
+        params: &EvaluationParams,
+        wrenches: &[Vector6<f64>],
+    ) -> Result<Evaluation, EvaluationError> {
+        let (q1, probes) = q1::epsilon_and_probes(wrenches).map_err(EvaluationError::Q1)?;
         let hold = Verdict::hold_problem(&self.mass, &self.contacts, &self.bounds, params, &[])
             .margins()
             .map_err(EvaluationError::Hold)?;

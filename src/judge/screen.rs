@@ -49,14 +49,8 @@ pub fn evaluate_against(
     let q1_decides = !verdict
         .judgement(params, f64::NEG_INFINITY)
         .better_than(bar);
+    let wrenches = verdict.wrenches(params);
     if q1_decides {
-        let wrenches = q1::edge_wrenches(
-            &verdict.contacts,
-            &verdict.mass.centre,
-            params.friction,
-            params.cone_edges,
-            params.torque_length,
-        );
         let largest = wrenches.iter().map(|w| w.norm()).fold(0.0, f64::max);
         let bound = q1::upper_bound(&wrenches, probes) + JOGGLE_SLACK * largest;
         // Ranking above needs `q1 > bar.q1`.
@@ -64,7 +58,6 @@ pub fn evaluate_against(
             return Ok(Screened::Below);
         }
     }
-    Ok(Screened::Evaluated(Box::new(
-        verdict.evaluation(robot, params)?,
-    )))
+    let evaluation = verdict.evaluation(robot, params, &wrenches)?;
+    Ok(Screened::Evaluated(Box::new(evaluation)))
 }

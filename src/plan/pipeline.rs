@@ -162,11 +162,7 @@ impl Judged {
     /// The judgement of the grasp at `cfg`: from its evaluation when one was made, else
     /// evaluated (and kept); a grasp that cannot be evaluated holds nothing.
     fn judgement(&self, setup: &Setup, cfg: &Configuration) -> Judgement {
-        let made = self
-            .lock()
-            .iter()
-            .find(|(c, _)| c == cfg)
-            .map(|(_, e)| e.judgement());
+        let made = self.made(cfg, Evaluation::judgement);
         made.unwrap_or_else(|| {
             self.evaluate(setup, cfg)
                 .as_ref()
@@ -179,18 +175,10 @@ impl Judged {
     /// grasp that cannot be evaluated holds nothing.
     fn above(&self, setup: &Setup, cfg: &Configuration, bar: &Configuration) -> Option<Judgement> {
         // A state often closes back onto a grasp judged before (its move blocked at once).
-        let (made, bar) = {
-            let kept = self.lock();
-            let judged = |at: &Configuration| kept.iter().find(|(c, _)| c == at).map(|(_, e)| e);
-            let made = judged(cfg).map(Evaluation::judgement);
-            (
-                made,
-                judged(bar).map(|e| (e.judgement(), e.q1_probes.clone())),
-            )
-        };
-        if made.is_some() {
-            return made;
+        if let Some(made) = self.made(cfg, Evaluation::judgement) {
+            return Some(made);
         }
+        let bar = self.made(bar, |e| (e.judgement(), e.q1_probes.clone()));
         let Some((bar, probes)) = bar else {
             return Some(self.judgement(setup, cfg));
         };
@@ -204,6 +192,14 @@ impl Judged {
             Ok(Screened::Below) => None,
             Err(_) => Some(Judgement::NOTHING),
         }
+    }
+
+    /// `read` of the evaluation made at exactly `cfg`, if one was.
+    fn made<T>(&self, cfg: &Configuration, read: impl Fn(&Evaluation) -> T) -> Option<T> {
+        self.lock()
+            .iter()
+            .find(|(c, _)| c == cfg)
+            .map(|(_, e)| read(e))
     }
 
     /// The evaluation made at exactly `cfg`, if any.

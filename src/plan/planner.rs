@@ -251,7 +251,8 @@ impl<'a, O: Objective> Planner<'a, O> {
     }
 
     /// Runs Algorithm 2 from the initial configuration. `control` ([`Control`]: stop, end
-    /// the stage, the next alpha) is read at the end of every iteration; `observer` sees every accepted iterate.
+    /// the stage, the next alpha) is read at the end of every iteration; `observer` sees
+    /// every accepted iterate.
     pub fn run(&mut self, control: &Control, observer: &mut dyn FnMut(&Iterate)) -> Outcome {
         let clock = Instant::now();
         let initial = self.input.initial.clone();
@@ -341,7 +342,7 @@ impl<'a, O: Objective> Planner<'a, O> {
                     self.accepted(state, step, run, observer);
                     if control.stopped() {
                         Next::Stop(Status::Interrupted)
-                    } else if self.stalled(run) || asked_to_end_stage(control, run) {
+                    } else if asked_to_end_stage(control, run) || self.stalled(run) {
                         self.stage_done(control)
                     } else if self.continuation.stage_exhausted() {
                         Next::AdvanceAlpha
@@ -552,6 +553,8 @@ impl<'a, O: Objective> Planner<'a, O> {
         run: &mut Run,
         control: &Control,
     ) -> bool {
+        // A stage that ended by itself met a request to end it.
+        control.take_end_stage();
         let ((from, to), why) = match control.take_next_alpha() {
             Some(alpha) => (self.continuation.advance_to(alpha), ", as asked"),
             None => (self.continuation.advance(), ""),

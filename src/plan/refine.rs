@@ -191,8 +191,9 @@ fn moved_clear(
 const MOVE_BISECTIONS: usize = 10;
 
 /// Refines the outcome's grasp (see the module documentation) by `judge`, which has judged the
-/// planned grasp as `planned` and judges each state against the grasp it was drawn from; `control`'s stop ends the search after the current state, and
-/// `observer` sees every grasp it improved to, numbered from 1.
+/// planned grasp as `planned` and judges each state against the grasp it was drawn from;
+/// `control`'s stop ends the search after the current state, and `observer` sees every grasp it
+/// improved to, numbered from 1.
 pub fn refine(
     setup: &Setup,
     outcome: &mut Outcome,

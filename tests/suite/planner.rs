@@ -347,3 +347,33 @@ fn ctrl_c_still_writes_the_result() {
         serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     assert_eq!(v["status"], "interrupted", "{v}");
 }
+
+#[test]
+fn an_end_stage_request_ends_the_stage_and_the_next_alpha_is_the_one_asked_for() {
+    let mut setup = setup("barrett_torus.toml", 0.012, 30);
+    setup.scene.search.approaches = 1;
+    setup.scene.refine.states = 0;
+    let control = Control::new();
+    control.end_stage();
+    control.set_next_alpha(2e-4).unwrap();
+    let mut notes: Vec<(usize, String)> = Vec::new();
+    plan(&setup, &control, &mut |it| {
+        notes.extend(it.notes.iter().map(|n| (it.iteration, n.clone())));
+    })
+    .unwrap();
+    let at = |text: &str| {
+        notes
+            .iter()
+            .find(|(_, n)| n.contains(text))
+            .map(|(k, _)| *k)
+    };
+    // Asked before the run: the first stage ends after its first iterate, and the notes go out
+    // with the next one, the first of the stage at the alpha asked for.
+    assert_eq!(at("the stage ends here, as asked"), Some(2), "{notes:?}");
+    assert_eq!(
+        at("alpha 1.000e-3 -> 2.000e-4 m^2, as asked"),
+        Some(2),
+        "{notes:?}"
+    );
+    assert!(!control.take_end_stage() && control.next_alpha().is_none());
+}
