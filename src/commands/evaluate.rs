@@ -75,9 +75,16 @@ fn describe_evaluation(e: &Evaluation) -> String {
         "Q1 without friction {:.4e} (form closure: {})",
         e.q1_frictionless, e.form_closure
     );
+    if let Some(s) = &e.simulated {
+        let _ = writeln!(
+            out,
+            "the simulated squeeze moved the object {:.2} mm",
+            1e3 * s.squeeze_shift_m
+        );
+    }
     let _ = writeln!(
         out,
-        "  gravity   static hold (weight multiple)   squeezed by the servos"
+        "  gravity   static hold (weight multiple)   squeezed by the servos   simulated (moved)"
     );
     for (i, h) in e.hold.iter().enumerate() {
         let squeezed = e.squeezed.get(i).map_or("–".into(), |s| {
@@ -87,9 +94,18 @@ fn describe_evaluation(e: &Evaluation) -> String {
                 if s.holds { "" } else { " (FAILS)" }
             )
         });
+        let simulated =
+            e.simulated
+                .as_ref()
+                .and_then(|s| s.loads.get(i))
+                .map_or("–".into(), |l| match l.displacement_m {
+                    Some(d) if l.holds => format!("holds ({:.2} mm)", 1e3 * d),
+                    Some(d) => format!("DROPS ({:.2} mm)", 1e3 * d),
+                    None => "DROPS (lost in the squeeze)".into(),
+                });
         let _ = writeln!(
             out,
-            "  {:<8}  {:>10.2}x{:<8}                  {squeezed}",
+            "  {:<8}  {:>10.2}x{:<8}                  {squeezed:<22}   {simulated}",
             h.gravity,
             h.weight_multiple,
             if h.holds { "" } else { " (FAILS)" }
@@ -97,7 +113,7 @@ fn describe_evaluation(e: &Evaluation) -> String {
     }
     let _ = writeln!(
         out,
-        "holds in all six directions, squeezed (the verdict): {}",
+        "holds in all six directions in the simulated squeeze and load (the verdict): {}",
         e.holds
     );
     out

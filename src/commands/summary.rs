@@ -35,8 +35,8 @@ pub struct Figures {
     pub q_inf: f64,
     /// Ferrari-Canny Q1 of the evaluation (`None` when the evaluation failed).
     pub q1: Option<f64>,
-    /// Gravity directions (of six) in which the grasp holds its weight (squeezed by the servos;
-    /// by the static test in result files older than the squeezed one).
+    /// Gravity directions (of six) in which the grasp holds its weight (in the simulated squeeze
+    /// and load; by the squeezed or the static test in result files older than it).
     pub hold_directions: Option<usize>,
     /// Whether the contacts hold the object without friction (`None`: not evaluated, or a
     /// result file older than the form-closure test).
@@ -132,7 +132,14 @@ struct ResultEvaluation {
     hold: Vec<ResultHold>,
     #[serde(default)]
     squeezed: Vec<ResultHold>,
+    #[serde(default)]
+    simulated: Option<ResultSimulated>,
     form_closure: Option<bool>,
+}
+
+#[derive(Deserialize)]
+struct ResultSimulated {
+    loads: Vec<ResultHold>,
 }
 
 #[derive(Deserialize)]
@@ -211,11 +218,12 @@ impl SummaryRow {
                 q_inf: r.q_inf.final_,
                 q1: r.evaluation.as_ref().map(|e| e.q1),
                 hold_directions: r.evaluation.as_ref().map(|e| {
-                    // The verdict's test: the squeezed one, the static one in older files.
-                    let hold = if e.squeezed.is_empty() {
-                        &e.hold
-                    } else {
-                        &e.squeezed
+                    // The verdict's test: the simulation; in older files the squeezed test, or the
+                    // static one.
+                    let hold = match (&e.simulated, e.squeezed.is_empty()) {
+                        (Some(s), _) => &s.loads,
+                        (None, false) => &e.squeezed,
+                        (None, true) => &e.hold,
                     };
                     hold.iter().filter(|h| h.holds).count()
                 }),

@@ -20,10 +20,11 @@ pub struct Judgement {
 }
 
 impl Judgement {
-    /// The judgement of a grasp whose verdict's margins are `hold`, in form closure or not,
-    /// with `fingers_touching` of its `fingers` touching, weight multiples capped at `cap`
-    /// and Q1 `q1`.
+    /// The judgement of a grasp that holds against `directions_held` gravity directions, whose
+    /// verdict's margins are `hold`, in form closure or not, with `fingers_touching` of its
+    /// `fingers` touching, weight multiples capped at `cap` and Q1 `q1`.
     pub fn of(
+        directions_held: usize,
         hold: &[super::HoldMargin],
         form_closure: bool,
         fingers_touching: usize,
@@ -32,7 +33,7 @@ impl Judgement {
         q1: f64,
     ) -> Judgement {
         Judgement {
-            directions_held: hold.iter().filter(|h| h.holds).count(),
+            directions_held,
             form_closure,
             fingers_touching,
             fingers,

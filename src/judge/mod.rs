@@ -5,8 +5,10 @@
 //! - [`evaluate_grasp`]: does the grasp hold the object? The contact set on the mesh
 //!   ([`contacts`]), the Ferrari-Canny epsilon metric Q1 ([`q1`]) and the static hold test under
 //!   gravity along the six axis directions with exact friction cones and the URDF's effort
-//!   limits ([`hold`]), and form closure: whether the contacts hold the object without
-//!   friction. "A grasp is worth what it holds."
+//!   limits ([`hold`]), the same with the servos' squeeze ([`squeeze`]), and form closure:
+//!   whether the contacts hold the object without friction. The verdict is the squeeze and the
+//!   load simulated ([`settle`]), as the physics check does them. "A grasp is worth what it
+//!   holds."
 //! - [`result_file`]: the same from a result file, written by the planner or by hand;
 //! - [`Judgement`]: how a judge ranks grasps (directions held, form closure, envelopment,
 //!   weight margin, Q1), the order the planner keeps its grasps by;
@@ -22,6 +24,7 @@ pub mod mass;
 pub mod q1;
 pub mod result_file;
 pub mod screen;
+pub mod settle;
 pub mod squeeze;
 
 pub use clearance::GraspMetrics;
@@ -38,6 +41,7 @@ use hold::{gravity_directions, torque_bounds, HoldError, HoldProblem, GRAVITY};
 pub use judgement::{Judgement, AMPLE_MULTIPLE, MULTIPLE_TIE};
 use mass::ObjectMass;
 use q1::Q1Error;
+use settle::{SettleError, Simulated, Simulation};
 use squeeze::servo_bands;
 
 /// The parameters of an evaluation.
@@ -144,6 +148,8 @@ pub enum EvaluationError {
     Q1(#[from] Q1Error),
     #[error("{0}")]
     Hold(#[from] HoldError),
+    #[error("{0}")]
+    Settle(#[from] SettleError),
 }
 
 /// One contact of the evaluation.
@@ -201,7 +207,12 @@ pub struct Evaluation {
     /// servo's band, as in the MuJoCo check. Empty in result files older than the test.
     #[serde(default)]
     pub squeezed: Vec<HoldMargin>,
-    /// The squeezed grasp carries its weight in all six directions (the verdict).
+    /// The squeeze and the load simulated ([`settle`]), as the MuJoCo check does them: what
+    /// the verdict reads. None in result files older than it.
+    #[serde(default)]
+    pub simulated: Option<Simulated>,
+    /// The simulated grasp holds the object in all six directions (the verdict; in older result
+    /// files, the squeezed hold test's).
     pub holds: bool,
     pub mass_kg: f64,
     pub volume_m3: f64,
@@ -231,10 +242,26 @@ impl Evaluation {
         }
     }
 
+    /// Per gravity direction (in the order of [`hold`](Self::hold)), whether the grasp holds
+    /// against it: in the simulation, or by the [verdict's margins](Self::verdict_margins) in a
+    /// result file older than it.
+    pub fn held(&self) -> Vec<bool> {
+        match &self.simulated {
+            Some(s) => s.loads.iter().map(|l| l.holds).collect(),
+            None => self.verdict_margins().iter().map(|h| h.holds).collect(),
+        }
+    }
+
+    /// The gravity directions the grasp holds against ([`held`](Self::held)).
+    pub fn directions_held(&self) -> usize {
+        self.held().into_iter().filter(|&h| h).count()
+    }
+
     /// How the planner ranks this grasp among its stage ends, approaches and refined states:
-    /// by the [verdict's margins](Self::verdict_margins).
+    /// by the directions it holds against and the [verdict's margins](Self::verdict_margins).
     pub fn judgement(&self) -> Judgement {
         Judgement::of(
+            self.directions_held(),
             self.verdict_margins(),
             self.form_closure,
             self.fingers_in_contact.len(),
@@ -254,16 +281,20 @@ pub fn evaluate_grasp(
     cfg: &Configuration,
     params: &EvaluationParams,
 ) -> Result<Evaluation, EvaluationError> {
-    let verdict = Verdict::of(robot, object, cfg, params)?;
-    let wrenches = verdict.wrenches(params);
-    verdict.evaluation(robot, params, &wrenches)
+    let mut verdict = Verdict::of(robot, object, cfg, params)?;
+    verdict.simulate(robot, object, cfg, params)?;
+    let q1 = q1::epsilon_and_probes(&verdict.wrenches(params))?;
+    verdict.evaluation(robot, params, q1)
 }
 
 /// The part of an evaluation that its [`Judgement`] reads before Q1: the contact set, form
-/// closure and the squeezed hold test (the verdict). [`screen::evaluate_against`] stops here
-/// when the grasp cannot rank above a bar whatever its Q1.
+/// closure, the squeezed hold test and the simulation (the verdict). [`screen::evaluate_against`]
+/// stops here when the grasp cannot rank above a bar whatever its Q1, and before the
+/// simulation when it cannot even if it held in all six directions.
 struct Verdict {
     mass: ObjectMass,
+    /// None until [`Verdict::simulate`].
+    simulated: Option<Simulated>,
     contacts: Vec<Contact>,
     bounds: Vec<hold::TorqueBound>,
     cell_size: f64,
@@ -305,12 +336,34 @@ impl Verdict {
             fingers_in_contact: fingers.touching(contacts.iter().map(|c| c.link)),
             fingers: fingers.names.len(),
             squeezed: hold_margins(squeezed),
+            simulated: None,
             mass,
             contacts,
             bounds,
             cell_size: set.cell_size,
             q1_frictionless,
         })
+    }
+
+    /// Runs the simulation ([`settle`]) of the grasp.
+    fn simulate(
+        &mut self,
+        robot: &Robot,
+        object: &NormalizedMesh,
+        cfg: &Configuration,
+        params: &EvaluationParams,
+    ) -> Result<(), EvaluationError> {
+        let simulation = Simulation::new(
+            robot,
+            object,
+            cfg,
+            &self.mass,
+            params.density * self.mass.volume,
+            params.friction,
+            &self.contacts,
+        )?;
+        self.simulated = Some(simulation.run(&cfg.q)?);
+        Ok(())
     }
 
     /// The hold test of the object's weight on `contacts`, with the servos' bands `servos`
@@ -333,9 +386,13 @@ impl Verdict {
         }
     }
 
-    /// The judgement of the grasp with Q1 `q1`.
+    /// The judgement of the grasp with Q1 `q1`; before the simulation, as if it held in all six
+    /// directions.
     fn judgement(&self, params: &EvaluationParams, q1: f64) -> Judgement {
         Judgement::of(
+            self.simulated
+                .as_ref()
+                .map_or(6, Simulated::directions_held),
             &self.squeezed,
             self.q1_frictionless > 0.0,
             self.fingers_in_contact.len(),
@@ -356,15 +413,14 @@ impl Verdict {
         )
     }
 
-    /// The whole evaluation: Q1 (on `wrenches`, [`Verdict::wrenches`]) and the static hold
-    /// test added.
+    /// The whole evaluation, with Q1 and the nearest facet normals of the wrench hull
+    /// (`q1::epsilon_and_probes` of [`Verdict::wrenches`]) and the static hold test added.
     fn evaluation(
         self,
         robot: &Robot,
         params: &EvaluationParams,
-        wrenches: &[Vector6<f64>],
+        (q1, probes): (f64, Vec<Vector6<f64>>),
     ) -> Result<Evaluation, EvaluationError> {
-        let (q1, probes) = q1::epsilon_and_probes(wrenches).map_err(EvaluationError::Q1)?;
         let hold = Verdict::hold_problem(&self.mass, &self.contacts, &self.bounds, params, &[])
             .margins()
             .map_err(EvaluationError::Hold)?;
@@ -379,9 +435,13 @@ impl Verdict {
             force_closure: q1 > 0.0,
             q1_frictionless: self.q1_frictionless,
             form_closure: self.q1_frictionless > 0.0,
-            holds: self.squeezed.iter().all(|h| h.holds),
+            holds: self
+                .simulated
+                .as_ref()
+                .is_some_and(|s| s.directions_held() == 6),
             hold: hold_margins(hold),
             squeezed: self.squeezed,
+            simulated: self.simulated,
             mass_kg: params.density * self.mass.volume,
             volume_m3: self.mass.volume,
             volume_from_hull: self.mass.from_hull,

@@ -222,6 +222,7 @@ fn planning_object(
         translation,
         centre: oriented.centre,
         closed: oriented.closed,
+        surface: std::sync::OnceLock::new(),
     })
 }
 

@@ -11,8 +11,10 @@
 //! carry the weight exist: the static test ([`super::hold`] without bands) does not see it;
 //! with the bands it does ([`super::hold::HoldProblem::servos`]).
 //!
-//! The figures are those of the MuJoCo export ([`super::export::mjcf`]), so that the verdict
-//! predicts the simulation: `k_p` = 50 N·m/rad, `θ` = 0.1 rad.
+//! The figures are those of the MuJoCo export ([`super::export::mjcf`]), so that the test
+//! predicts the simulation: `k_p` = 50 N·m/rad, `θ` = 0.1 rad. The band says nothing of where
+//! the squeeze moves the object when no forces balance it; the simulated squeeze
+//! ([`super::settle`], the verdict) follows it there.
 
 use nalgebra::{Matrix3xX, Vector3};
 
@@ -28,7 +30,7 @@ pub const SQUEEZE: f64 = 0.1;
 /// over `k_p`, so that a closing DOF presses with between 2% of its squeeze torque (it must
 /// press) and 1.98 times it (or its effort). Calibrated against `tools/hold_in_mujoco.py` on
 /// the 150 grasps of the tuning split of the generated families (`grasp-viz families`, seed 0,
-/// planned before this test): the verdict (all six directions or not) agreed with MuJoCo on 127
+/// planned before this test): the test (all six directions or not) agreed with MuJoCo on 127
 /// of them at 0.095, 131 at 0.097, 133 at 0.098, 131 at 0.099 and 127 at 0.1 and above (where
 /// the band's lower end reaches 0 and nothing need press); the static test agreed on 125.
 pub const SERVO_YIELD: f64 = 0.098;

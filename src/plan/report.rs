@@ -594,20 +594,36 @@ impl PlanReport {
     }
 }
 
-/// The evaluation's verdict as markdown lines: Q1, force closure and the hold margins.
+/// The evaluation's verdict as markdown lines: the directions held, the hold margins, Q1 and
+/// force closure.
 fn hold_verdict_markdown(e: &Evaluation) -> String {
     let verdict = e.verdict_margins();
-    let held = verdict.iter().filter(|h| h.holds).count();
     let margins: Vec<String> = verdict
         .iter()
         .map(|h| format!("{} {:.3}", h.gravity, h.weight_multiple))
         .collect();
+    let moved = match &e.simulated {
+        Some(s) => format!(
+            "in the simulated squeeze (which moved it {:.1} mm) and load, moved {}",
+            1e3 * s.squeeze_shift_m,
+            s.loads
+                .iter()
+                .map(|l| match l.displacement_m {
+                    Some(d) => format!("{} {:.2} mm", l.gravity, 1e3 * d),
+                    None => format!("{} –", l.gravity),
+                })
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+        None => "squeezed by the servos".into(),
+    };
     format!(
-        "- **{}**: squeezed by the servos, holds its weight in {held} of {} gravity directions \
-         (weight multiples: {}), \
+        "- **{}**: holds its weight in {} of {} gravity directions {moved}; \
+         squeezed weight multiples: {}, \
          friction {}, mass {:.3} kg\n\
          - Q1 {:.4e}, force closure: {}, {} contacts on the exact mesh\n",
         if e.holds { "holds" } else { "does not hold" },
+        e.directions_held(),
         verdict.len(),
         margins.join(", "),
         e.friction,

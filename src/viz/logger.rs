@@ -318,6 +318,7 @@ impl Logger {
         )?;
         let centre = evaluation.centre_of_mass_m.map(|x| x as f32);
         let verdict = evaluation.verdict_margins();
+        let held = evaluation.held();
         let arrows: Vec<[f32; 3]> = verdict
             .iter()
             .map(|h| {
@@ -332,16 +333,15 @@ impl Logger {
             "evaluation/hold",
             &rerun::Arrows3D::from_vectors(arrows)
                 .with_origins(std::iter::repeat_n(centre, verdict.len()))
-                .with_colors(
-                    verdict
-                        .iter()
-                        .map(|h| if h.holds { HOLDS_RGB } else { DROPS_RGB }),
-                )
-                .with_labels(
-                    verdict
-                        .iter()
-                        .map(|h| format!("g {}: {:.3}x weight", h.gravity, h.weight_multiple)),
-                ),
+                .with_colors(held.iter().map(|&h| if h { HOLDS_RGB } else { DROPS_RGB }))
+                .with_labels(verdict.iter().zip(&held).map(|(h, &holds)| {
+                    format!(
+                        "g {}: {}, {:.3}x weight",
+                        h.gravity,
+                        if holds { "holds" } else { "drops" },
+                        h.weight_multiple
+                    )
+                })),
         )?;
         Ok(())
     }

@@ -173,7 +173,7 @@ fn the_search_plans_each_approach_and_keeps_the_best() {
     let chosen = &search.approaches[search.chosen];
     let evaluation = report.evaluation.as_ref().unwrap();
     assert_eq!(
-        evaluation.squeezed.iter().filter(|h| h.holds).count(),
+        evaluation.directions_held(),
         chosen.judgement.directions_held
     );
     assert_eq!(

@@ -623,38 +623,49 @@ fn effort_limits_are_read_from_the_urdf() {
     );
 }
 
-/// The squeezed verdict ([`grasp_viz::judge::squeeze`]) against MuJoCo's on the two grasps of
-/// tools/validation that the static test calls alike: a planned Barrett pinch of a 24 cm disc
-/// at its rim (the static test carries 4.5 times the weight or more in every direction, the
-/// squeezed one 0.4 times against +z; MuJoCo's squeeze pushes the disc 118 mm out of the hand)
-/// fails it, the wrap round the cylinder (held in 6 of 6) passes it.
+/// The verdict ([`grasp_viz::judge::settle`]'s simulated squeeze and load) against MuJoCo's on
+/// the grasps of tools/validation: a planned Barrett pinch of a 24 cm disc at its rim (the
+/// static test carries 4.5 times the weight or more in every direction; MuJoCo's squeeze
+/// pushes the disc 118 mm out of the hand) fails it, as it fails the squeezed test; the wrap
+/// round the cylinder (held in 6 of 6) passes it with the object barely moving; the open hand
+/// beside the cylinder drops it in every direction.
 #[test]
-fn the_squeezed_verdict_fails_a_pinch_that_squeezes_a_plate_out_and_passes_a_wrap() {
+fn the_verdict_fails_a_pinch_that_squeezes_a_plate_out_and_passes_a_wrap() {
     let validation = common::repo().join("tools/validation");
-    let pinch = evaluate_result_file(
-        &validation.join("barrett_disc_pinch.result.json"),
-        None,
-        None,
-    )
-    .unwrap();
+    let evaluate = |name: &str| {
+        evaluate_result_file(&validation.join(format!("{name}.result.json")), None, None).unwrap()
+    };
+    let pinch = evaluate("barrett_disc_pinch");
     assert!(
         pinch.hold.iter().all(|h| h.holds),
         "the static test holds it: {:?}",
         pinch.hold
     );
-    assert!(!pinch.holds, "{:?}", pinch.squeezed);
+    let simulated = pinch.simulated.as_ref().unwrap();
+    assert!(!pinch.holds, "{simulated:?}");
     assert!(pinch.judgement().directions_held < 6);
-    let wrap = evaluate_result_file(
-        &validation.join("barrett_cylinder_wrap.result.json"),
-        None,
-        None,
-    )
-    .unwrap();
+    assert!(!pinch.squeezed.iter().all(|h| h.holds));
+    // The squeeze alone pushes the disc several millimetres along the hand.
+    assert!(simulated.squeeze_shift_m > 0.005, "{simulated:?}");
+
+    let wrap = evaluate("barrett_cylinder_wrap");
+    let simulated = wrap.simulated.as_ref().unwrap();
     assert!(
         wrap.holds && wrap.squeezed.iter().all(|h| h.holds),
-        "{:?}",
-        wrap.squeezed
+        "{wrap:?}"
     );
+    assert_eq!(wrap.judgement().directions_held, 6);
+    assert!(simulated.squeeze_shift_m < 0.002, "{simulated:?}");
+    for load in &simulated.loads {
+        assert!(load.displacement_m.unwrap() < 0.001, "{load:?}");
+    }
+
+    let open = evaluate("barrett_cylinder_open");
+    assert_eq!(open.directions_held(), 0, "{:?}", open.simulated);
+    assert!(!open.holds);
+
+    // The same grasp simulated again: the same figures, to the bit.
+    assert_eq!(evaluate("barrett_cylinder_wrap").simulated, wrap.simulated);
     // The servos can only take away: the squeezed multiple never exceeds the static one.
     for e in [&pinch, &wrap] {
         for (s, h) in e.squeezed.iter().zip(&e.hold) {
@@ -664,4 +675,27 @@ fn the_squeezed_verdict_fails_a_pinch_that_squeezes_a_plate_out_and_passes_a_wra
             );
         }
     }
+}
+
+/// The object's surface is sampled once for every grasp judged on it (the simulation's contact
+/// candidates), as a Poisson-disk set at the stated spacing covering the whole surface.
+#[test]
+fn the_surface_is_sampled_once_at_its_spacing() {
+    use grasp_viz::model::mesh::SURFACE_SPACING;
+    let object = cylinder_object();
+    let first: *const _ = object.surface_samples().unwrap();
+    let again: *const _ = object.surface_samples().unwrap();
+    assert_eq!(first, again, "sampled twice");
+    let samples = object.surface_samples().unwrap();
+    let points = &samples.points;
+    for (i, p) in points.iter().enumerate() {
+        for q in &points[i + 1..] {
+            assert!((p - q).norm() >= SURFACE_SPACING * (1.0 - 1e-9));
+        }
+    }
+    // A maximal Poisson-disk set at spacing r covers the surface with about 0.5 to 1.2
+    // samples per r² (random close packing of the r/2 discs to a hexagonal one).
+    let area = samples.surface_area;
+    let per_area = points.len() as f64 * SURFACE_SPACING * SURFACE_SPACING / area;
+    assert!((0.3..1.3).contains(&per_area), "{per_area}");
 }

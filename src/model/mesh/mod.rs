@@ -12,7 +12,7 @@ mod poisson;
 pub mod shapes;
 
 pub use error::MeshError;
-pub use normalize::{normalize, CentreKind, NormalizedMesh};
+pub use normalize::{normalize, CentreKind, NormalizedMesh, SURFACE_SPACING};
 pub use poisson::{
     expected_samples, poisson_disk, SurfaceSamples, EXPECTED_AREA_PER_SAMPLE_FACTOR,
 };

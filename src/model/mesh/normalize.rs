@@ -1,8 +1,10 @@
 //! The object normalisation of the planner: centre, uniform scale and outward orientation.
 
+use std::sync::OnceLock;
+
 use nalgebra::{Point3, Vector3};
 
-use super::{MeshError, TriMesh, IN_MEMORY};
+use super::{poisson_disk, MeshError, SurfaceSamples, TriMesh, IN_MEMORY};
 
 /// Which centroid [`normalize`] put at the origin.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -28,6 +30,25 @@ pub struct NormalizedMesh {
     pub centre: CentreKind,
     /// Whether the mesh was found closed (watertight with a non-negligible volume).
     pub closed: bool,
+    /// The surface sampled at [`SURFACE_SPACING`], on first use
+    /// ([`NormalizedMesh::surface_samples`]); empty when built.
+    pub surface: OnceLock<SurfaceSamples>,
+}
+
+/// The spacing of [`NormalizedMesh::surface_samples`], m.
+pub const SURFACE_SPACING: f64 = 0.004;
+
+impl NormalizedMesh {
+    /// The whole surface Poisson-disk sampled at [`SURFACE_SPACING`] (seed 0): sampled once, on
+    /// the first call, for every judgement of a grasp of this object that needs points all over
+    /// it (the simulation's contact candidates, [`crate::judge::settle`]).
+    pub fn surface_samples(&self) -> Result<&SurfaceSamples, MeshError> {
+        if let Some(samples) = self.surface.get() {
+            return Ok(samples);
+        }
+        let samples = poisson_disk(&self.mesh, SURFACE_SPACING, 0)?;
+        Ok(self.surface.get_or_init(|| samples))
+    }
 }
 
 /// Below this `|V| / (A · L)` (volume over area times largest extent) a mesh counts as having no
@@ -83,6 +104,7 @@ pub fn normalize(mesh: &TriMesh, size: f64) -> Result<NormalizedMesh, MeshError>
         translation,
         centre,
         closed,
+        surface: OnceLock::new(),
     })
 }
 
