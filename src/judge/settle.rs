@@ -126,6 +126,9 @@ pub struct Simulation<'a> {
     mass: f64,
     centre: Point3<f64>,
     inertia: Matrix3<f64>,
+    /// The largest distance of a candidate from the centre, m: turns a step's rotation into the
+    /// motion of the object's farthest touched point.
+    arm: f64,
     friction: f64,
     /// The servo targets and the base.
     target: Vec<f64>,
@@ -180,9 +183,14 @@ impl<'a> Simulation<'a> {
             .collect();
         let rotation = model.principal_frame.to_rotation_matrix();
         let principal = Matrix3::from_diagonal(&model.principal_inertia) * (mass / model.volume);
+        let arm = candidates
+            .iter()
+            .map(|c| (c.point - model.centre).norm())
+            .fold(0.0, f64::max);
         Ok(Simulation {
             robot,
             candidates,
+            arm,
             mass,
             centre: model.centre,
             inertia: rotation * principal * rotation.transpose(),
@@ -372,7 +380,7 @@ impl<'a> Simulation<'a> {
             state.q[k] = q;
         }
         Motion {
-            object: dt.norm() + dr.norm() * arm_length(&self.candidates, &self.centre),
+            object: dt.norm() + dr.norm() * self.arm,
             joints: largest,
         }
     }
@@ -495,15 +503,6 @@ fn candidates(robot: &Robot, cfg: &Configuration, surface: &SurfaceSamples) -> V
         }
     }
     found
-}
-
-/// The largest distance of a candidate from the centre, m: turns the step's rotation into the
-/// motion of the object's farthest touched point.
-fn arm_length(candidates: &[Candidate], centre: &Point3<f64>) -> f64 {
-    candidates
-        .iter()
-        .map(|c| (c.point - centre).norm())
-        .fold(0.0, f64::max)
 }
 
 #[derive(Default)]
