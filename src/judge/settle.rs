@@ -432,8 +432,13 @@ impl Program {
     }
 
     fn solve(self, vars: usize) -> Result<Vec<f64>, SettleError> {
+        // Tolerances of 1e-6 (Clarabel's default 1e-8): a third of the cost, and as good a
+        // prediction on the tuning split (141 of 150 agree with MuJoCo, 140 at 1e-8).
         let settings = DefaultSettingsBuilder::default()
             .verbose(false)
+            .tol_gap_abs(1e-6)
+            .tol_gap_rel(1e-6)
+            .tol_feas(1e-6)
             .build()
             .map_err(|e| SettleError::Solver(format!("settings: {e:?}")))?;
         let p = self.p.matrix(vars, vars);
