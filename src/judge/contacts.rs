@@ -250,7 +250,7 @@ fn touching_samples(
 
 /// How an object-surface sample relates to a link's hull (step 2b).
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum Touch {
+pub(super) enum Touch {
     /// Further than the tolerance.
     Apart,
     /// Within it, its face toward the link (or inside the hull).
@@ -262,7 +262,7 @@ enum Touch {
     TurnedAway(Unit<Vector3<f64>>),
 }
 
-fn touch(
+pub(super) fn touch(
     hull: &ConvexHull,
     pose: &Isometry3<f64>,
     inverse: &Isometry3<f64>,
@@ -338,7 +338,7 @@ fn merge_into_cells(
         .collect()
 }
 
-fn bounds(points: &[Point3<f64>]) -> (Point3<f64>, Point3<f64>) {
+pub(super) fn bounds(points: &[Point3<f64>]) -> (Point3<f64>, Point3<f64>) {
     points.iter().fold(
         (
             Point3::from(Vector3::repeat(f64::INFINITY)),

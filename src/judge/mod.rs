@@ -281,20 +281,18 @@ pub fn evaluate_grasp(
     cfg: &Configuration,
     params: &EvaluationParams,
 ) -> Result<Evaluation, EvaluationError> {
-    let mut verdict = Verdict::of(robot, object, cfg, params)?;
-    verdict.simulate(robot, object, cfg, params)?;
+    let verdict = Verdict::of(robot, object, cfg, params)?;
+    let simulated = verdict.simulate(robot, object, cfg, params)?;
     let q1 = q1::epsilon_and_probes(&verdict.wrenches(params))?;
-    verdict.evaluation(robot, params, q1)
+    verdict.evaluation(robot, params, simulated, q1)
 }
 
 /// The part of an evaluation that its [`Judgement`] reads before Q1: the contact set, form
-/// closure, the squeezed hold test and the simulation (the verdict). [`screen::evaluate_against`]
-/// stops here when the grasp cannot rank above a bar whatever its Q1, and before the
-/// simulation when it cannot even if it held in all six directions.
+/// closure and the squeezed hold test, and [the simulation](Verdict::simulate) (the verdict).
+/// [`screen::evaluate_against`] stops here when the grasp cannot rank above a bar whatever its
+/// Q1, and before the simulation when it cannot even if it held in all six directions.
 struct Verdict {
     mass: ObjectMass,
-    /// None until [`Verdict::simulate`].
-    simulated: Option<Simulated>,
     contacts: Vec<Contact>,
     bounds: Vec<hold::TorqueBound>,
     cell_size: f64,
@@ -336,7 +334,6 @@ impl Verdict {
             fingers_in_contact: fingers.touching(contacts.iter().map(|c| c.link)),
             fingers: fingers.names.len(),
             squeezed: hold_margins(squeezed),
-            simulated: None,
             mass,
             contacts,
             bounds,
@@ -345,14 +342,14 @@ impl Verdict {
         })
     }
 
-    /// Runs the simulation ([`settle`]) of the grasp.
+    /// The simulation ([`settle`]) of the grasp.
     fn simulate(
-        &mut self,
+        &self,
         robot: &Robot,
         object: &NormalizedMesh,
         cfg: &Configuration,
         params: &EvaluationParams,
-    ) -> Result<(), EvaluationError> {
+    ) -> Result<Simulated, EvaluationError> {
         let simulation = Simulation::new(
             robot,
             object,
@@ -362,8 +359,7 @@ impl Verdict {
             params.friction,
             &self.contacts,
         )?;
-        self.simulated = Some(simulation.run(&cfg.q)?);
-        Ok(())
+        Ok(simulation.run(&cfg.q)?)
     }
 
     /// The hold test of the object's weight on `contacts`, with the servos' bands `servos`
@@ -386,13 +382,11 @@ impl Verdict {
         }
     }
 
-    /// The judgement of the grasp with Q1 `q1`; before the simulation, as if it held in all six
-    /// directions.
-    fn judgement(&self, params: &EvaluationParams, q1: f64) -> Judgement {
+    /// The judgement of the grasp if it holds against `directions_held` gravity directions and
+    /// has Q1 `q1`.
+    fn judgement(&self, params: &EvaluationParams, directions_held: usize, q1: f64) -> Judgement {
         Judgement::of(
-            self.simulated
-                .as_ref()
-                .map_or(6, Simulated::directions_held),
+            directions_held,
             &self.squeezed,
             self.q1_frictionless > 0.0,
             self.fingers_in_contact.len(),
@@ -413,12 +407,14 @@ impl Verdict {
         )
     }
 
-    /// The whole evaluation, with Q1 and the nearest facet normals of the wrench hull
-    /// (`q1::epsilon_and_probes` of [`Verdict::wrenches`]) and the static hold test added.
+    /// The whole evaluation, with the simulation's outcome, Q1 and the nearest facet normals of
+    /// the wrench hull (`q1::epsilon_and_probes` of [`Verdict::wrenches`]) and the static hold
+    /// test added.
     fn evaluation(
         self,
         robot: &Robot,
         params: &EvaluationParams,
+        simulated: Simulated,
         (q1, probes): (f64, Vec<Vector6<f64>>),
     ) -> Result<Evaluation, EvaluationError> {
         let hold = Verdict::hold_problem(&self.mass, &self.contacts, &self.bounds, params, &[])
@@ -435,13 +431,10 @@ impl Verdict {
             force_closure: q1 > 0.0,
             q1_frictionless: self.q1_frictionless,
             form_closure: self.q1_frictionless > 0.0,
-            holds: self
-                .simulated
-                .as_ref()
-                .is_some_and(|s| s.directions_held() == 6),
+            holds: simulated.directions_held() == 6,
             hold: hold_margins(hold),
             squeezed: self.squeezed,
-            simulated: self.simulated,
+            simulated: Some(simulated),
             mass_kg: params.density * self.mass.volume,
             volume_m3: self.mass.volume,
             volume_from_hull: self.mass.from_hull,

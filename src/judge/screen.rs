@@ -43,11 +43,11 @@ pub fn evaluate_against(
     bar: &Judgement,
     probes: &[Vector6<f64>],
 ) -> Result<Screened, EvaluationError> {
-    let mut verdict = Verdict::of(robot, object, cfg, params)?;
+    let verdict = Verdict::of(robot, object, cfg, params)?;
     // Before the simulation the verdict's judgement assumes all six directions held, the most
     // it can show: a grasp below the bar even so is below it. The simulation costs more than
     // Q1's hull, so Q1 is decided first: by the bound, then by the hull.
-    if !verdict.judgement(params, f64::INFINITY).better_than(bar) {
+    if !verdict.judgement(params, 6, f64::INFINITY).better_than(bar) {
         return Ok(Screened::Below);
     }
     let wrenches = verdict.wrenches(params);
@@ -55,14 +55,17 @@ pub fn evaluate_against(
         return Ok(Screened::Below);
     }
     let q1 = q1::epsilon_and_probes(&wrenches)?;
-    if !verdict.judgement(params, q1.0).better_than(bar) {
+    if !verdict.judgement(params, 6, q1.0).better_than(bar) {
         return Ok(Screened::Below);
     }
-    verdict.simulate(robot, object, cfg, params)?;
-    if !verdict.judgement(params, q1.0).better_than(bar) {
+    let simulated = verdict.simulate(robot, object, cfg, params)?;
+    if !verdict
+        .judgement(params, simulated.directions_held(), q1.0)
+        .better_than(bar)
+    {
         return Ok(Screened::Below);
     }
-    let evaluation = verdict.evaluation(robot, params, q1)?;
+    let evaluation = verdict.evaluation(robot, params, simulated, q1)?;
     Ok(Screened::Evaluated(Box::new(evaluation)))
 }
 
@@ -77,7 +80,7 @@ fn q1_may_rank_above(
     wrenches: &[Vector6<f64>],
 ) -> bool {
     if verdict
-        .judgement(params, f64::NEG_INFINITY)
+        .judgement(params, 6, f64::NEG_INFINITY)
         .better_than(bar)
     {
         return true;

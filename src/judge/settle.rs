@@ -39,7 +39,7 @@ use parry3d_f64::query::PointQuery;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use super::contacts::Contact;
+use super::contacts::{bounds, touch, Contact, Touch};
 use super::hold::{gravity_directions, GRAVITY};
 use super::mass::ObjectMass;
 use super::q1::tangent_basis;
@@ -53,9 +53,6 @@ use crate::model::robot::Robot;
 pub const HOLD_THRESHOLD: f64 = 0.01;
 /// Object points within this distance of a link at the start are contact candidates, m.
 pub const REACH: f64 = 0.015;
-/// Cosine of the largest angle between a candidate's face normal and the direction to its link
-/// (60°, as in [`super::contacts`]).
-const FACING_COS: f64 = 0.5;
 /// A candidate takes part in a step when its gap is at most this, m (more than a step moves).
 const ACTIVE_GAP: f64 = 0.003;
 /// The quasi-dynamic time step h, s: an unsupported object falls `g h²` (1 mm) per step.
@@ -479,26 +476,15 @@ fn candidates(robot: &Robot, cfg: &Configuration, surface: &SurfaceSamples) -> V
             continue;
         };
         let world: Vec<Point3<f64>> = hull.mesh.vertices.iter().map(|v| pose * v).collect();
-        let (lo, hi) = world.iter().fold(
-            (
-                Point3::from(Vector3::repeat(f64::INFINITY)),
-                Point3::from(Vector3::repeat(f64::NEG_INFINITY)),
-            ),
-            |(lo, hi), p| (lo.inf(p), hi.sup(p)),
-        );
+        let (lo, hi) = bounds(&world);
         let grow = Vector3::repeat(REACH);
         let (lo, hi) = (lo - grow, hi + grow);
+        let inverse = pose.inverse();
         for (p, n) in surface.points.iter().zip(&surface.normals) {
             if (0..3).any(|i| p[i] < lo[i] || p[i] > hi[i]) {
                 continue;
             }
-            let projection = hull
-                .polyhedron
-                .project_local_point(&pose.inverse_transform_point(p), false);
-            let towards = pose * projection.point - p;
-            let distance = towards.norm();
-            let facing = projection.is_inside || towards.dot(n) >= FACING_COS * distance;
-            if facing && distance <= REACH {
+            if touch(hull, pose, &inverse, *p, *n, REACH) == Touch::Facing {
                 found.push(Candidate {
                     link,
                     point: *p,
