@@ -20,6 +20,11 @@ use crate::ipcc::wrench::scaled_wrench;
 /// the eigen-solver's rounding (about 1e-8 in this ratio for an exactly flat set).
 const FLAT_RATIO: f64 = 1e-7;
 
+/// What the joggle's reach is taken to be, relative to the largest wrench (it moves Q1 by
+/// about 1e-11 of it): a wrench this far beyond a subset hull's facet is outside it
+/// ([`grown_hull`]), and [`upper_bound`]'s users allow this much beyond the bound.
+pub const JOGGLE_SLACK: f64 = 1e-9;
+
 /// Q1 below this share of the largest wrench counts as 0: the origin is on the boundary up to
 /// the joggle (about 1e-11) and rounding.
 const ZERO_RATIO: f64 = 1e-9;
@@ -67,50 +72,26 @@ pub enum Q1Error {
 
 /// Q1 of a wrench set: the distance from the origin to the boundary of `conv(wrenches)` when
 /// the origin is inside, else 0; 0 for degenerate sets. Errors only when Qhull fails on a set
-/// that is not flat.
-///
-/// Qhull runs with joggled input (`QJ`): the points are perturbed by about 1e-11 of their
-/// extent, so every facet is a simplex and the many nearly coplanar wrenches of a contact
-/// patch cannot stop it with a precision error (without it, a Barrett wrap round a cylinder
-/// fails with a wide-merge error); Q1 moves by that much at most. It is also the faster option
-/// here (1.06 s against 1.33 s for 384 wrenches of a mug grasp). The joggle's random seed is
-/// Qhull's fixed default, so the result is deterministic.
+/// that is not flat. Qhull's joggle ([`nearest_facets`]) moves it by about 1e-11 of the
+/// wrenches' size.
 pub fn epsilon(wrenches: &[Vector6<f64>]) -> Result<f64, Q1Error> {
     epsilon_and_probes(wrenches).map(|(q1, _)| q1)
 }
 
 /// [`epsilon`], and the outward unit normals of the (at most [`PROBES`]) facets nearest the
 /// origin: the directions in which Q1 is decided, for [`upper_bound`] on nearby grasps.
+///
+/// The hull of all the wrenches is not built: a 6-D hull of a few hundred wrenches has some
+/// hundred thousand facets, nearly all far from the origin, and building it was half of a
+/// plan's time (`perf record` of the Barrett mug's plan: 45% in Qhull). Instead the hull of a
+/// subset grows until its nearest facet is one of the whole set's ([`grown_hull`]).
 pub fn epsilon_and_probes(wrenches: &[Vector6<f64>]) -> Result<(f64, Vec<Vector6<f64>>), Q1Error> {
     if wrenches.len() < 7 || is_flat(wrenches) {
         return Ok((0.0, Vec::new()));
     }
-    let coords: Vec<f64> = wrenches.iter().flat_map(|w| w.iter().copied()).collect();
-    let qh = qhull::Qh::builder()
-        .qhull_args(["QJ"])
-        .map_err(|e| Q1Error::Options(e.to_string()))?
-        .compute(true)
-        .build_managed(6, coords)
-        .map_err(|e| Q1Error::Hull(e.to_string()))?;
-    // Qhull's facet planes are `normal · w + offset = 0` with unit outward normals, so the
-    // origin is inside a facet's half-space when `offset < 0`, at distance `-offset`.
-    let mut radius = f64::INFINITY;
-    // The nearest facets, nearest first; a 6-D hull of a few hundred wrenches has some
-    // hundred thousand facets, so only these few are kept, not sorted from all.
-    let mut nearest: Vec<(f64, Vector6<f64>)> = Vec::with_capacity(PROBES + 1);
-    for facet in qh.facets() {
-        let distance = -facet.offset();
-        radius = radius.min(distance);
-        if nearest.len() == PROBES && distance >= nearest[PROBES - 1].0 {
-            continue;
-        }
-        if let Some(normal) = facet.normal().filter(|n| n.len() == 6) {
-            let at = nearest.partition_point(|(d, _)| *d <= distance);
-            nearest.insert(at, (distance, Vector6::from_column_slice(normal)));
-            nearest.truncate(PROBES);
-        }
-    }
-    let probes = nearest.into_iter().map(|(_, n)| n).collect();
+    let facets = grown_hull(wrenches)?;
+    let radius = facets.first().map_or(f64::INFINITY, |f| f.distance);
+    let probes = facets.into_iter().map(|f| f.normal).collect();
     let largest = wrenches.iter().map(|w| w.norm()).fold(0.0, f64::max);
     let q1 = if radius.is_finite() && radius > ZERO_RATIO * largest {
         radius
@@ -118,6 +99,102 @@ pub fn epsilon_and_probes(wrenches: &[Vector6<f64>]) -> Result<(f64, Vec<Vector6
         0.0
     };
     Ok((q1, probes))
+}
+
+/// A facet plane of a hull, `normal · w = distance` (unit outward normal; `distance < 0` when
+/// the origin is outside the facet's half-space).
+struct Facet {
+    distance: f64,
+    normal: Vector6<f64>,
+}
+
+/// The facets of `conv(W)` nearest the origin, nearest first (at most [`PROBES`]; the first
+/// is exact, the others are the subset hull's), from the hull of a growing subset `S ⊆ W`.
+///
+/// Let `u · w = d` be the plane of `conv(S)`'s facet nearest the origin. If no wrench of `W`
+/// lies beyond it (`max_W u · w <= d`), the plane supports `conv(W)` too, and as
+/// `conv(S) ⊆ conv(W)` no facet of `conv(W)` is nearer: `d` is `W`'s distance (and when
+/// `d < 0`, the plane separates the origin from `W`). Otherwise the wrench farthest beyond
+/// each of the nearest facets joins `S` and the hull is built again. `S` starts from the
+/// wrenches extreme along the 12 coordinate directions; each round adds a wrench not in `S`,
+/// so the loop ends, at worst with `S = W`. On the bundled grasps it ends after a few rounds
+/// of some dozens of wrenches.
+fn grown_hull(wrenches: &[Vector6<f64>]) -> Result<Vec<Facet>, Q1Error> {
+    let largest = wrenches.iter().map(|w| w.norm()).fold(0.0, f64::max);
+    let beyond = JOGGLE_SLACK * largest;
+    let support = |u: &Vector6<f64>| {
+        let values = wrenches.iter().map(|w| u.dot(w)).enumerate();
+        values.fold(
+            (0, f64::MIN),
+            |best, (i, v)| if v > best.1 { (i, v) } else { best },
+        )
+    };
+    let mut in_subset = vec![false; wrenches.len()];
+    for axis in 0..12 {
+        let u = Vector6::ith(axis / 2, if axis % 2 == 0 { 1.0 } else { -1.0 });
+        in_subset[support(&u).0] = true;
+    }
+    loop {
+        let subset: Vec<Vector6<f64>> = (0..wrenches.len())
+            .filter(|&i| in_subset[i])
+            .map(|i| wrenches[i])
+            .collect();
+        if subset.len() == wrenches.len() || subset.len() < 7 || is_flat(&subset) {
+            return nearest_facets(wrenches);
+        }
+        let facets = nearest_facets(&subset)?;
+        let mut grown = false;
+        for facet in &facets {
+            let (i, value) = support(&facet.normal);
+            if value > facet.distance + beyond && !in_subset[i] {
+                in_subset[i] = true;
+                grown = true;
+            }
+        }
+        let nearest = facets
+            .first()
+            .map(|f| support(&f.normal).1 <= f.distance + beyond);
+        if nearest.unwrap_or(true) {
+            return Ok(facets);
+        }
+        if !grown {
+            // Beyond the nearest facet, yet in the subset: rounding; the full hull decides.
+            return nearest_facets(wrenches);
+        }
+    }
+}
+
+/// The [`PROBES`] facets of `conv(points)` nearest the origin, nearest first, by Qhull with
+/// joggled input (`QJ`): the points are perturbed by about 1e-11 of their extent, so every
+/// facet is a simplex and the many nearly coplanar wrenches of a contact patch cannot stop it
+/// with a precision error (without it, a Barrett wrap round a cylinder fails with a wide-merge
+/// error); Q1 moves by that much at most. The joggle's random seed is Qhull's fixed default,
+/// so the result is deterministic.
+fn nearest_facets(points: &[Vector6<f64>]) -> Result<Vec<Facet>, Q1Error> {
+    let coords: Vec<f64> = points.iter().flat_map(|w| w.iter().copied()).collect();
+    let qh = qhull::Qh::builder()
+        .qhull_args(["QJ"])
+        .map_err(|e| Q1Error::Options(e.to_string()))?
+        .compute(true)
+        .build_managed(6, coords)
+        .map_err(|e| Q1Error::Hull(e.to_string()))?;
+    // Qhull's facet planes are `normal · w + offset = 0` with unit outward normals, so the
+    // origin is inside a facet's half-space when `offset < 0`, at distance `-offset`. Only the
+    // nearest few facets are kept, not sorted from all.
+    let mut nearest: Vec<Facet> = Vec::with_capacity(PROBES + 1);
+    for facet in qh.facets() {
+        let distance = -facet.offset();
+        if nearest.len() == PROBES && distance >= nearest[PROBES - 1].distance {
+            continue;
+        }
+        if let Some(normal) = facet.normal().filter(|n| n.len() == 6) {
+            let at = nearest.partition_point(|f| f.distance <= distance);
+            let normal = Vector6::from_column_slice(normal);
+            nearest.insert(at, Facet { distance, normal });
+            nearest.truncate(PROBES);
+        }
+    }
+    Ok(nearest)
 }
 
 /// How many facet normals [`epsilon_and_probes`] keeps.
@@ -193,6 +270,54 @@ mod tests {
             .collect();
         let q = epsilon(&wrenches).unwrap();
         assert!((q - r / 6f64.sqrt()).abs() < 1e-9, "{q}");
+    }
+
+    /// Friction-cone edge wrenches of `contacts` random contacts on the unit sphere (inward
+    /// normals), scaled by `spread` about a random centre: grasps from sparse to enveloping.
+    fn random_grasp(contacts: usize, seed: u64) -> Vec<Vector6<f64>> {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        let contacts: Vec<Contact> = (0..contacts)
+            .map(|_| {
+                let v = Vector3::new(rng.random(), rng.random(), rng.random()) * 2.0
+                    - Vector3::repeat(1.0);
+                let normal = Unit::new_normalize(v);
+                let point = Point3::from(normal.into_inner() * 0.04);
+                Contact {
+                    link: 0,
+                    point,
+                    normal,
+                }
+            })
+            .collect();
+        let centre = Point3::new(rng.random::<f64>() - 0.5, 0.0, 0.0) * 0.04;
+        edge_wrenches(&contacts, &centre, 0.5, 8, 0.04)
+    }
+
+    #[test]
+    fn grown_hull_finds_the_full_hulls_nearest_facet() {
+        // Against the hull of every wrench, to the joggle: grasps with the origin well inside,
+        // near the boundary (few contacts) and outside (Q1 0).
+        let mut outside = 0;
+        for seed in 0..40 {
+            let wrenches = random_grasp(3 + seed as usize % 12, seed);
+            let full = nearest_facets(&wrenches).unwrap()[0].distance;
+            let grown = grown_hull(&wrenches).unwrap()[0].distance;
+            let largest = wrenches.iter().map(|w| w.norm()).fold(0.0, f64::max);
+            if full < 0.0 {
+                outside += 1;
+                assert!(grown < 0.0, "seed {seed}: {grown} vs {full}");
+            } else {
+                assert!(
+                    (grown - full).abs() <= 1e-9 * largest,
+                    "seed {seed}: {grown} vs {full}"
+                );
+            }
+        }
+        assert!(
+            (5..35).contains(&outside),
+            "{outside} of 40 outside: not a mixed test"
+        );
     }
 
     #[test]

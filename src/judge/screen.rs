@@ -19,10 +19,6 @@ use crate::model::kinematics::Configuration;
 use crate::model::mesh::NormalizedMesh;
 use crate::model::robot::Robot;
 
-/// What the bound allows for beyond the exact inscribed radius, relative to the largest
-/// wrench: Qhull's joggle moves Q1 by about 1e-11 of it ([`q1::epsilon`]).
-const JOGGLE_SLACK: f64 = 1e-9;
-
 /// The outcome of [`evaluate_against`].
 #[derive(Clone, Debug, PartialEq)]
 pub enum Screened {
@@ -87,5 +83,5 @@ fn q1_may_rank_above(
     }
     let largest = wrenches.iter().map(|w| w.norm()).fold(0.0, f64::max);
     // Ranking above needs `q1 > bar.q1`.
-    q1::upper_bound(wrenches, probes) + JOGGLE_SLACK * largest > bar.q1
+    q1::upper_bound(wrenches, probes) + q1::JOGGLE_SLACK * largest > bar.q1
 }

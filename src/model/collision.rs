@@ -285,15 +285,25 @@ impl ObjectShape {
     }
 
     /// The closest points `(on the object, on the hull)` between the object and a hull placed
-    /// at `pose` (planning frame), or `None` when they touch or intersect.
+    /// at `pose` (planning frame), or `None` when they touch or intersect. The nearest triangle
+    /// is found as [`distance_within_from`](Self::distance_within_from) finds it, from
+    /// `nearest` (and becomes it), and the points are those between it and the hull: parry's
+    /// search of the whole mesh (`query::closest_points`, with no bound to prune by) took a
+    /// tenth of a Shadow plan's time.
     pub fn closest_points(
         &self,
         hull: &ConvexHull,
         pose: &Isometry3<f64>,
+        nearest: &mut Option<u32>,
     ) -> Option<(Point3<f64>, Point3<f64>)> {
+        let distance = self.distance_within_from(hull, pose, f64::INFINITY, nearest)?;
+        let triangle = self.shape.triangle((*nearest)?);
+        if distance <= 0.0 {
+            return None;
+        }
         let found = query::closest_points(
             &Isometry3::identity(),
-            &self.shape,
+            &triangle,
             pose,
             &hull.polyhedron,
             f64::MAX,

@@ -9,13 +9,16 @@
 //! against hulls, and hull against hull for the self-collision pairs): a step that would
 //! collide is shortened by bisection until it stops short of contact.
 
-use std::cell::Cell;
+use std::cell::{Cell, OnceCell};
 
-use nalgebra::Isometry3;
+use nalgebra::{Isometry3, Point3};
 
 use crate::model::collision::ObjectShape;
 use crate::model::kinematics::{link_poses, Configuration};
 use crate::model::robot::{Drive, JointKind, Robot};
+
+/// The closest points `(on the object, on a link's hull)`, planning frame (m).
+type ClosestPoints = (Point3<f64>, Point3<f64>);
 
 /// How the fingers close.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -120,8 +123,23 @@ impl<'a> Closer<'a> {
         observer: &mut dyn FnMut(&Configuration),
     ) -> (Configuration, Vec<DofClosing>) {
         let mut cfg = cfg.clone();
+        // Each link's closest points are found once: a link is moved by every joint up its
+        // chain (the Shadow's distal phalanx by four), and the search of the object's mesh
+        // was a quarter of a plan's time (`perf record` of the Shadow duck's plan).
+        let here = link_poses(self.robot, &cfg);
+        let closest: Vec<OnceCell<Option<ClosestPoints>>> =
+            vec![OnceCell::new(); self.robot.links.len()];
+        let closest_of = |l: usize| {
+            *closest[l].get_or_init(|| {
+                let hull = self.robot.links[l].hull.as_ref()?;
+                let mut nearest = self.nearest[l].get();
+                let points = self.object.closest_points(hull, &here[l], &mut nearest);
+                self.nearest[l].set(nearest);
+                points
+            })
+        };
         let own: Vec<f64> = (0..self.robot.dofs.len())
-            .map(|k| self.closing_direction(&cfg, k))
+            .map(|k| self.closing_direction(&cfg, &here, k, &closest_of))
             .collect();
         let neighbour = parallel_neighbours(self.robot, &link_poses(self.robot, &cfg));
         let mut report: Vec<DofClosing> = Vec::with_capacity(own.len());
@@ -329,13 +347,20 @@ impl<'a> Closer<'a> {
     /// object toward the object, at least [`CLOSING_SHARE`] of that point's speed (a flexion
     /// toward the object); 0 when it moves it mostly sideways (a spread) or away, or when a
     /// link already touches.
-    fn closing_direction(&self, cfg: &Configuration, k: usize) -> f64 {
-        let here = link_poses(self.robot, cfg);
+    ///
+    /// `here` are the link poses at `cfg`, and `closest_of(l)` link `l`'s closest points
+    /// `(on the object, on its hull)` there ([`ObjectShape::closest_points`]).
+    fn closing_direction(
+        &self,
+        cfg: &Configuration,
+        here: &[Isometry3<f64>],
+        k: usize,
+        closest_of: &dyn Fn(usize) -> Option<ClosestPoints>,
+    ) -> f64 {
         let closest = self.moved[k]
             .iter()
             .filter_map(|&l| {
-                let hull = self.robot.links[l].hull.as_ref()?;
-                let (on_object, on_hull) = self.object.closest_points(hull, &here[l])?;
+                let (on_object, on_hull) = closest_of(l)?;
                 Some((l, on_object, on_hull))
             })
             .min_by(|a, b| (a.2 - a.1).norm().total_cmp(&(b.2 - b.1).norm()));

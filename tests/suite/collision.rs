@@ -179,6 +179,68 @@ fn the_bounded_distance_is_parrys_distance() {
     );
 }
 
+/// `closest_points` (the nearest triangle by the pruned search, then the points between it
+/// and the hull) against parry's closest points over the whole mesh, on a real object and
+/// link at random poses up to 8 cm from a vertex, from no start and from the last
+/// pose's nearest triangle: the same distance to 1e-12 m and the same points to 1e-9 m (a tie
+/// between triangles sharing the nearest vertex may give points apart by rounding), `None`
+/// where parry finds the two touching or intersecting.
+#[test]
+fn the_pruned_closest_points_are_parrys() {
+    use parry3d_f64::query::ClosestPoints;
+    use parry3d_f64::shape::{TriMesh as ParryTriMesh, TriMeshFlags};
+    let mesh = mug();
+    let object = ObjectShape::new(&mesh).unwrap();
+    let flags = TriMeshFlags::MERGE_DUPLICATE_VERTICES
+        | TriMeshFlags::DELETE_DEGENERATE_TRIANGLES
+        | TriMeshFlags::ORIENTED;
+    let reference =
+        ParryTriMesh::with_flags(mesh.vertices.clone(), mesh.triangles.clone(), flags).unwrap();
+    let robot = barrett();
+    let hulls = hulls_of(&robot);
+    let mut rng = common::TestRng::new(31);
+    let (mut apart, mut touching, mut stale) = (0, 0, None);
+    for k in 0..400 {
+        let hull = hulls[k % hulls.len()];
+        let (pose, _) = pose_near_a_vertex(&mut rng, &mesh, 0.08);
+        let parry = parry3d_f64::query::closest_points(
+            &Isometry3::identity(),
+            &reference,
+            &pose,
+            &hull.polyhedron,
+            f64::MAX,
+        )
+        .unwrap();
+        let inside = object.project(&(pose * hull.mesh.vertices[0])).is_inside;
+        let expected = match parry {
+            ClosestPoints::WithinMargin(a, b) if a != b && !inside => Some((a, b)),
+            _ => None,
+        };
+        for start in [None, stale] {
+            let mut nearest = start;
+            let found = object.closest_points(hull, &pose, &mut nearest);
+            match (found, expected) {
+                (Some((a, b)), Some((ea, eb))) => {
+                    let (d, ed) = ((b - a).norm(), (eb - ea).norm());
+                    assert!((d - ed).abs() <= 1e-12, "{d} vs {ed}");
+                    assert!((a - ea).norm() <= 1e-9 && (b - eb).norm() <= 1e-9);
+                }
+                (None, None) => {}
+                _ => panic!("{found:?} vs {expected:?} from {start:?}"),
+            }
+            stale = nearest.or(stale);
+        }
+        match expected {
+            Some(_) => apart += 1,
+            None => touching += 1,
+        }
+    }
+    assert!(
+        apart > 100 && touching > 20,
+        "{apart} apart, {touching} touching"
+    );
+}
+
 /// The search started from a triangle (the barriers start each link's from the one nearest at
 /// the previous trial) finds the same distance to the last bit as the search from scratch,
 /// whether the triangle is the previous pose's nearest, a stale one (the nearest at another
