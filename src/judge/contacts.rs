@@ -187,14 +187,22 @@ fn touching_samples(
 
     let mut pieces: Vec<[Point3<f64>; 3]> = Vec::new();
     let mut closest: Option<(f64, Sample)> = None;
-    let mut stack: Vec<[Point3<f64>; 3]> = (0..object.triangles.len())
+    // The triangles are taken last first, each split depth first before the next: the order
+    // the pieces (and so the samples) come in. Only those whose box meets the hull's are
+    // taken (collecting all of them, per link and evaluation, was a third of the contact
+    // set's time).
+    let meets = |tri: &[Point3<f64>; 3]| {
+        let (tlo, thi) = bounds(tri);
+        !(tlo.iter().zip(hi.iter()).any(|(a, b)| a > b)
+            || thi.iter().zip(lo.iter()).any(|(a, b)| a < b))
+    };
+    let mut next = (0..object.triangles.len())
+        .rev()
         .filter_map(|i| object.triangle(i))
-        .collect();
-    while let Some(tri) = stack.pop() {
-        let (tlo, thi) = bounds(&tri);
-        if tlo.iter().zip(hi.iter()).any(|(a, b)| a > b)
-            || thi.iter().zip(lo.iter()).any(|(a, b)| a < b)
-        {
+        .filter(meets);
+    let mut stack: Vec<[Point3<f64>; 3]> = Vec::new();
+    while let Some(tri) = stack.pop().or_else(|| next.next()) {
+        if !meets(&tri) {
             continue;
         }
         if longest_edge(&tri) > split_length {

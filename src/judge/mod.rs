@@ -283,32 +283,30 @@ pub fn evaluate_grasp(
 ) -> Result<Evaluation, EvaluationError> {
     let verdict = Verdict::of(robot, object, cfg, params)?;
     let simulated = verdict.simulate(robot, object, cfg, params)?;
-    let q1 = q1::epsilon_and_probes(&verdict.wrenches(params))?;
+    let q1 = q1::epsilon_and_probes(&verdict.touching.wrenches(params))?;
     verdict.evaluation(robot, params, simulated, q1)
 }
 
-/// The part of an evaluation that its [`Judgement`] reads before Q1: the contact set, form
-/// closure and the squeezed hold test, and [the simulation](Verdict::simulate) (the verdict).
-/// [`screen::evaluate_against`] stops here when the grasp cannot rank above a bar whatever its
-/// Q1, and before the simulation when it cannot even if it held in all six directions.
-struct Verdict {
+/// What the contact set alone shows of a grasp: its contacts, form closure and the fingers
+/// touching (the first part of a [`Verdict`]). [`screen::evaluate_against`] stops here when the
+/// grasp cannot rank above a bar even with the largest weight multiples, whatever its hold
+/// test would say.
+struct Touching {
     mass: ObjectMass,
     contacts: Vec<Contact>,
-    bounds: Vec<hold::TorqueBound>,
     cell_size: f64,
     q1_frictionless: f64,
-    squeezed: Vec<HoldMargin>,
     fingers_in_contact: Vec<String>,
     fingers: usize,
 }
 
-impl Verdict {
+impl Touching {
     fn of(
         robot: &Robot,
         object: &NormalizedMesh,
         cfg: &Configuration,
         params: &EvaluationParams,
-    ) -> Result<Verdict, EvaluationError> {
+    ) -> Result<Touching, EvaluationError> {
         params.validate()?;
         let mass = ObjectMass::of(object).ok_or(EvaluationError::NoVolume)?;
         let poses = link_poses(robot, cfg);
@@ -324,22 +322,86 @@ impl Verdict {
             params.torque_length,
         )
         .map_err(EvaluationError::Q1)?;
-        let bounds = torque_bounds(robot, cfg, &contacts);
-        let servos = servo_bands(robot, cfg, &contacts);
-        let squeezed = Verdict::hold_problem(&mass, &contacts, &bounds, params, &servos)
-            .margins()
-            .map_err(EvaluationError::Hold)?;
         let fingers = Fingers::of(robot);
-        Ok(Verdict {
+        Ok(Touching {
             fingers_in_contact: fingers.touching(contacts.iter().map(|c| c.link)),
             fingers: fingers.names.len(),
-            squeezed: hold_margins(squeezed),
             mass,
             contacts,
-            bounds,
             cell_size: set.cell_size,
             q1_frictionless,
         })
+    }
+
+    /// The judgement of the grasp if it holds against `directions_held` gravity directions
+    /// with the hold margins `hold` (none: the largest multiple, the cap) and has Q1 `q1`.
+    fn judgement(
+        &self,
+        params: &EvaluationParams,
+        directions_held: usize,
+        hold: &[HoldMargin],
+        q1: f64,
+    ) -> Judgement {
+        Judgement::of(
+            directions_held,
+            hold,
+            self.q1_frictionless > 0.0,
+            self.fingers_in_contact.len(),
+            self.fingers,
+            params.hold_cap,
+            q1,
+        )
+    }
+
+    /// The contacts' friction-cone edge wrenches, whose hull Q1 is measured on.
+    fn wrenches(&self, params: &EvaluationParams) -> Vec<Vector6<f64>> {
+        q1::edge_wrenches(
+            &self.contacts,
+            &self.mass.centre,
+            params.friction,
+            params.cone_edges,
+            params.torque_length,
+        )
+    }
+
+    /// The verdict: the squeezed hold test added.
+    fn squeezed(
+        self,
+        robot: &Robot,
+        cfg: &Configuration,
+        params: &EvaluationParams,
+    ) -> Result<Verdict, EvaluationError> {
+        let bounds = torque_bounds(robot, cfg, &self.contacts);
+        let servos = servo_bands(robot, cfg, &self.contacts);
+        let squeezed = Verdict::hold_problem(&self.mass, &self.contacts, &bounds, params, &servos)
+            .margins()
+            .map_err(EvaluationError::Hold)?;
+        Ok(Verdict {
+            touching: self,
+            bounds,
+            squeezed: hold_margins(squeezed),
+        })
+    }
+}
+
+/// The part of an evaluation that its [`Judgement`] reads before Q1: the contact set, form
+/// closure and the squeezed hold test, and [the simulation](Verdict::simulate) (the verdict).
+/// [`screen::evaluate_against`] stops here when the grasp cannot rank above a bar whatever its
+/// Q1, and before the simulation when it cannot even if it held in all six directions.
+struct Verdict {
+    touching: Touching,
+    bounds: Vec<hold::TorqueBound>,
+    squeezed: Vec<HoldMargin>,
+}
+
+impl Verdict {
+    fn of(
+        robot: &Robot,
+        object: &NormalizedMesh,
+        cfg: &Configuration,
+        params: &EvaluationParams,
+    ) -> Result<Verdict, EvaluationError> {
+        Touching::of(robot, object, cfg, params)?.squeezed(robot, cfg, params)
     }
 
     /// The simulation ([`settle`]) of the grasp.
@@ -350,14 +412,15 @@ impl Verdict {
         cfg: &Configuration,
         params: &EvaluationParams,
     ) -> Result<Simulated, EvaluationError> {
+        let touching = &self.touching;
         let simulation = Simulation::new(
             robot,
             object,
             cfg,
-            &self.mass,
-            params.density * self.mass.volume,
+            &touching.mass,
+            params.density * touching.mass.volume,
             params.friction,
-            &self.contacts,
+            &touching.contacts,
         )?;
         Ok(simulation.run(&cfg.q)?)
     }
@@ -385,26 +448,8 @@ impl Verdict {
     /// The judgement of the grasp if it holds against `directions_held` gravity directions and
     /// has Q1 `q1`.
     fn judgement(&self, params: &EvaluationParams, directions_held: usize, q1: f64) -> Judgement {
-        Judgement::of(
-            directions_held,
-            &self.squeezed,
-            self.q1_frictionless > 0.0,
-            self.fingers_in_contact.len(),
-            self.fingers,
-            params.hold_cap,
-            q1,
-        )
-    }
-
-    /// The contacts' friction-cone edge wrenches, whose hull Q1 is measured on.
-    fn wrenches(&self, params: &EvaluationParams) -> Vec<Vector6<f64>> {
-        q1::edge_wrenches(
-            &self.contacts,
-            &self.mass.centre,
-            params.friction,
-            params.cone_edges,
-            params.torque_length,
-        )
+        self.touching
+            .judgement(params, directions_held, &self.squeezed, q1)
     }
 
     /// The whole evaluation, with the simulation's outcome, Q1 and the nearest facet normals of
@@ -417,28 +462,33 @@ impl Verdict {
         simulated: Simulated,
         (q1, probes): (f64, Vec<Vector6<f64>>),
     ) -> Result<Evaluation, EvaluationError> {
-        let hold = Verdict::hold_problem(&self.mass, &self.contacts, &self.bounds, params, &[])
+        let Verdict {
+            touching,
+            bounds,
+            squeezed,
+        } = self;
+        let hold = Verdict::hold_problem(&touching.mass, &touching.contacts, &bounds, params, &[])
             .margins()
             .map_err(EvaluationError::Hold)?;
-        let contacts = &self.contacts;
+        let contacts = &touching.contacts;
         Ok(Evaluation {
             contacts: contacts.iter().map(|c| contact_point(robot, c)).collect(),
             links_in_contact: links_in_contact(robot, contacts),
-            fingers_in_contact: self.fingers_in_contact,
-            fingers: self.fingers,
-            contact_cell_m: self.cell_size,
+            fingers_in_contact: touching.fingers_in_contact,
+            fingers: touching.fingers,
+            contact_cell_m: touching.cell_size,
             q1,
             force_closure: q1 > 0.0,
-            q1_frictionless: self.q1_frictionless,
-            form_closure: self.q1_frictionless > 0.0,
+            q1_frictionless: touching.q1_frictionless,
+            form_closure: touching.q1_frictionless > 0.0,
             holds: simulated.directions_held() == 6,
             hold: hold_margins(hold),
-            squeezed: self.squeezed,
+            squeezed,
             simulated: Some(simulated),
-            mass_kg: params.density * self.mass.volume,
-            volume_m3: self.mass.volume,
-            volume_from_hull: self.mass.from_hull,
-            centre_of_mass_m: self.mass.centre.coords.into(),
+            mass_kg: params.density * touching.mass.volume,
+            volume_m3: touching.mass.volume,
+            volume_from_hull: touching.mass.from_hull,
+            centre_of_mass_m: touching.mass.centre.coords.into(),
             friction: params.friction,
             density_kg_m3: params.density,
             contact_tolerance_m: params.contact_tolerance,

@@ -1,20 +1,21 @@
 //! Judging a grasp against a bar: whether it ranks above the best grasp so far
-//! ([`Judgement::better_than`]), without Q1's 6-D hull when the answer does not need it.
+//! ([`Judgement::better_than`]), without the parts of its evaluation that cannot change the
+//! answer.
 //!
-//! The ranking reads Q1 last, so a grasp that holds in fewer directions than the bar, or ties
-//! it up to the weight multiples and has a Q1 that cannot exceed the bar's, ranks below it
-//! whatever the hull would say. The first is known from the verdict alone (and before its
-//! simulation, [`super::settle`], a grasp that would rank below the bar even if it held in all
-//! six directions is not simulated); the second from
-//! [`q1::upper_bound`] along the bar's own nearest facet normals, which for a grasp near the
-//! bar (a refinement's state) are nearly where its Q1 is decided. Qhull's hull of a few
-//! hundred wrenches is most of an evaluation's cost (half of a default plan's time, by
-//! `perf record`); the bound costs microseconds. The screen never rejects a grasp that ranks
-//! above the bar, so a walk that screens keeps exactly the grasps one that evaluates does.
+//! The ranking reads the directions held, form closure and envelopment first, then the weakest
+//! weight multiple, then Q1. So a grasp whose contact set alone shows it below the bar (even
+//! holding in all six directions with the largest multiples) is below it, and so is one whose
+//! Q1 cannot exceed the bar's where the multiples could at best tie: [`q1::upper_bound`] along
+//! the bar's own nearest facet normals (for a grasp near the bar, a refinement's state, nearly
+//! where its Q1 is decided) answers that in microseconds, before Q1 itself. The squeezed hold
+//! test (six conic programs) and the simulation ([`super::settle`]) come last. In a
+//! refinement most states end at the contact set or at Q1. The screen never rejects a grasp
+//! that ranks above the bar, so a walk that screens keeps exactly the grasps one that
+//! evaluates does.
 
 use nalgebra::Vector6;
 
-use super::{q1, Evaluation, EvaluationError, EvaluationParams, Judgement, Verdict};
+use super::{q1, Evaluation, EvaluationError, EvaluationParams, Judgement, Touching};
 use crate::model::kinematics::Configuration;
 use crate::model::mesh::NormalizedMesh;
 use crate::model::robot::Robot;
@@ -39,18 +40,25 @@ pub fn evaluate_against(
     bar: &Judgement,
     probes: &[Vector6<f64>],
 ) -> Result<Screened, EvaluationError> {
-    let verdict = Verdict::of(robot, object, cfg, params)?;
-    // Before the simulation the verdict's judgement assumes all six directions held, the most
-    // it can show: a grasp below the bar even so is below it. The simulation costs more than
-    // Q1's hull, so Q1 is decided first: by the bound, then by the hull.
-    if !verdict.judgement(params, 6, f64::INFINITY).better_than(bar) {
+    let touching = Touching::of(robot, object, cfg, params)?;
+    // The most the grasp can show before its hold test and simulation: all six directions
+    // held, with the largest weight multiples (no margins: the cap). A grasp below the bar even
+    // so is below it. The parts are decided cheapest first: Q1's bound, Q1 (a few small
+    // hulls), the squeezed hold test (six conic programs), then the simulation.
+    let at_most = |q1: f64| touching.judgement(params, 6, &[], q1).better_than(bar);
+    if !at_most(f64::INFINITY) {
         return Ok(Screened::Below);
     }
-    let wrenches = verdict.wrenches(params);
-    if !q1_may_rank_above(&verdict, params, bar, probes, &wrenches) {
+    let wrenches = touching.wrenches(params);
+    let largest = wrenches.iter().map(|w| w.norm()).fold(0.0, f64::max);
+    if !at_most(q1::upper_bound(&wrenches, probes) + q1::JOGGLE_SLACK * largest) {
         return Ok(Screened::Below);
     }
     let q1 = q1::epsilon_and_probes(&wrenches)?;
+    if !at_most(q1.0) {
+        return Ok(Screened::Below);
+    }
+    let verdict = touching.squeezed(robot, cfg, params)?;
     if !verdict.judgement(params, 6, q1.0).better_than(bar) {
         return Ok(Screened::Below);
     }
@@ -63,25 +71,4 @@ pub fn evaluate_against(
     }
     let evaluation = verdict.evaluation(robot, params, simulated, q1)?;
     Ok(Screened::Evaluated(Box::new(evaluation)))
-}
-
-/// Whether the grasp of `verdict` may rank above `bar` by its Q1: always when Q1 does not decide
-/// (it ranks above with the worst Q1), else when the bound on its Q1 along `probes` exceeds
-/// the bar's.
-fn q1_may_rank_above(
-    verdict: &Verdict,
-    params: &EvaluationParams,
-    bar: &Judgement,
-    probes: &[Vector6<f64>],
-    wrenches: &[Vector6<f64>],
-) -> bool {
-    if verdict
-        .judgement(params, 6, f64::NEG_INFINITY)
-        .better_than(bar)
-    {
-        return true;
-    }
-    let largest = wrenches.iter().map(|w| w.norm()).fold(0.0, f64::max);
-    // Ranking above needs `q1 > bar.q1`.
-    q1::upper_bound(wrenches, probes) + q1::JOGGLE_SLACK * largest > bar.q1
 }

@@ -78,7 +78,18 @@ pub struct Closer<'a> {
     /// Per link, the object triangle nearest to its hull at the last round's check: the next
     /// check starts from it ([`ObjectShape::distance_within_from`]; the same distances).
     nearest: Vec<Cell<Option<u32>>>,
+    /// Per link, the pose of its last search and the distance found then (the reach when it
+    /// was beyond): a link that cannot have come within the gap since is not searched again
+    /// ([`distance`](Self::distance)).
+    measured: Vec<Cell<Option<Measured>>>,
 }
+
+/// A link's pose at a search and the distance found (m).
+type Measured = (Isometry3<f64>, f64);
+
+/// What [`Closer::distance`] allows for rounding in the bound from a link's last
+/// measurement, m.
+const MEASURED_MARGIN: f64 = 1e-7;
 
 /// A joint variable moves its links at least this share of their speed toward the object to
 /// count as closing.
@@ -101,6 +112,7 @@ impl<'a> Closer<'a> {
         Closer {
             moved: moved_links(robot),
             nearest: vec![Cell::new(None); robot.links.len()],
+            measured: vec![Cell::new(None); robot.links.len()],
             robot,
             object,
             pairs,
@@ -325,20 +337,35 @@ impl<'a> Closer<'a> {
     }
 
     /// The smallest distance between the object and the links moved by `k`, m, when it is
-    /// within twice the contact gap; infinite when it is farther (the stage only compares it
-    /// with the gap).
+    /// within the contact gap; beyond the gap, some figure beyond it (the stage only compares
+    /// it with the gap and its half).
+    ///
+    /// A link measured at distance `d` (or beyond the search's reach, `d` the reach) and moved
+    /// by at most `m` since ([`ConvexHull::displacement`](crate::model::robot::ConvexHull::displacement)) is still farther than `d - m`: when
+    /// that is beyond the gap, that bound stands for its distance, with no search. A finger
+    /// closing from afar is searched a few times on its way, not at every step (the checks
+    /// were a sixth of a Shadow plan's time, `perf record`). The stops are the same: every
+    /// comparison with the gap comes out as the distance's would.
     fn distance(&self, poses: &[Isometry3<f64>], k: usize) -> f64 {
-        let reach = 2.0 * self.settings.contact_gap;
+        let gap = self.settings.contact_gap;
+        let reach = 2.0 * gap;
         self.moved[k]
             .iter()
             .filter_map(|&l| {
                 let hull = self.robot.links[l].hull.as_ref()?;
+                if let Some((at, d)) = self.measured[l].get() {
+                    let bound = d - hull.displacement(&at, &poses[l]) - MEASURED_MARGIN;
+                    if bound > gap {
+                        return Some(bound);
+                    }
+                }
                 let mut nearest = self.nearest[l].get();
                 let distance =
                     self.object
                         .distance_within_from(hull, &poses[l], reach, &mut nearest);
                 self.nearest[l].set(nearest);
-                distance
+                self.measured[l].set(Some((poses[l], distance.unwrap_or(reach))));
+                Some(distance.unwrap_or(f64::INFINITY))
             })
             .fold(f64::INFINITY, f64::min)
     }
