@@ -8,7 +8,9 @@
 //! inside `conv(W)`: the smallest wrench (in this norm) that the grasp cannot resist when the
 //! normal forces sum to 1 N. It is 0 when the origin is not inside the hull, and 0 for
 //! degenerate sets (fewer than 7 wrenches, or all in a hyperplane): such grasps cannot resist
-//! some wrench. The hull is computed by Qhull (the `qhull` crate).
+//! some wrench. The hulls are computed by Qhull (the `qhull` crate), of a subset of `W` grown
+//! until its facet nearest the origin is one of `conv(W)`'s (`grown_hull`): some dozens of
+//! wrenches of a few hundred, and the same Q1.
 
 use nalgebra::{Matrix6, Point3, Unit, Vector3, Vector6};
 
