@@ -188,9 +188,9 @@ fn touching_samples(
     let mut pieces: Vec<[Point3<f64>; 3]> = Vec::new();
     let mut closest: Option<(f64, Sample)> = None;
     // The triangles are taken last first, each split depth first before the next: the order
-    // the pieces (and so the samples) come in. Only those whose box meets the hull's are
-    // taken (collecting all of them, per link and evaluation, was a third of the contact
-    // set's time).
+    // the pieces (and so the samples) come in. Only those (and pieces) whose box meets the
+    // hull's are taken (collecting all of them, per link and evaluation, was a third of the
+    // contact set's time).
     let meets = |tri: &[Point3<f64>; 3]| {
         let (tlo, thi) = bounds(tri);
         !(tlo.iter().zip(hi.iter()).any(|(a, b)| a > b)
@@ -202,11 +202,8 @@ fn touching_samples(
         .filter(meets);
     let mut stack: Vec<[Point3<f64>; 3]> = Vec::new();
     while let Some(tri) = stack.pop().or_else(|| next.next()) {
-        if !meets(&tri) {
-            continue;
-        }
         if longest_edge(&tri) > split_length {
-            stack.extend(bisect(tri));
+            stack.extend(bisect(tri).into_iter().filter(meets));
             continue;
         }
         let [a, b, c] = tri;

@@ -145,6 +145,10 @@ fn grown_hull(wrenches: &[Vector6<f64>]) -> Result<Vec<Facet>, Q1Error> {
             return nearest_facets(wrenches);
         }
         let facets = nearest_facets(&subset)?;
+        let supports = |f: &Facet| support(&f.normal).1 <= f.distance + beyond;
+        if facets.first().is_none_or(supports) {
+            return Ok(facets);
+        }
         let mut grown = false;
         for facet in &facets {
             let (i, value) = support(&facet.normal);
@@ -152,12 +156,6 @@ fn grown_hull(wrenches: &[Vector6<f64>]) -> Result<Vec<Facet>, Q1Error> {
                 in_subset[i] = true;
                 grown = true;
             }
-        }
-        let nearest = facets
-            .first()
-            .map(|f| support(&f.normal).1 <= f.distance + beyond);
-        if nearest.unwrap_or(true) {
-            return Ok(facets);
         }
         if !grown {
             // Beyond the nearest facet, yet in the subset: rounding; the full hull decides.

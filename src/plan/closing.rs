@@ -153,7 +153,7 @@ impl<'a> Closer<'a> {
         let own: Vec<f64> = (0..self.robot.dofs.len())
             .map(|k| self.closing_direction(&cfg, &here, k, &closest_of))
             .collect();
-        let neighbour = parallel_neighbours(self.robot, &link_poses(self.robot, &cfg));
+        let neighbour = parallel_neighbours(self.robot, &here);
         let mut report: Vec<DofClosing> = Vec::with_capacity(own.len());
         for k in 0..own.len() {
             let (direction, after) = Self::resolve(k, &own, &neighbour);
@@ -341,8 +341,10 @@ impl<'a> Closer<'a> {
     /// it with the gap and its half).
     ///
     /// A link measured at distance `d` (or beyond the search's reach, `d` the reach) and moved
-    /// by at most `m` since ([`ConvexHull::displacement`](crate::model::robot::ConvexHull::displacement)) is still farther than `d - m`: when
-    /// that is beyond the gap, that bound stands for its distance, with no search. A finger
+    /// by at most `m` since
+    /// ([`ConvexHull::displacement`](crate::model::robot::ConvexHull::displacement)) is still
+    /// farther than `d - m`: when that is beyond the gap, that bound stands for its distance,
+    /// with no search. A finger
     /// closing from afar is searched a few times on its way, not at every step (the checks
     /// were a sixth of a Shadow plan's time, `perf record`). The stops are the same: every
     /// comparison with the gap comes out as the distance's would.

@@ -73,6 +73,16 @@ fn pose_near_a_vertex(
     (pose, axis)
 }
 
+/// `mesh` as parry's own triangle mesh, built with the flags `ObjectShape` uses: the reference
+/// the pruned searches are checked against.
+fn parry_mesh(mesh: &TriMesh) -> parry3d_f64::shape::TriMesh {
+    use parry3d_f64::shape::{TriMesh as ParryTriMesh, TriMeshFlags};
+    let flags = TriMeshFlags::MERGE_DUPLICATE_VERTICES
+        | TriMeshFlags::DELETE_DEGENERATE_TRIANGLES
+        | TriMeshFlags::ORIENTED;
+    ParryTriMesh::with_flags(mesh.vertices.clone(), mesh.triangles.clone(), flags).unwrap()
+}
+
 fn cube_hull(half: f64) -> ConvexHull {
     ConvexHull::from_points(&box_mesh([-half; 3], [half; 3]).vertices).unwrap()
 }
@@ -124,14 +134,9 @@ fn an_initial_pose_in_collision_is_an_error() {
 /// searches need not visit the same one) below the reach, `None` beyond it, 0 for a crossing.
 #[test]
 fn the_bounded_distance_is_parrys_distance() {
-    use parry3d_f64::shape::{TriMesh as ParryTriMesh, TriMeshFlags};
     let mesh = wine_glass();
     let object = ObjectShape::new(&mesh).unwrap();
-    let flags = TriMeshFlags::MERGE_DUPLICATE_VERTICES
-        | TriMeshFlags::DELETE_DEGENERATE_TRIANGLES
-        | TriMeshFlags::ORIENTED;
-    let reference =
-        ParryTriMesh::with_flags(mesh.vertices.clone(), mesh.triangles.clone(), flags).unwrap();
+    let reference = parry_mesh(&mesh);
     let robot = barrett();
     let link = robot.links.iter().find(|l| l.name == "distal_1").unwrap();
     let hull = link.hull.as_ref().unwrap();
@@ -188,14 +193,9 @@ fn the_bounded_distance_is_parrys_distance() {
 #[test]
 fn the_pruned_closest_points_are_parrys() {
     use parry3d_f64::query::ClosestPoints;
-    use parry3d_f64::shape::{TriMesh as ParryTriMesh, TriMeshFlags};
     let mesh = mug();
     let object = ObjectShape::new(&mesh).unwrap();
-    let flags = TriMeshFlags::MERGE_DUPLICATE_VERTICES
-        | TriMeshFlags::DELETE_DEGENERATE_TRIANGLES
-        | TriMeshFlags::ORIENTED;
-    let reference =
-        ParryTriMesh::with_flags(mesh.vertices.clone(), mesh.triangles.clone(), flags).unwrap();
+    let reference = parry_mesh(&mesh);
     let robot = barrett();
     let hulls = hulls_of(&robot);
     let mut rng = common::TestRng::new(31);
