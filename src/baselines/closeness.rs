@@ -32,8 +32,8 @@ use crate::model::mesh::SurfaceSamples;
 use crate::model::robot::Robot;
 use crate::plan::control::Control;
 use crate::plan::iterate::Iterate;
+use crate::plan::outcome::Outcome;
 use crate::plan::pipeline::{self, Driver, PlanError};
-use crate::plan::planner::Outcome;
 use crate::plan::selection::Judge;
 use crate::plan::setup::Setup;
 

@@ -262,7 +262,10 @@ impl SummaryRow {
 
     /// Whether the scene was planned to its end (converged or at its iteration limit).
     pub fn succeeded(&self) -> bool {
-        matches!(self.status.as_str(), "converged" | "max_iterations")
+        matches!(
+            self.status.as_str(),
+            "converged" | "max_iterations" | "judged"
+        )
     }
 }
 

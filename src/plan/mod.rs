@@ -1,8 +1,8 @@
 //! From a scene to a chosen grasp: everything prepared once ([`setup`]) within a memory
 //! budget ([`memory`]), the approaches of the
 //! multi-start search ([`approach`]), the driver of the SQP through the continuation
-//! ([`planner`]), the closing of the fingers ([`closing`]), which stage's grasp to keep
-//! ([`selection`]), the local search after the plan ([`refine`]), the whole run
+//! ([`planner`]) and what a plan produced ([`outcome`]), the closing of the fingers
+//! ([`closing`]), which stage's grasp to keep ([`selection`]), the local search after the plan ([`refine`]), the whole run
 //! ([`pipeline`]) and the result file it writes ([`report`]).
 
 pub mod approach;
@@ -10,6 +10,7 @@ pub mod closing;
 pub mod control;
 pub mod iterate;
 pub mod memory;
+pub mod outcome;
 pub mod pipeline;
 pub mod placement;
 pub mod planner;

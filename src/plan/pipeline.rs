@@ -16,7 +16,8 @@ use crate::model::robot::posture::PostureError;
 use crate::plan::approach::{self, Attempt};
 use crate::plan::control::Control;
 use crate::plan::iterate::Iterate;
-use crate::plan::planner::{Outcome, Phases, PlanInput, Planner, Status};
+use crate::plan::outcome::{Outcome, Phases, Status};
+use crate::plan::planner::{PlanInput, Planner};
 use crate::plan::refine::refine;
 use crate::plan::report::PlanReport;
 use crate::plan::selection::Judge;
@@ -248,7 +249,15 @@ pub fn plan_sqp<O: Objective>(
 ) -> Result<Outcome, PlanError> {
     let count = setup.scene.search.approaches;
     if count <= 1 {
-        return plan_from(setup, &setup.initial, objective(), judge, control, observer);
+        return plan_from(
+            setup,
+            &setup.initial,
+            objective(),
+            judge,
+            None,
+            control,
+            observer,
+        );
     }
     let clock = Instant::now();
     let approaches = approach::approaches(
@@ -262,9 +271,8 @@ pub fn plan_sqp<O: Objective>(
     let mut attempts: Vec<Attempt> = Vec::new();
     let mut best: Option<(usize, Outcome)> = None;
     let mut interrupted = false;
-    let (mut reported, mut iterations, mut total_time, mut kernel_time) =
-        (0, 0, Duration::ZERO, Duration::ZERO);
-    let mut phases = Phases::default();
+    let mut reported = 0;
+    let mut totals = SearchTotals::default();
     for (k, approach) in approaches.iter().enumerate() {
         let mut opening = best
             .as_ref()
@@ -280,11 +288,18 @@ pub fn plan_sqp<O: Objective>(
             reported = it.iteration;
             observer(&it);
         };
+        // An exhaustive search plans every approach through; otherwise one that stops improving
+        // below the best so far is given up (`selection::continuation_done`).
+        let bar = match &best {
+            Some((b, _)) if !setup.scene.search.exhaustive => Some(attempts[*b].judgement),
+            _ => None,
+        };
         let mut outcome = plan_from(
             setup,
             &approach.initial,
             objective(),
             judge,
+            bar,
             control,
             &mut numbered,
         )?;
@@ -295,10 +310,7 @@ pub fn plan_sqp<O: Objective>(
             Some(c) => outcome.candidates[c].judgement,
             None => judge(&outcome.configuration),
         };
-        iterations += outcome.iterations;
-        total_time += outcome.total_time;
-        kernel_time += outcome.kernel_time;
-        phases.add(&outcome.phases);
+        totals.add(&outcome);
         attempts.push(Attempt {
             label: approach.label,
             initial: approach.initial.clone(),
@@ -324,13 +336,36 @@ pub fn plan_sqp<O: Objective>(
     }
     outcome.chosen_approach = Some(chosen);
     outcome.approaches = attempts;
-    outcome.iterations = iterations;
-    outcome.total_time = total_time;
-    outcome.kernel_time = kernel_time;
-    outcome.phases = phases;
-    outcome.phases.search = search;
-    outcome.total_time += search;
+    totals.set(&mut outcome, search);
     Ok(outcome)
+}
+
+/// What the search's approaches took together: the kept outcome reports the whole search.
+#[derive(Default)]
+struct SearchTotals {
+    iterations: usize,
+    total_time: Duration,
+    kernel_time: Duration,
+    phases: Phases,
+}
+
+impl SearchTotals {
+    fn add(&mut self, outcome: &Outcome) {
+        self.iterations += outcome.iterations;
+        self.total_time += outcome.total_time;
+        self.kernel_time += outcome.kernel_time;
+        self.phases.add(&outcome.phases);
+    }
+
+    /// Sets the kept `outcome`'s counts to the whole search's, `search` (the approaches' own
+    /// construction) included.
+    fn set(self, outcome: &mut Outcome, search: Duration) {
+        outcome.iterations = self.iterations;
+        outcome.total_time = self.total_time + search;
+        outcome.kernel_time = self.kernel_time;
+        outcome.phases = self.phases;
+        outcome.phases.search = search;
+    }
 }
 
 /// The log's note as approach `k` (from 0) of `count` starts: the best grasp so far.
@@ -351,12 +386,14 @@ fn opening_note(k: usize, count: usize, label: &str, best: &Attempt) -> String {
     )
 }
 
-/// One plan from `initial`: the SQP through the continuation, then the closing stage.
+/// One plan from `initial`: the SQP through the continuation, then the closing stage; `bar`
+/// is the best grasp of the search's earlier approaches ([`PlanInput::bar`]).
 fn plan_from<O: Objective>(
     setup: &Setup,
     initial: &Configuration,
     objective: O,
     judge: Judge,
+    bar: Option<Judgement>,
     control: &Control,
     observer: &mut dyn FnMut(&Iterate),
 ) -> Result<Outcome, PlanError> {
@@ -379,6 +416,7 @@ fn plan_from<O: Objective>(
         object_points: &setup.object_samples.points,
         object_normals: &setup.object_samples.normals,
         judge: setup.scene.closing.keep_best.then_some(judge),
+        bar,
     };
     Ok(Planner::new(input, params.clone(), problem).run(control, observer))
 }

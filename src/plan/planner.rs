@@ -3,7 +3,7 @@
 //! is reported per accepted step; the run ends in an [`Outcome`].
 
 use std::thread::{Scope, ScopedJoinHandle};
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use nalgebra::{Point3, Vector3};
 
@@ -12,12 +12,12 @@ use crate::ipcc::kernel::Structure;
 use crate::ipcc::problem::{BarrierSettings, GraspProblem, Objective, State};
 use crate::ipcc::sqp::{merit, min, Point, Progress, Sqp, SqpSettings, SqpState};
 use crate::ipcc::wrench::{contact_forces, WrenchDirections};
+use crate::judge::Judgement;
 use crate::model::kinematics::Configuration;
-use crate::plan::approach::Attempt;
 use crate::plan::closing::{Closer, ClosingSettings, DofClosing};
 use crate::plan::control::Control;
 use crate::plan::iterate::{ContactForce, Iterate};
-use crate::plan::refine::Refinement;
+use crate::plan::outcome::{KernelStage, Outcome, Phases, Status};
 use crate::plan::selection::{self, Candidate, Judge};
 
 /// Contact forces are reported at object samples whose normalised contact strength is at least
@@ -41,114 +41,10 @@ pub struct PlanParams {
     pub closing: Option<ClosingSettings>,
     /// The stall test; `None` switches it off.
     pub stall: Option<Stall>,
-}
-
-/// How a plan ended.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Status {
-    /// The step or the merit decrease vanished at the last alpha of the continuation.
-    Converged,
-    MaxIterations,
-    /// Stopped by the caller (Ctrl-C) at the end of an iteration.
-    Interrupted,
-    /// The QP subproblem could not be solved, or the problem lost feasibility; the message
-    /// says why.
-    Failed(String),
-}
-
-impl Status {
-    pub fn name(&self) -> &'static str {
-        match self {
-            Status::Converged => "converged",
-            Status::MaxIterations => "max_iterations",
-            Status::Interrupted => "interrupted",
-            Status::Failed(_) => "failed",
-        }
-    }
-
-    /// The plan ran to its end (converged or at its iteration limit), neither interrupted
-    /// nor failed.
-    pub fn is_finished(&self) -> bool {
-        matches!(self, Status::Converged | Status::MaxIterations)
-    }
-}
-
-/// The outcome of a plan.
-#[derive(Clone, Debug)]
-pub struct Outcome {
-    pub status: Status,
-    pub iterations: usize,
-    pub initial: Configuration,
-    pub configuration: Configuration,
-    /// `Q_inf` at the start and at the end, both with the first alpha, paper units.
-    pub q_inf_initial: f64,
-    pub q_inf_final: f64,
-    /// `Q_inf` at the end with the last alpha of the continuation.
-    pub q_inf_final_alpha: f64,
-    pub alpha_final: f64,
-    /// The kernel evaluator that was used.
-    pub kernel_method: String,
-    /// Every alpha stage of the continuation with the kernel evaluator it used (`auto`
-    /// picks per stage), in order.
-    pub kernel_stages: Vec<KernelStage>,
-    /// What the closing stage did to each joint variable (empty when it did not run), and in
-    /// how many rounds.
-    pub closing: Vec<DofClosing>,
-    pub closing_rounds: usize,
-    /// Every stage end, closed and judged, when the plan had a judge ([`crate::plan::selection`]),
-    /// and the one kept (the `configuration` above).
-    pub candidates: Vec<Candidate>,
-    pub chosen: Option<usize>,
-    /// Every approach of a multi-start search ([`crate::plan::approach`]) and the one whose grasp is
-    /// reported; empty for a single start.
-    pub approaches: Vec<Attempt>,
-    pub chosen_approach: Option<usize>,
-    /// What the refinement stage did ([`crate::plan::refine`]); `None` when it did not run.
-    pub refinement: Option<Refinement>,
-    pub total_time: Duration,
-    pub kernel_time: Duration,
-    /// How `total_time` divides (an SQP planner's; zero for the annealing).
-    pub phases: Phases,
-}
-
-/// One alpha stage and the kernel evaluator that computed it.
-#[derive(Clone, Debug, PartialEq)]
-pub struct KernelStage {
-    /// Kernel width, m^2.
-    pub alpha: f64,
-    /// [`crate::ipcc::kernel::KernelEvaluator::name`] (`auto:grid`, `brute`, ...).
-    pub method: String,
-}
-
-/// Where a plan's wall time went (`grasp-viz bench grasp` splits a grasp's time by it).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Phases {
-    /// The SQP's steps (Algorithm 2), the kernel sums in them, and its restarts between stages.
-    pub sqp: Duration,
-    /// What closing and judging the stage ends added: they run beside the SQP, so this is the
-    /// time the SQP waited for them (its thread's, not theirs).
-    pub stage_ends: Duration,
-    /// Closing the fingers at the end of the run.
-    pub closing: Duration,
-    /// Judging the final grasp and keeping the best stage end.
-    pub selection: Duration,
-    /// Making the search's approaches ([`crate::plan::approach`]).
-    pub search: Duration,
-    /// The collision figures and the evaluation of the kept grasp, when it was not judged
-    /// before ([`crate::plan::pipeline::plan`]).
-    pub evaluation: Duration,
-}
-
-impl Phases {
-    /// The sum, phase by phase.
-    pub fn add(&mut self, other: &Phases) {
-        self.sqp += other.sqp;
-        self.stage_ends += other.stage_ends;
-        self.closing += other.closing;
-        self.selection += other.selection;
-        self.search += other.search;
-        self.evaluation += other.evaluation;
-    }
+    /// End the SQP before the last alpha once the judged stage ends say the rest of the
+    /// continuation would not change the outcome ([`selection::continuation_done`]); only
+    /// with a judge.
+    pub stop_early: bool,
 }
 
 /// What the planner needs besides the problem: the data an iterate reports.
@@ -161,6 +57,9 @@ pub struct PlanInput<'a> {
     /// Ranks closed grasps; with one (and the closing stage on), the fingers are closed at the
     /// end of every alpha stage and the best grasp is kept ([`crate::plan::selection`]).
     pub judge: Option<Judge<'a>>,
+    /// The best grasp of the search's earlier approaches, if any: a plan that has stopped
+    /// improving below it ends early ([`selection::continuation_done`]).
+    pub bar: Option<Judgement>,
 }
 
 /// The planner for an objective (the paper's is [`crate::ipcc::problem::QInf`]).
@@ -275,9 +174,8 @@ impl<'a, O: Objective> Planner<'a, O> {
         };
         run.stage_started(self.continuation.alpha(), self.problem.objective.method());
         std::thread::scope(|scope| self.run_stages(&mut state, &mut run, control, observer, scope));
-        let finished = matches!(run.status, Status::Converged | Status::MaxIterations);
         let (cfg, closing) = match self.params.closing {
-            Some(settings) if finished => {
+            Some(settings) if run.status.is_finished() => {
                 run.notes.push("closing the fingers".into());
                 let clock = Instant::now();
                 let (cfg, closing) =
@@ -354,12 +252,25 @@ impl<'a, O: Objective> Planner<'a, O> {
             match next {
                 Next::Continue => {}
                 Next::AdvanceAlpha => {
-                    if let Some(job) = self.judge_stage_end(state, run, scope) {
-                        if let Some(previous) = judging.replace(job) {
-                            let candidate = joined(previous, &mut run.phases);
-                            run.record_stage_end(candidate);
+                    // The stage end before this one is judged by now (or soon): with it, the
+                    // judged stage ends may say that the continuation is done, and the final
+                    // closing then judges this stage's end.
+                    if let Some(previous) = judging.take() {
+                        let candidate = joined(previous, &mut run.phases);
+                        run.record_stage_end(candidate);
+                        let bar = self.input.bar.as_ref();
+                        if self.params.stop_early
+                            && selection::continuation_done(&run.candidates, bar)
+                        {
+                            run.notes.push(
+                                "the judged stage ends have stopped improving: the SQP ends here"
+                                    .into(),
+                            );
+                            run.status = Status::Judged;
+                            break;
                         }
                     }
+                    judging = self.judge_stage_end(state, run, scope);
                     next_stage = true;
                 }
                 Next::Stop(status) => {

@@ -40,7 +40,7 @@ use crate::model::scene::RefineSpec;
 use crate::plan::closing::{Closer, ClosingSettings, DofClosing};
 use crate::plan::control::Control;
 use crate::plan::iterate::{GraspKind, Iterate, JudgedGrasp};
-use crate::plan::planner::{Outcome, Status};
+use crate::plan::outcome::{Outcome, Status};
 use crate::plan::setup::Setup;
 use crate::util::rng::normal;
 

@@ -12,7 +12,7 @@ use crate::model::robot::{AllowReason, Robot};
 use crate::model::scene::Scene;
 use crate::plan::closing::Stop;
 use crate::plan::iterate::{GraspKind, JudgedGrasp};
-use crate::plan::planner::Outcome;
+use crate::plan::outcome::Outcome;
 use crate::plan::refine::Refinement;
 use crate::plan::setup::Setup;
 
@@ -325,7 +325,7 @@ pub struct Timing {
     pub phases: PhaseSeconds,
 }
 
-/// [`crate::plan::planner::Phases`] in seconds.
+/// [`crate::plan::outcome::Phases`] in seconds.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct PhaseSeconds {
     pub search_s: f64,
@@ -493,7 +493,7 @@ impl PlanReport {
             method: scene.method.name().to_string(),
             status: outcome.status.name().to_string(),
             failure: match &outcome.status {
-                crate::plan::planner::Status::Failed(why) => Some(why.clone()),
+                crate::plan::outcome::Status::Failed(why) => Some(why.clone()),
                 _ => None,
             },
             iterations: outcome.iterations,

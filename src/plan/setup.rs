@@ -281,6 +281,7 @@ pub fn plan_params(scene: &Scene) -> PlanParams {
             step: scene.closing.step,
             contact_gap: scene.closing.contact_gap,
         }),
+        stop_early: scene.closing.stop_early,
     }
 }
 

@@ -87,7 +87,10 @@ fn the_default_scene_ends_in_a_touching_grasp() {
     let setup = setup("barrett_mug.toml", 0.005, 300);
     let report = plan(&setup, &Control::new(), &mut |_| {}).unwrap();
     assert!(
-        report.status == "converged" || report.status == "max_iterations",
+        matches!(
+            report.status.as_str(),
+            "converged" | "max_iterations" | "judged"
+        ),
         "{}",
         report.status
     );

@@ -6,7 +6,7 @@ use grasp_viz::baselines::plan;
 use grasp_viz::judge::{Judgement, AMPLE_MULTIPLE, MULTIPLE_TIE};
 use grasp_viz::model::scene::Scene;
 use grasp_viz::plan::control::Control;
-use grasp_viz::plan::selection::{best, Candidate};
+use grasp_viz::plan::selection::{best, continuation_done, Candidate, ABANDON_AFTER};
 use grasp_viz::plan::setup::Setup;
 
 /// A judgement of a grasp in form closure on all three of three fingers.
@@ -121,7 +121,6 @@ fn form_closure_ranks_above_envelopment_and_margins() {
     assert!(!by_friction_only(gripped).is_enough());
     assert!(!caged.is_enough(), "form closure alone does not envelop");
 }
-
 #[test]
 fn the_best_stage_end_is_kept_and_the_later_of_equals() {
     assert_eq!(best(&[]), None);
@@ -130,6 +129,82 @@ fn the_best_stage_end_is_kept_and_the_later_of_equals() {
     assert_eq!(best(&list), Some(3));
     let list = candidates(&[judgement(6, 9.0, 0.1), judgement(2, 0.0, 0.0)]);
     assert_eq!(best(&list), Some(0));
+}
+
+/// The continuation is done once the best stage end is enough and one after it ranked no
+/// higher (not while the best is the latest, nor while it is not enough), or once it has
+/// stopped improving below the bar of the search's earlier approaches for `ABANDON_AFTER`
+/// stage ends.
+#[test]
+fn the_continuation_is_done_when_the_judged_grasp_stops_improving() {
+    let enough = judgement(6, 900.0, 0.3);
+    let weaker = judgement(6, 900.0, 0.2);
+    let short = judgement(5, 900.0, 0.5);
+    let done = |list: &[Judgement], bar: Option<Judgement>| {
+        continuation_done(&candidates(list), bar.as_ref())
+    };
+    assert!(!done(&[], None));
+    assert!(!done(&[enough], None));
+    assert!(done(&[enough, weaker], None));
+    assert!(done(&[short, enough, short], None));
+    assert!(!done(&[weaker, enough], None), "still improving");
+    assert!(
+        !done(&[enough, enough], None),
+        "a tie keeps the later, which has none after it"
+    );
+    let friction_only = by_friction_only(enough);
+    assert!(!done(&[friction_only, short, short, short], None));
+    // Below a bar: given up after ABANDON_AFTER stage ends without improvement.
+    let bar = Some(enough);
+    let mut stuck = vec![by_friction_only(weaker); 1 + ABANDON_AFTER];
+    stuck[0] = friction_only;
+    assert!(done(&stuck, bar));
+    assert!(!done(&stuck[..ABANDON_AFTER], bar));
+    assert!(!done(&stuck, None), "no bar, no giving up");
+    assert!(
+        !done(&stuck, Some(short)),
+        "a plan above the bar goes on until it is enough"
+    );
+    let mut rising = stuck.clone();
+    rising.push(by_friction_only(judgement(6, 900.0, 0.4)));
+    assert!(!done(&rising, bar), "it improved at its last stage end");
+}
+
+/// Ending the SQP early changes no stage end: the stopped plan's are
+/// the first of the full plan's, to the bit (its last, the final closing, is the full plan's
+/// stage end at the same iteration), and the grasp it keeps holds.
+#[test]
+fn a_plan_that_stops_early_judges_the_full_plans_first_stage_ends() {
+    let plan_with = |stop: bool| {
+        let mut scene = Scene::load(&common::repo().join("scenes/barrett_mug.toml")).unwrap();
+        scene.search.approaches = 1;
+        scene.refine.states = 0;
+        scene.closing.stop_early = stop;
+        let setup = Setup::load(scene).unwrap();
+        plan(&setup, &Control::new(), &mut |_| {}).unwrap()
+    };
+    let (stopped, full) = (plan_with(true), plan_with(false));
+    assert_eq!(stopped.status, "judged", "the mug's grasp holds early");
+    assert_ne!(full.status, "judged");
+    assert!(stopped.iterations < full.iterations);
+    let stage_ends = |r: &grasp_viz::plan::report::PlanReport| {
+        let s = r.selection.as_ref().expect("a selection section");
+        let ends: Vec<String> = s
+            .candidates
+            .iter()
+            .map(|c| serde_json::to_string(c).unwrap())
+            .collect();
+        (ends, s.chosen)
+    };
+    let ((stopped_ends, kept), (full_ends, _)) = (stage_ends(&stopped), stage_ends(&full));
+    assert!(stopped_ends.len() < full_ends.len());
+    assert_eq!(stopped_ends[..], full_ends[..stopped_ends.len()]);
+    assert_eq!(
+        stopped.selection.as_ref().unwrap().candidates[kept]
+            .judgement
+            .directions_held,
+        6
+    );
 }
 
 /// A short plan of the default scene through several alpha stages: every stage end is judged,
@@ -141,6 +216,8 @@ fn a_plan_reports_the_best_judged_stage_end() {
     scene.sampling.radius = 0.01;
     scene.solver.max_iterations = 24;
     scene.kernel.alpha_stage_iterations = 8;
+    // The kept stage end is the result (no refinement moves it on).
+    scene.refine.states = 0;
     let setup = Setup::load(scene).unwrap();
     let report = plan(&setup, &Control::new(), &mut |_| {}).unwrap();
     let selection = report.selection.as_ref().expect("a selection section");

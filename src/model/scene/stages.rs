@@ -35,6 +35,9 @@ pub struct ClosingSpec {
     /// Close the fingers at the end of every alpha stage too and keep the grasp the
     /// evaluation judges best (`plan::selection`).
     pub keep_best: bool,
+    /// With `keep_best`: end the SQP before the last alpha once the judged stage ends say the
+    /// rest would not change the outcome (`plan::selection::continuation_done`).
+    pub stop_early: bool,
 }
 
 /// The multi-start search of the SQP planners (`plan::approach`).
@@ -93,6 +96,7 @@ pub(super) struct ClosingFile {
     step: Option<f64>,
     contact_gap: Option<f64>,
     keep_best: Option<bool>,
+    stop_early: Option<bool>,
 }
 
 #[derive(Deserialize, Default)]
@@ -133,6 +137,7 @@ impl Check<'_> {
                 "m",
             )?,
             keep_best: c.keep_best.unwrap_or(true),
+            stop_early: c.stop_early.unwrap_or(true),
         })
     }
 
