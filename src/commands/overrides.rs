@@ -37,6 +37,12 @@ pub struct Overrides {
     /// the first that is enough (sets `search.exhaustive`).
     #[arg(long = "search-all")]
     pub search_all: bool,
+    /// The planner alone, as the paper runs it: from the scene's pose only
+    /// (`search.approaches = 1`), no closing stage and so no stage-end selection
+    /// (`closing.enabled = false`), no refinement (`refine.states = 0`). The annealing closes
+    /// the fingers in every state as part of its method; it only loses the refinement.
+    #[arg(long = "raw", conflicts_with_all = ["search_all", "refine_states"])]
+    pub raw: bool,
     /// The memory one plan may take, GiB (default 8; a batch shares it among its --jobs): a
     /// scene whose samples, support table or meshes would take more is refused before they
     /// are allocated.
@@ -57,6 +63,8 @@ pub enum OverrideError {
         value: f64,
         unit: &'static str,
     },
+    #[error("--raw runs the planner alone: it cannot be combined with {flag}")]
+    NotRaw { flag: &'static str },
     #[error("{flag} {value}: give a whole number from {min} to {max} ({why})")]
     OutOfRange {
         flag: &'static str,
@@ -121,6 +129,9 @@ impl Overrides {
         if self.search_all {
             args.push("--search-all".to_string());
         }
+        if self.raw {
+            args.push("--raw".to_string());
+        }
         args
     }
 
@@ -141,6 +152,19 @@ impl Overrides {
         if let Some(states) = self.refine_states {
             let why = "a bound on the refinement's time; 0 switches it off";
             count_flag("--refine-states", states, (0, MAX_REFINE_STATES), why)?;
+        }
+        if self.raw {
+            // The command line refuses these together; a caller building overrides may not.
+            if self.search_all {
+                return Err(OverrideError::NotRaw {
+                    flag: "--search-all",
+                });
+            }
+            if self.refine_states.is_some() {
+                return Err(OverrideError::NotRaw {
+                    flag: "--refine-states",
+                });
+            }
         }
         Ok(())
     }
@@ -181,6 +205,11 @@ impl Overrides {
         if self.search_all {
             scene.search.exhaustive = true;
         }
+        if self.raw {
+            scene.search.approaches = 1;
+            scene.closing.enabled = false;
+            scene.refine.states = 0;
+        }
         Ok(())
     }
 }
@@ -216,10 +245,52 @@ mod tests {
             method: Some(PlanMethod::Closeness),
             refine_states: Some(0),
             search_all: true,
+            raw: false,
             memory_budget: Some(1.5),
         };
         let args = std::iter::once("x".to_string()).chain(overrides.to_args());
         assert_eq!(Flags::parse_from(args).overrides, overrides);
         assert!(Overrides::default().to_args().is_empty());
+        let raw = Overrides {
+            raw: true,
+            ..Overrides::default()
+        };
+        let args = std::iter::once("x".to_string()).chain(raw.to_args());
+        assert_eq!(Flags::parse_from(args).overrides, raw);
+    }
+
+    #[test]
+    fn raw_runs_the_planner_alone_and_refuses_the_pipelines_flags() {
+        let raw = Overrides {
+            raw: true,
+            ..Overrides::default()
+        };
+        let mut scene =
+            Scene::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/barrett_mug.toml"))
+                .unwrap();
+        raw.apply(&mut scene).unwrap();
+        assert_eq!(scene.search.approaches, 1);
+        assert!(!scene.closing.enabled);
+        assert_eq!(scene.refine.states, 0);
+        for (extra, flag) in [
+            ("--search-all", "--search-all"),
+            ("--refine-states=4", "--refine-states"),
+        ] {
+            let args = ["x", "--raw", extra];
+            assert!(
+                Flags::try_parse_from(args).is_err(),
+                "{flag} with --raw parsed"
+            );
+        }
+        let both = Overrides {
+            search_all: true,
+            ..raw.clone()
+        };
+        assert_eq!(
+            both.check(),
+            Err(OverrideError::NotRaw {
+                flag: "--search-all"
+            })
+        );
     }
 }
