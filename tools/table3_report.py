@@ -7,7 +7,8 @@ selection, no refinement) and one without (the full pipeline), each checked in M
 (`tools/hold_in_mujoco.py --batch DIR`, which writes `<run>.physics.json` beside each result).
 Prints, per object, each planner's Q-inf (the paper's criterion, at the scene's alpha), Q1 and
 the directions held in MuJoCo, raw and full; then per planner and mode the totals: grasps held
-in all six directions in MuJoCo and by the project's own verdict, form closure, mean Q1, the
+in all six directions in MuJoCo and by the project's own verdict, how often the two agree,
+form closure, mean Q1, the
 objects where IPCC's Q-inf (and Q1) is at least the best baseline's, and the planning time.
 
     python3 tools/table3_report.py RAW_DIR FULL_DIR [--markdown OUT.md]
@@ -79,9 +80,10 @@ def table(raw, full):
     out.append("Each cell: Q-inf (m^2, the scene's alpha) / Q1 / directions held in MuJoCo (of 6).")
     out.append("")
     out.append(
-        "| planner | mode | MuJoCo 6/6 | verdict 6/6 | form closure | mean Q1 | planning (s) |"
+        "| planner | mode | MuJoCo 6/6 | verdict 6/6 | verdict agrees | form closure | mean Q1 "
+        "| planning (s) |"
     )
-    out.append("|---|---|---|---|---|---|---|")
+    out.append("|---|---|---|---|---|---|---|---|")
     for method in METHODS:
         for mode, runs in zip(MODES, (raw, full)):
             rows = [runs[(s, method)] for s in scenes if (s, method) in runs]
@@ -89,12 +91,13 @@ def table(raw, full):
                 continue
             held = sum(1 for r in rows if r["mujoco"] == 6)
             verdict = sum(1 for r in rows if r["verdict"] == 6)
+            agrees = sum(1 for r in rows if (r["verdict"] == 6) == (r["mujoco"] == 6))
             closure = sum(1 for r in rows if r["form_closure"])
             q1 = statistics.mean(r["q1"] for r in rows)
             seconds = sum(r["seconds"] for r in rows)
             out.append(
                 f"| {method} | {mode} | {held}/{len(rows)} | {verdict}/{len(rows)} | "
-                f"{closure}/{len(rows)} | {q1:.3f} | {seconds:.0f} |"
+                f"{agrees}/{len(rows)} | {closure}/{len(rows)} | {q1:.3f} | {seconds:.0f} |"
             )
     out.append("")
     for mode, runs in zip(MODES, (raw, full)):
