@@ -153,20 +153,15 @@ impl Overrides {
             let why = "a bound on the refinement's time; 0 switches it off";
             count_flag("--refine-states", states, (0, MAX_REFINE_STATES), why)?;
         }
-        if self.raw {
-            // The command line refuses these together; a caller building overrides may not.
-            if self.search_all {
-                return Err(OverrideError::NotRaw {
-                    flag: "--search-all",
-                });
-            }
-            if self.refine_states.is_some() {
-                return Err(OverrideError::NotRaw {
-                    flag: "--refine-states",
-                });
-            }
+        // The command line refuses these together; a caller building overrides may not.
+        let pipeline = [
+            (self.search_all, "--search-all"),
+            (self.refine_states.is_some(), "--refine-states"),
+        ];
+        match pipeline.iter().find(|&&(set, _)| set && self.raw) {
+            Some(&(_, flag)) => Err(OverrideError::NotRaw { flag }),
+            None => Ok(()),
         }
-        Ok(())
     }
 
     /// The memory budget of one plan ([`MemoryBudget`], `--memory-budget`).

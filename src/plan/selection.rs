@@ -49,9 +49,9 @@ pub fn continuation_done(candidates: &[Candidate], bar: Option<&Judgement>) -> b
     let Some(b) = best(candidates) else {
         return false;
     };
-    let (best, since) = (&candidates[b].judgement, candidates.len() - 1 - b);
-    (best.is_enough() && since >= 1)
-        || bar.is_some_and(|bar| bar.better_than(best) && since >= ABANDON_AFTER)
+    let (kept, since) = (&candidates[b].judgement, candidates.len() - 1 - b);
+    (kept.is_enough() && since >= 1)
+        || bar.is_some_and(|bar| bar.better_than(kept) && since >= ABANDON_AFTER)
 }
 
 /// Stage ends without improvement after which an approach below the search's best so far is
