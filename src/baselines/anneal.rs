@@ -302,6 +302,7 @@ fn outcome(
         // The annealing is a global search of its own.
         approaches: Vec::new(),
         chosen_approach: None,
+        scouted: 0,
         refinement: None,
         total_time,
         kernel_time: Duration::ZERO,

@@ -15,16 +15,21 @@ use nalgebra::{Isometry3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
 use crate::judge::Judgement;
 use crate::model::collision::ObjectShape;
 use crate::model::kinematics::{link_poses, Configuration};
+use crate::model::mesh::PrincipalAxes;
 use crate::model::robot::Robot;
 use crate::model::scene::MAX_APPROACHES;
+use crate::plan::placement;
 
 /// One approach: which rotation made it, and the initial configuration.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Approach {
-    /// What the rotation does, for the log and the result file (`"the scene's pose"`,
+    /// How the pose was made, for the log and the result file (`"the scene's pose"`,
     /// `"rolled 90 deg about the approach axis"`, ...).
-    pub label: &'static str,
+    pub label: String,
     pub initial: Configuration,
+    /// The judgement of the grasp closed at this pose before it was planned
+    /// ([`crate::plan::scout`]); `None` for the scene's pose, which is planned first unscouted.
+    pub scout: Option<Judgement>,
 }
 
 /// The rotation axes of the approaches, relative to the scene's approach.
@@ -81,10 +86,7 @@ pub fn approaches(
     let centre = hand_centre(robot, initial);
     let Some(a) = Unit::try_new(centre.coords, 1e-9) else {
         // The hand's centre is at the object's: no approach axis; only the scene's pose.
-        return vec![Approach {
-            label: ROTATIONS[0].0,
-            initial: initial.clone(),
-        }];
+        return vec![Approach::scene(initial)];
     };
     let side = side_axis(&a);
     let third = Unit::new_normalize(a.cross(&side));
@@ -93,10 +95,7 @@ pub fn approaches(
         .take(count)
         .filter_map(|&(label, axis, degrees)| {
             if degrees == 0.0 {
-                return Some(Approach {
-                    label,
-                    initial: initial.clone(),
-                });
+                return Some(Approach::scene(initial));
             }
             let axis = match axis {
                 Axis::Approach => a,
@@ -116,13 +115,81 @@ pub fn approaches(
                 gap,
                 object_size,
             )
-            .map(|initial| Approach { label, initial })
+            .map(|initial| Approach {
+                label: label.to_string(),
+                initial,
+                scout: None,
+            })
         })
         .collect()
 }
 
+impl Approach {
+    /// The scene's own pose, the search's first approach.
+    pub fn scene(initial: &Configuration) -> Approach {
+        Approach {
+            label: ROTATIONS[0].0.to_string(),
+            initial: initial.clone(),
+            scout: None,
+        }
+    }
+}
+
+/// The names of the principal axes, shortest first.
+const AXIS_NAMES: [&str; 3] = ["shortest", "middle", "longest"];
+
+/// The hand, with the scene's joint values, placed along the object's principal `axes` (the
+/// shape's own axes, [`PrincipalAxes`]): its approach axis along each axis, from either side,
+/// its spread axis (the one the fingers wrap round, [`placement`]) along each of the two
+/// others, either way: 24 poses, each slid in until its closest link is as far from the object
+/// as in the scene's `initial` pose. A plate is met face-on (the fingers round its rim) and
+/// edge-on (the fingers across its thickness), a bar across its length and from its end.
+/// None for a hand that automatic placement cannot read ([`placement::hand_frame`]); a pose
+/// that no slide clears is left out.
+pub fn along_axes(
+    robot: &Robot,
+    object: &ObjectShape,
+    object_size: f64,
+    axes: &PrincipalAxes,
+    initial: &Configuration,
+) -> Vec<Approach> {
+    let Ok(hand) = placement::hand_frame(robot, &initial.q) else {
+        return Vec::new();
+    };
+    let gap = clearance(robot, object, initial);
+    let mut poses = Vec::new();
+    for (i, a) in axes.axes.iter().enumerate() {
+        for (side, a) in [("negative", a.into_inner()), ("positive", -a.into_inner())] {
+            for (j, l) in axes.axes.iter().enumerate().filter(|&(j, _)| j != i) {
+                for (turn, l) in [("", l.into_inner()), (", turned over", -l.into_inner())] {
+                    let placed = placement::place_facing(
+                        robot,
+                        &hand,
+                        &initial.q,
+                        &a,
+                        &l,
+                        object,
+                        object_size,
+                        gap,
+                    );
+                    poses.extend(placed.map(|initial| Approach {
+                        label: format!(
+                            "along the {} axis from its {side} side, fingers round the {} \
+                             axis{turn}",
+                            AXIS_NAMES[i], AXIS_NAMES[j]
+                        ),
+                        initial,
+                        scout: None,
+                    }));
+                }
+            }
+        }
+    }
+    poses
+}
+
 /// The mean of the link hulls' vertex centroids at `cfg` (planning frame), m.
-fn hand_centre(robot: &Robot, cfg: &Configuration) -> Point3<f64> {
+pub fn hand_centre(robot: &Robot, cfg: &Configuration) -> Point3<f64> {
     let poses = link_poses(robot, cfg);
     let centroids: Vec<Vector3<f64>> = robot
         .links
@@ -217,8 +284,10 @@ pub fn place(
 /// One approach planned: where it started, how long it ran, how well its grasp holds.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Attempt {
-    pub label: &'static str,
+    pub label: String,
     pub initial: Configuration,
+    /// Its scout's judgement ([`Approach::scout`]).
+    pub scout: Option<Judgement>,
     /// Accepted SQP iterations of this approach's plan.
     pub iterations: usize,
     /// The grasp kept from it, and its judgement.

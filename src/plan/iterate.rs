@@ -105,7 +105,7 @@ pub enum GraspKind {
         kernel: String,
     },
     /// The grasp kept from approach `index` of the search (its `label`).
-    Approach { index: usize, label: &'static str },
+    Approach { index: usize, label: String },
     /// A state of the refinement that replaced the best before it (`state` from 1).
     Refined { state: usize },
 }

@@ -1,6 +1,6 @@
 //! From a scene to a chosen grasp: everything prepared once ([`setup`]) within a memory
 //! budget ([`memory`]), the approaches of the
-//! multi-start search ([`approach`]), the driver of the SQP through the continuation
+//! multi-start search ([`approach`]) and their ranking ([`scout`]), the driver of the SQP through the continuation
 //! ([`planner`]) and what a plan produced ([`outcome`]), the closing of the fingers
 //! ([`closing`]), which stage's grasp to keep ([`selection`]), the local search after the plan ([`refine`]), the whole run
 //! ([`pipeline`]) and the result file it writes ([`report`]).
@@ -16,5 +16,6 @@ pub mod placement;
 pub mod planner;
 pub mod refine;
 pub mod report;
+pub mod scout;
 pub mod selection;
 pub mod setup;

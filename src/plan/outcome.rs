@@ -76,6 +76,8 @@ pub struct Outcome {
     /// reported; empty for a single start.
     pub approaches: Vec<Attempt>,
     pub chosen_approach: Option<usize>,
+    /// The candidate approaches scouted after the scene's pose ([`crate::plan::scout`]).
+    pub scouted: usize,
     /// What the refinement stage did ([`crate::plan::refine`]); `None` when it did not run.
     pub refinement: Option<Refinement>,
     pub total_time: Duration,

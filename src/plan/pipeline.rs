@@ -12,14 +12,17 @@ use crate::ipcc::sqp::min;
 use crate::judge::screen::{evaluate_against, Screened};
 use crate::judge::{evaluate_grasp, Evaluation, EvaluationError, EvaluationParams, Judgement};
 use crate::model::kinematics::{link_poses, Configuration};
+use crate::model::mesh::PrincipalAxes;
 use crate::model::robot::posture::PostureError;
-use crate::plan::approach::{self, Attempt};
+use crate::model::scene::MAX_APPROACHES;
+use crate::plan::approach::{self, Approach, Attempt};
 use crate::plan::control::Control;
 use crate::plan::iterate::Iterate;
 use crate::plan::outcome::{Outcome, Phases, Status};
 use crate::plan::planner::{PlanInput, Planner};
 use crate::plan::refine::refine;
 use crate::plan::report::PlanReport;
+use crate::plan::scout;
 use crate::plan::selection::Judge;
 use crate::plan::setup::Setup;
 
@@ -259,24 +262,22 @@ pub fn plan_sqp<O: Objective>(
             observer,
         );
     }
-    let clock = Instant::now();
-    let approaches = approach::approaches(
-        &setup.robot,
-        &setup.object_shape,
-        setup.scene.object.size,
-        &setup.initial,
-        count,
-    );
-    let search = clock.elapsed();
+    // The scene's pose first; the other approaches are made and ranked only when its grasp is
+    // not enough (`search`: the time that takes).
+    let mut approaches = vec![Approach::scene(&setup.initial)];
+    let mut search = Duration::ZERO;
+    let mut scouted = 0;
     let mut attempts: Vec<Attempt> = Vec::new();
     let mut best: Option<(usize, Outcome)> = None;
     let mut interrupted = false;
     let mut reported = 0;
     let mut totals = SearchTotals::default();
-    for (k, approach) in approaches.iter().enumerate() {
+    let mut k = 0;
+    while k < approaches.len() {
+        let approach = &approaches[k];
         let mut opening = best
             .as_ref()
-            .map(|&(b, _)| opening_note(k, approaches.len(), approach.label, &attempts[b]));
+            .map(|&(b, _)| opening_note(k, count, &approach.label, &attempts[b]));
         // The viewer's timeline runs on through the approaches.
         let offset = reported;
         let mut numbered = |it: &Iterate| {
@@ -312,8 +313,9 @@ pub fn plan_sqp<O: Objective>(
         };
         totals.add(&outcome);
         attempts.push(Attempt {
-            label: approach.label,
+            label: approach.label.clone(),
             initial: approach.initial.clone(),
+            scout: approach.scout,
             iterations: outcome.iterations,
             grasp: outcome.configuration.clone(),
             judgement,
@@ -329,15 +331,42 @@ pub fn plan_sqp<O: Objective>(
         if interrupted || (judgement.is_enough() && !setup.scene.search.exhaustive) {
             break;
         }
+        if k == 0 {
+            let clock = Instant::now();
+            let ranked = scout::ranked(setup, judge, candidates(setup));
+            scouted = ranked.len();
+            approaches.extend(ranked.into_iter().take(count - 1));
+            search = clock.elapsed();
+        }
+        k += 1;
     }
     let (chosen, mut outcome) = best.expect("the scene's own pose is always the first approach");
     if interrupted {
         outcome.status = Status::Interrupted;
     }
     outcome.chosen_approach = Some(chosen);
+    outcome.scouted = scouted;
     outcome.approaches = attempts;
     totals.set(&mut outcome, search);
     Ok(outcome)
+}
+
+/// The search's candidates after the scene's pose: the scene's pose carried round the object,
+/// then the hand along the object's principal axes.
+fn candidates(setup: &Setup) -> Vec<Approach> {
+    let (robot, object, size) = (&setup.robot, &setup.object_shape, setup.scene.object.size);
+    let mut candidates = approach::approaches(robot, object, size, &setup.initial, MAX_APPROACHES);
+    candidates.remove(0);
+    if let Some(axes) = PrincipalAxes::of(&setup.object_samples.points) {
+        candidates.extend(approach::along_axes(
+            robot,
+            object,
+            size,
+            &axes,
+            &setup.initial,
+        ));
+    }
+    candidates
 }
 
 /// What the search's approaches took together: the kept outcome reports the whole search.

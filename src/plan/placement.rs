@@ -174,10 +174,30 @@ pub fn place_automatically(
     let a = Vector3::ith(short, 1.0);
     // With a cube every axis ties: take the next one for the spread.
     let l = Vector3::ith(if long == short { (short + 1) % 3 } else { long }, 1.0);
+    place_facing(robot, &hand, q, &a, &l, object, object_size, gap)
+        .ok_or_else(|| PlacementError::NoClearance(robot.name.clone()))
+}
+
+/// The hand of `robot` (read as `hand`) with joint values `q`, its approach axis turned to the
+/// unit vector `a` (it comes from `-a`, palm toward `+a`) and its spread axis to the unit
+/// vector `l` (perpendicular to `a`), slid along `a` through the object's centre until its
+/// closest link is `gap` from `object`; `None` when no slide clears it
+/// ([`approach::place`]).
+#[allow(clippy::too_many_arguments)]
+pub fn place_facing(
+    robot: &Robot,
+    hand: &HandFrame,
+    q: &[f64],
+    a: &Vector3<f64>,
+    l: &Vector3<f64>,
+    object: &ObjectShape,
+    object_size: f64,
+    gap: f64,
+) -> Option<Configuration> {
     let d = hand.approach.into_inner();
     let s = hand.spread.into_inner();
     let from = Matrix3::from_columns(&[d, s, d.cross(&s)]);
-    let to = Matrix3::from_columns(&[a, l, a.cross(&l)]);
+    let to = Matrix3::from_columns(&[*a, *l, a.cross(l)]);
     let rotation = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(
         to * from.transpose(),
     ));
@@ -193,5 +213,4 @@ pub fn place_automatically(
         q: q.to_vec(),
     };
     approach::place(robot, object, &cfg, &start, gap, object_size)
-        .ok_or_else(|| PlacementError::NoClearance(robot.name.clone()))
 }

@@ -577,6 +577,7 @@ impl<'a, O: Objective> Planner<'a, O> {
             chosen: None,
             approaches: Vec::new(),
             chosen_approach: None,
+            scouted: 0,
             refinement: None,
             total_time: clock.elapsed(),
             kernel_time: self.problem.objective.kernel_time(),

@@ -149,7 +149,7 @@ fn visit(
 /// object, which seats the palm as the closing seats the fingers. A `start` closer than `gap`
 /// (a plan may end with a link that near) only has to stay free of the object. `None` when
 /// `start` itself is not free.
-fn moved_clear(
+pub fn moved_clear(
     closer: &Closer,
     robot: &Robot,
     start: &Configuration,

@@ -89,7 +89,7 @@ fn judged_grasps(outcome: &Outcome) -> Vec<JudgedGrasp> {
         .map(|(k, a)| JudgedGrasp {
             kind: GraspKind::Approach {
                 index: k,
-                label: a.label,
+                label: a.label.clone(),
             },
             kept: outcome.chosen_approach == Some(k),
             reported: a.reported,
@@ -188,6 +188,9 @@ impl Selection {
 pub struct Search {
     /// Index into `approaches` of the grasp reported.
     pub chosen: usize,
+    /// Candidate approaches scouted after the scene's pose (the fingers closed at each pose,
+    /// the grasp judged), of which the best were planned in order.
+    pub scouted: usize,
     pub approaches: Vec<SearchApproach>,
 }
 
@@ -201,6 +204,10 @@ pub struct SearchApproach {
     /// How the grasp kept from this approach was judged.
     #[serde(flatten)]
     pub judgement: Judged,
+    /// How the grasp closed at its initial pose was judged before it was planned (absent for
+    /// the scene's pose).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub scout: Option<Judged>,
 }
 
 impl Search {
@@ -213,10 +220,12 @@ impl Search {
                 initial_base: Base::of(&a.initial.base),
                 iterations: a.iterations,
                 judgement: Judged::from(&a.judgement),
+                scout: a.scout.as_ref().map(Judged::from),
             })
             .collect();
         Some(Search {
             chosen: outcome.chosen_approach?,
+            scouted: outcome.scouted,
             approaches,
         })
     }

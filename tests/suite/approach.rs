@@ -1,16 +1,23 @@
 //! The multi-start search: the hand's fingers read from its tree, the approaches made from the
-//! scene's pose, and a plan that tries them in turn.
+//! scene's pose and from the object's principal axes, their scouts' ranking, and a plan that
+//! tries them in turn.
 
 use crate::common;
 
 use grasp_viz::baselines::plan;
+use grasp_viz::judge::{evaluate_grasp, EvaluationParams, Judgement};
 use grasp_viz::model::kinematics::link_poses;
+use grasp_viz::model::kinematics::Configuration;
+use grasp_viz::model::mesh::PrincipalAxes;
 use grasp_viz::model::robot::{Fingers, Robot};
 use grasp_viz::model::scene::Scene;
 use grasp_viz::model::scene::MAX_APPROACHES;
-use grasp_viz::plan::approach::approaches;
+use grasp_viz::plan::approach::{along_axes, approaches};
 use grasp_viz::plan::control::Control;
+use grasp_viz::plan::placement::hand_frame;
+use grasp_viz::plan::scout::ranked;
 use grasp_viz::plan::setup::Setup;
+use nalgebra::{Unit, Vector3};
 
 fn fingers_of(path: &std::path::Path) -> (Robot, Fingers) {
     let robot = Robot::load(path).unwrap_or_else(|e| panic!("{e}"));
@@ -217,4 +224,116 @@ fn an_exhaustive_search_goes_on_past_a_grasp_that_is_enough() {
     let chosen = &all.approaches[all.chosen].judgement;
     assert_eq!(chosen.directions_held, 6);
     assert!(chosen.form_closure);
+}
+
+/// The hand along the object's principal axes: every pose clear of the object at the scene
+/// pose's gap, with the scene's joints, its approach axis along a principal axis and its
+/// spread axis along another.
+#[test]
+fn the_hand_along_the_principal_axes_starts_clear_at_the_scenes_gap() {
+    for scene in ["barrett_mug.toml", "shadow_banana.toml"] {
+        let setup = load_setup(scene, 0.01);
+        let axes = PrincipalAxes::of(&setup.object_samples.points).unwrap();
+        let list = along_axes(
+            &setup.robot,
+            &setup.object_shape,
+            setup.scene.object.size,
+            &axes,
+            &setup.initial,
+        );
+        assert!(
+            list.len() >= 20 && list.len() <= 24,
+            "{scene}: {}",
+            list.len()
+        );
+        let hand = hand_frame(&setup.robot, &setup.initial.q).unwrap();
+        let gap = setup.initial_clearance.0;
+        for a in &list {
+            let clearance = setup
+                .object_shape
+                .hand_clearance(&setup.robot, &link_poses(&setup.robot, &a.initial));
+            let closest = clearance
+                .iter()
+                .flatten()
+                .map(|c| if c.intersects { 0.0 } else { c.distance })
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                closest >= gap * (1.0 - 1e-9) && closest <= gap * 1.03 + 1e-4,
+                "{scene}, {}: closest link {closest} m, the scene's {gap} m",
+                a.label
+            );
+            assert_eq!(a.initial.q, setup.initial.q);
+            assert_eq!(a.scout, None);
+            let along = |v: &Unit<Vector3<f64>>| {
+                let turned = a.initial.base.rotation * v.into_inner();
+                axes.axes
+                    .iter()
+                    .position(|e| (e.dot(&turned).abs() - 1.0).abs() < 1e-9)
+            };
+            let (d, s) = (along(&hand.approach), along(&hand.spread));
+            assert!(d.is_some() && s.is_some() && d != s, "{scene}: {}", a.label);
+        }
+        let labels: std::collections::BTreeSet<&str> =
+            list.iter().map(|a| a.label.as_str()).collect();
+        assert_eq!(labels.len(), list.len(), "{scene}: labels repeat");
+    }
+}
+
+/// The scouts rank the candidates best first (no later one ranks above an earlier), with no
+/// pose twice, and alike whether they run on one thread or on rayon's pool.
+#[test]
+fn the_scouts_rank_the_candidates_alike_on_one_thread_and_on_the_pool() {
+    let setup = load_setup("barrett_torus.toml", 0.012);
+    let judge = |cfg: &Configuration| {
+        evaluate_grasp(
+            &setup.robot,
+            &setup.object,
+            cfg,
+            &EvaluationParams::from_scene(&setup.scene),
+        )
+        .map(|e| e.judgement())
+        .unwrap_or(Judgement::NOTHING)
+    };
+    let candidates = || {
+        let mut list = approaches(
+            &setup.robot,
+            &setup.object_shape,
+            setup.scene.object.size,
+            &setup.initial,
+            MAX_APPROACHES,
+        );
+        list.remove(0);
+        let axes = PrincipalAxes::of(&setup.object_samples.points).unwrap();
+        list.extend(along_axes(
+            &setup.robot,
+            &setup.object_shape,
+            setup.scene.object.size,
+            &axes,
+            &setup.initial,
+        ));
+        list
+    };
+    let alone = ranked(&setup, &judge, candidates());
+    let pooled = rayon::join(|| ranked(&setup, &judge, candidates()), || ()).0;
+    assert_eq!(alone, pooled);
+    assert!(alone.len() > 10 && alone.len() <= candidates().len());
+    let scout = |a: &grasp_viz::plan::approach::Approach| a.scout.expect("scouted");
+    for (i, a) in alone.iter().enumerate() {
+        for b in &alone[i + 1..] {
+            assert!(
+                !scout(b).better_than(&scout(a)),
+                "{} above {}",
+                b.label,
+                a.label
+            );
+            let (p, q) = (&a.initial.base, &b.initial.base);
+            let apart = p.rotation.angle_to(&q.rotation) > 1e-3
+                || (p.translation.vector - q.translation.vector).norm() > 1e-3;
+            assert!(apart, "{} and {} are one pose", a.label, b.label);
+        }
+    }
+    assert!(
+        scout(&alone[0]).directions_held > 0,
+        "no scout of the torus holds"
+    );
 }

@@ -1,5 +1,5 @@
 //! Triangle meshes of grasped objects: loading (STL, OBJ, COLLADA), validation, the object
-//! normalisation of the planner and Poisson-disk surface sampling.
+//! normalisation of the planner, Poisson-disk surface sampling and the principal axes.
 //!
 //! Units are SI throughout: lengths in metres, areas in m², volumes in m³.
 
@@ -9,6 +9,7 @@ mod load;
 mod mesh_loader;
 mod normalize;
 mod poisson;
+mod principal;
 pub mod shapes;
 
 pub use error::MeshError;
@@ -16,6 +17,7 @@ pub use normalize::{normalize, CentreKind, NormalizedMesh, SURFACE_SPACING};
 pub use poisson::{
     expected_samples, poisson_disk, SurfaceSamples, EXPECTED_AREA_PER_SAMPLE_FACTOR,
 };
+pub use principal::PrincipalAxes;
 
 use nalgebra::{Isometry3, Point3, Unit, Vector3};
 

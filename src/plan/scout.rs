@@ -1,0 +1,113 @@
+//! The search's approaches ranked before they are planned.
+//!
+//! A plan from one approach takes seconds (hundreds of SQP iterations through the
+//! continuation); closing the fingers at an approach's pose takes milliseconds. When the scene's
+//! own pose does not give a grasp that is enough, the multi-start search
+//! ([`crate::plan::pipeline::plan_sqp`]) scouts every other candidate pose (the scene's pose
+//! carried round the object, [`approach::approaches`], and the hand along the object's
+//! principal axes, [`approach::along_axes`]): the hand is slid toward the object until a link
+//! meets it (the move the refinement seats the palm with), the fingers closed ([`Closer`]) and
+//! the closed grasp judged. The search then plans the candidates in the order of those
+//! judgements ([`Judgement::better_than`]), best first: the SQP starts where closing the hand
+//! already grasps, and the approaches that would only brush the object are planned last or not
+//! at all.
+//!
+//! Every scout starts from the same pose with a fresh [`Closer`], so the ranking is the same
+//! whether the scouts run one after the other (a batch's plans) or on rayon's pool (a single
+//! plan).
+
+use nalgebra::Isometry3;
+use rayon::prelude::*;
+
+use crate::judge::Judgement;
+use crate::model::kinematics::Configuration;
+use crate::model::robot::pairs::{meeting_pairs, MEETING_MARGIN};
+use crate::plan::approach::{self, Approach};
+use crate::plan::closing::{Closer, ClosingSettings};
+use crate::plan::refine::moved_clear;
+use crate::plan::selection::Judge;
+use crate::plan::setup::Setup;
+
+/// Two candidate poses whose bases are within this angle (rad) and this distance (m) of each
+/// other are one approach: the second is dropped before scouting. An object with symmetric
+/// principal axes (a cylinder's two short axes) and a scene placed along them give the same
+/// pose from both sources.
+const SAME_ANGLE: f64 = 5.0 * std::f64::consts::PI / 180.0;
+const SAME_DISTANCE: f64 = 0.005;
+
+/// `candidates` without the poses that repeat an earlier one, each scouted (its
+/// [`Approach::scout`] set), best first; ties keep the candidates' order.
+pub fn ranked(setup: &Setup, judge: Judge, candidates: Vec<Approach>) -> Vec<Approach> {
+    let mut distinct: Vec<Approach> = Vec::new();
+    for candidate in candidates {
+        let repeats = |other: &Approach| same_pose(&candidate.initial.base, &other.initial.base);
+        if !distinct.iter().any(repeats) && !same_pose(&candidate.initial.base, &setup.initial.base)
+        {
+            distinct.push(candidate);
+        }
+    }
+    let pairs = meeting_pairs(&setup.robot, MEETING_MARGIN);
+    let scouted = |a: Approach| Approach {
+        scout: Some(scout(setup, &pairs, judge, &a.initial)),
+        ..a
+    };
+    // On rayon's pool only when the plan has the machine to itself (as the refinement does):
+    // a batch's plans run side by side on threads of their own.
+    let mut scouted: Vec<Approach> = if rayon::current_thread_index().is_some() {
+        distinct.into_par_iter().map(scouted).collect()
+    } else {
+        distinct.into_iter().map(scouted).collect()
+    };
+    // A selection by `better_than` (not a sort: its tie on weight multiples is not transitive),
+    // the first of equals first.
+    let mut order = Vec::with_capacity(scouted.len());
+    while !scouted.is_empty() {
+        let best = (1..scouted.len()).fold(0, |b, k| {
+            if judged(&scouted[k]).better_than(&judged(&scouted[b])) {
+                k
+            } else {
+                b
+            }
+        });
+        order.push(scouted.remove(best));
+    }
+    order
+}
+
+fn judged(a: &Approach) -> Judgement {
+    a.scout.unwrap_or(Judgement::NOTHING)
+}
+
+fn same_pose(a: &Isometry3<f64>, b: &Isometry3<f64>) -> bool {
+    a.rotation.angle_to(&b.rotation) < SAME_ANGLE
+        && (a.translation.vector - b.translation.vector).norm() < SAME_DISTANCE
+}
+
+/// The judgement of the grasp closed at `initial`: the hand slid toward the object's centre
+/// until a link comes within half the contact gap, then the fingers closed (`pairs`: the links
+/// that may meet, [`meeting_pairs`]).
+/// [`Judgement::NOTHING`] when the pose is not free.
+fn scout(
+    setup: &Setup,
+    pairs: &[(usize, usize)],
+    judge: Judge,
+    initial: &Configuration,
+) -> Judgement {
+    let robot = &setup.robot;
+    let settings = ClosingSettings {
+        step: setup.scene.closing.step,
+        contact_gap: setup.scene.closing.contact_gap,
+    };
+    let closer = Closer::new(robot, &setup.object_shape, pairs, settings);
+    let centre = approach::hand_centre(robot, initial);
+    let mut delta = vec![0.0; initial.dimension()];
+    for (d, c) in delta.iter_mut().zip(centre.coords.iter()) {
+        *d = -c;
+    }
+    let gap = 0.5 * settings.contact_gap;
+    let Some(seated) = moved_clear(&closer, robot, initial, &delta, gap) else {
+        return Judgement::NOTHING;
+    };
+    let (closed, _) = closer.close(&seated, &mut |_| {});
+    judge(&closed)
+}
