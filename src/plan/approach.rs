@@ -1,14 +1,19 @@
-//! The initial poses of a multi-start search: the scene's approach, then the same hand pose
-//! carried rigidly round the object to approach it from other sides.
+//! The initial poses of a multi-start search: the scene's approach, the same hand pose
+//! carried rigidly round the object to approach it from other sides, and the hand placed along
+//! the object's principal axes.
 //!
 //! The SQP is a local method (the paper leaves a global search to future work, Sec. VII): from
 //! one initial pose it finds the grasp that pose leads to, and on some objects that grasp slides
 //! off a thin or curved part and holds nothing. A user would turn the hand and try again; the
-//! planner does the same. Approach `k` rotates the scene's initial pose about the object's
-//! centre (the planning frame's origin, where [`crate::model::mesh::normalize`] puts the centroid) by
-//! the `k`-th rotation of the list below, then slides the hand along the line from the object's
-//! centre through the hand's centre until its closest link is as far from the object as in the
-//! scene's own pose. The joints keep the scene's values.
+//! planner does the same. Rotation `k` of [`approaches`] turns the scene's initial pose about
+//! the object's centre (the planning frame's origin, where [`crate::model::mesh::normalize`]
+//! puts the centroid) by the `k`-th rotation of the list below, then slides the hand along the
+//! line from the object's centre through the hand's centre until its closest link is as far
+//! from the object as in the scene's own pose. [`along_axes`] places the hand by the object's
+//! shape instead: palm toward it along each principal axis, the fingers wrapping round another
+//! ([`placement::place_facing`]), slid in to the same gap. The joints keep the scene's values.
+//! Which of them the search plans, and in which order, the scouts decide
+//! ([`crate::plan::scout`]).
 
 use nalgebra::{Isometry3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
 
@@ -18,7 +23,9 @@ use crate::model::kinematics::{link_poses, Configuration};
 use crate::model::mesh::PrincipalAxes;
 use crate::model::robot::Robot;
 use crate::model::scene::MAX_APPROACHES;
+use crate::plan::outcome::Outcome;
 use crate::plan::placement;
+use crate::plan::scout::Scout;
 
 /// One approach: which rotation made it, and the initial configuration.
 #[derive(Clone, Debug, PartialEq)]
@@ -27,9 +34,9 @@ pub struct Approach {
     /// `"rolled 90 deg about the approach axis"`, ...).
     pub label: String,
     pub initial: Configuration,
-    /// The judgement of the grasp closed at this pose before it was planned
+    /// The grasp closed at this pose before it was planned, and its judgement
     /// ([`crate::plan::scout`]); `None` for the scene's pose, which is planned first unscouted.
-    pub scout: Option<Judgement>,
+    pub scout: Option<Scout>,
 }
 
 /// The rotation axes of the approaches, relative to the scene's approach.
@@ -288,6 +295,8 @@ pub struct Attempt {
     pub initial: Configuration,
     /// Its scout's judgement ([`Approach::scout`]).
     pub scout: Option<Judgement>,
+    /// Whether the grasp kept from it is its scout's, which ranked above its plan's.
+    pub kept_scout: bool,
     /// Accepted SQP iterations of this approach's plan.
     pub iterations: usize,
     /// The grasp kept from it, and its judgement.
@@ -295,4 +304,27 @@ pub struct Attempt {
     pub judgement: Judgement,
     /// The viewer's timeline (`Iterate::iteration`) when its plan ended.
     pub reported: usize,
+}
+
+impl Attempt {
+    /// `approach` planned to `outcome`, whose kept grasp (its scout's when `kept_scout`) was
+    /// judged `judgement`, its plan ending at the viewer's iteration `reported`.
+    pub fn of(
+        approach: &Approach,
+        outcome: &Outcome,
+        judgement: Judgement,
+        kept_scout: bool,
+        reported: usize,
+    ) -> Attempt {
+        Attempt {
+            label: approach.label.clone(),
+            initial: approach.initial.clone(),
+            scout: approach.scout.as_ref().map(|s| s.judgement),
+            kept_scout,
+            iterations: outcome.iterations,
+            grasp: outcome.configuration.clone(),
+            judgement,
+            reported,
+        }
+    }
 }

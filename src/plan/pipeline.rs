@@ -239,8 +239,9 @@ fn q_inf_objective(setup: &Setup) -> QInf<'_> {
 }
 
 /// The SQP through the continuation, then the closing stage, on the objective `objective`
-/// makes; from each approach of the scene's search ([`crate::plan::approach`]) in turn until a grasp
-/// is enough ([`Judgement::is_enough`]: it holds in all six directions, in form closure, and
+/// makes; from the scene's pose, then from the search's other approaches
+/// ([`crate::plan::approach`]) in the order their scouts rank them ([`scout::ranked`]), until a
+/// grasp is enough ([`Judgement::is_enough`]: it holds in all six directions, in form closure, and
 /// envelops the object), or from every approach when the search is exhaustive, keeping the
 /// best judged. An interrupted approach ends the search, and the result is marked interrupted.
 pub fn plan_sqp<O: Objective>(
@@ -289,12 +290,8 @@ pub fn plan_sqp<O: Objective>(
             reported = it.iteration;
             observer(&it);
         };
-        // An exhaustive search plans every approach through; otherwise one that stops improving
-        // below the best so far is given up (`selection::continuation_done`).
-        let bar = match &best {
-            Some((b, _)) if !setup.scene.search.exhaustive => Some(attempts[*b].judgement),
-            _ => None,
-        };
+        let earlier = best.as_ref().map(|&(b, _)| attempts[b].judgement);
+        let bar = bar(setup, earlier, approach);
         let mut outcome = plan_from(
             setup,
             &approach.initial,
@@ -307,20 +304,15 @@ pub fn plan_sqp<O: Objective>(
         for candidate in &mut outcome.candidates {
             candidate.reported += offset;
         }
-        let judgement = match outcome.chosen {
+        let planned = match outcome.chosen {
             Some(c) => outcome.candidates[c].judgement,
             None => judge(&outcome.configuration),
         };
+        let (judgement, kept_scout) = keep_the_better(&mut outcome, planned, approach);
         totals.add(&outcome);
-        attempts.push(Attempt {
-            label: approach.label.clone(),
-            initial: approach.initial.clone(),
-            scout: approach.scout,
-            iterations: outcome.iterations,
-            grasp: outcome.configuration.clone(),
-            judgement,
-            reported,
-        });
+        attempts.push(Attempt::of(
+            approach, &outcome, judgement, kept_scout, reported,
+        ));
         interrupted = outcome.status == Status::Interrupted;
         if best
             .as_ref()
@@ -349,6 +341,41 @@ pub fn plan_sqp<O: Objective>(
     outcome.approaches = attempts;
     totals.set(&mut outcome, search);
     Ok(outcome)
+}
+
+/// The bar below which the plan from `approach` is given up once it stops improving
+/// (`selection::continuation_done`): the best of the earlier approaches' grasps, `earlier`, and
+/// its own scout's; none for the first approach or in an exhaustive search, which plans every
+/// approach through.
+fn bar(setup: &Setup, earlier: Option<Judgement>, approach: &Approach) -> Option<Judgement> {
+    let earlier = earlier.filter(|_| !setup.scene.search.exhaustive)?;
+    Some(match &approach.scout {
+        Some(s) if s.judgement.better_than(&earlier) => s.judgement,
+        _ => earlier,
+    })
+}
+
+/// The judgement of the grasp `outcome` keeps from `approach`: its plan's, judged `planned`,
+/// or its scout's when that ranks higher (then the outcome's grasp, closing and selection are
+/// the scout's: no stage end is the one kept). The SQP is local, and from a start where the
+/// closed hand already holds it can still end on a grasp that holds less: on the validation
+/// split's `barrett_blob_01` three scouts held in form closure on all three fingers and the
+/// plans from them did not.
+fn keep_the_better(
+    outcome: &mut Outcome,
+    planned: Judgement,
+    approach: &Approach,
+) -> (Judgement, bool) {
+    match &approach.scout {
+        Some(scout) if scout.judgement.better_than(&planned) => {
+            outcome.configuration = scout.grasp.clone();
+            outcome.closing = scout.closing.clone();
+            outcome.closing_rounds = scout.rounds;
+            outcome.chosen = None;
+            (scout.judgement, true)
+        }
+        _ => (planned, false),
+    }
 }
 
 /// The search's candidates after the scene's pose: the scene's pose carried round the object,

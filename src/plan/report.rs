@@ -196,7 +196,8 @@ pub struct Search {
 
 #[derive(Serialize)]
 pub struct SearchApproach {
-    /// How the scene's pose was turned to make this approach.
+    /// How this approach's pose was made (the scene's pose turned, or the hand along the
+    /// object's principal axes).
     pub approach: String,
     /// The initial base pose (planning frame, m), as `base` below.
     pub initial_base: Base,
@@ -208,6 +209,9 @@ pub struct SearchApproach {
     /// the scene's pose).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub scout: Option<Judged>,
+    /// Where the grasp kept from this approach comes from: `"plan"`, or `"scout"` when the
+    /// scout's grasp ranked above the plan's.
+    pub kept: &'static str,
 }
 
 impl Search {
@@ -221,6 +225,7 @@ impl Search {
                 iterations: a.iterations,
                 judgement: Judged::from(&a.judgement),
                 scout: a.scout.as_ref().map(Judged::from),
+                kept: if a.kept_scout { "scout" } else { "plan" },
             })
             .collect();
         Some(Search {

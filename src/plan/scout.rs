@@ -8,7 +8,7 @@
 //! principal axes, [`approach::along_axes`]): the hand is slid toward the object until a link
 //! meets it (the move the refinement seats the palm with), the fingers closed ([`Closer`]) and
 //! the closed grasp judged. The search then plans the candidates in the order of those
-//! judgements ([`Judgement::better_than`]), best first: the SQP starts where closing the hand
+//! judgements (enveloping grasps first, then [`Judgement::better_than`]), best first: the SQP starts where closing the hand
 //! already grasps, and the approaches that would only brush the object are planned last or not
 //! at all.
 //!
@@ -23,10 +23,20 @@ use crate::judge::Judgement;
 use crate::model::kinematics::Configuration;
 use crate::model::robot::pairs::{meeting_pairs, MEETING_MARGIN};
 use crate::plan::approach::{self, Approach};
-use crate::plan::closing::{Closer, ClosingSettings};
+use crate::plan::closing::{Closer, ClosingSettings, DofClosing};
 use crate::plan::refine::moved_clear;
 use crate::plan::selection::Judge;
 use crate::plan::setup::Setup;
+
+/// The grasp a scout closed: the configuration, what the closing did (where a refinement of it
+/// starts from, [`crate::plan::refine`]) and its rounds, and the judge's verdict.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scout {
+    pub grasp: Configuration,
+    pub closing: Vec<DofClosing>,
+    pub rounds: usize,
+    pub judgement: Judgement,
+}
 
 /// Two candidate poses whose bases are within this angle (rad) and this distance (m) of each
 /// other are one approach: the second is dropped before scouting. An object with symmetric
@@ -48,7 +58,7 @@ pub fn ranked(setup: &Setup, judge: Judge, candidates: Vec<Approach>) -> Vec<App
     }
     let pairs = meeting_pairs(&setup.robot, MEETING_MARGIN);
     let scouted = |a: Approach| Approach {
-        scout: Some(scout(setup, &pairs, judge, &a.initial)),
+        scout: scout(setup, &pairs, judge, &a.initial),
         ..a
     };
     // On rayon's pool only when the plan has the machine to itself (as the refinement does):
@@ -63,7 +73,7 @@ pub fn ranked(setup: &Setup, judge: Judge, candidates: Vec<Approach>) -> Vec<App
     let mut order = Vec::with_capacity(scouted.len());
     while !scouted.is_empty() {
         let best = (1..scouted.len()).fold(0, |b, k| {
-            if judged(&scouted[k]).better_than(&judged(&scouted[b])) {
+            if ranks_above(&judged(&scouted[k]), &judged(&scouted[b])) {
                 k
             } else {
                 b
@@ -74,8 +84,21 @@ pub fn ranked(setup: &Setup, judge: Judge, candidates: Vec<Approach>) -> Vec<App
     order
 }
 
+/// The order of the scouts: a grasp that wraps the hand round the object
+/// ([`Judgement::envelops`]) first, then the judge's own order. A scout that holds by the palm
+/// and one finger is a press the SQP, which starts from the open hand, does not come back to;
+/// one that wraps is a start the SQP refines (on the tuning split, scouts on one finger that
+/// held in all six directions led to plans that held in at most two).
+fn ranks_above(a: &Judgement, b: &Judgement) -> bool {
+    if a.envelops() != b.envelops() {
+        a.envelops()
+    } else {
+        a.better_than(b)
+    }
+}
+
 fn judged(a: &Approach) -> Judgement {
-    a.scout.unwrap_or(Judgement::NOTHING)
+    a.scout.as_ref().map_or(Judgement::NOTHING, |s| s.judgement)
 }
 
 fn same_pose(a: &Isometry3<f64>, b: &Isometry3<f64>) -> bool {
@@ -83,16 +106,15 @@ fn same_pose(a: &Isometry3<f64>, b: &Isometry3<f64>) -> bool {
         && (a.translation.vector - b.translation.vector).norm() < SAME_DISTANCE
 }
 
-/// The judgement of the grasp closed at `initial`: the hand slid toward the object's centre
-/// until a link comes within half the contact gap, then the fingers closed (`pairs`: the links
-/// that may meet, [`meeting_pairs`]).
-/// [`Judgement::NOTHING`] when the pose is not free.
+/// The grasp closed at `initial`: the hand slid toward the object's centre until a link comes
+/// within half the contact gap, then the fingers closed (`pairs`: the links that may meet,
+/// [`meeting_pairs`]), and judged; `None` when the pose is not free.
 fn scout(
     setup: &Setup,
     pairs: &[(usize, usize)],
     judge: Judge,
     initial: &Configuration,
-) -> Judgement {
+) -> Option<Scout> {
     let robot = &setup.robot;
     let settings = ClosingSettings {
         step: setup.scene.closing.step,
@@ -104,10 +126,13 @@ fn scout(
     for (d, c) in delta.iter_mut().zip(centre.coords.iter()) {
         *d = -c;
     }
-    let gap = 0.5 * settings.contact_gap;
-    let Some(seated) = moved_clear(&closer, robot, initial, &delta, gap) else {
-        return Judgement::NOTHING;
-    };
-    let (closed, _) = closer.close(&seated, &mut |_| {});
-    judge(&closed)
+    let seated = moved_clear(&closer, robot, initial, &delta, 0.5 * settings.contact_gap)?;
+    let mut rounds = 0;
+    let (grasp, closing) = closer.close(&seated, &mut |_| rounds += 1);
+    Some(Scout {
+        judgement: judge(&grasp),
+        grasp,
+        closing,
+        rounds,
+    })
 }

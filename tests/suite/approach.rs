@@ -155,13 +155,14 @@ fn approaches_start_clear_at_the_scenes_gap() {
     }
 }
 
-/// Short plans with open fingers (no closing stage) hold nothing, so the search tries every
-/// approach; it reports each, keeps the best judged, and numbers the iterates on through the
-/// approaches.
+/// Short plans with open fingers (no closing stage) hold nothing; an exhaustive search tries
+/// every approach, reports each (the scouted ones with their scouts), keeps the best judged,
+/// and numbers the iterates on through the approaches.
 #[test]
 fn the_search_plans_each_approach_and_keeps_the_best() {
     let mut setup = load_setup("barrett_torus.toml", 0.012);
     setup.scene.search.approaches = 3;
+    setup.scene.search.exhaustive = true;
     setup.params.max_iterations = 6;
     setup.params.closing = None;
     // The search itself: the refinement after it would move the kept grasp.
@@ -189,6 +190,29 @@ fn the_search_plans_each_approach_and_keeps_the_best() {
     );
     for a in &search.approaches {
         assert!(a.judgement.directions_held <= chosen.judgement.directions_held);
+    }
+    // The open hands of six iterations hold nothing; the scouts close the fingers, and an
+    // approach keeps its scout's grasp when that ranks higher.
+    assert!(search.scouted >= search.approaches.len() - 1);
+    assert!(search.approaches[0].scout.is_none());
+    assert_eq!(search.approaches[0].kept, "plan");
+    for a in &search.approaches[1..] {
+        let scout = a.scout.as_ref().expect("a scouted approach");
+        let json = serde_json::to_string;
+        match a.kept {
+            "scout" => assert_eq!(json(scout).unwrap(), json(&a.judgement).unwrap()),
+            kept => assert_eq!(kept, "plan"),
+        }
+    }
+    assert!(
+        search.approaches.iter().any(|a| a.kept == "scout"),
+        "no scout's closed grasp ranked above an open hand's"
+    );
+    if chosen.kept == "scout" {
+        assert!(
+            report.selection.is_none(),
+            "a stage end is kept, not the scout"
+        );
     }
 
     setup.scene.search.approaches = 1;
@@ -263,7 +287,7 @@ fn the_hand_along_the_principal_axes_starts_clear_at_the_scenes_gap() {
                 a.label
             );
             assert_eq!(a.initial.q, setup.initial.q);
-            assert_eq!(a.scout, None);
+            assert!(a.scout.is_none());
             let along = |v: &Unit<Vector3<f64>>| {
                 let turned = a.initial.base.rotation * v.into_inner();
                 axes.axes
@@ -317,15 +341,17 @@ fn the_scouts_rank_the_candidates_alike_on_one_thread_and_on_the_pool() {
     let pooled = rayon::join(|| ranked(&setup, &judge, candidates()), || ()).0;
     assert_eq!(alone, pooled);
     assert!(alone.len() > 10 && alone.len() <= candidates().len());
-    let scout = |a: &grasp_viz::plan::approach::Approach| a.scout.expect("scouted");
+    let scout =
+        |a: &grasp_viz::plan::approach::Approach| a.scout.as_ref().expect("scouted").judgement;
     for (i, a) in alone.iter().enumerate() {
         for b in &alone[i + 1..] {
-            assert!(
-                !scout(b).better_than(&scout(a)),
-                "{} above {}",
-                b.label,
-                a.label
-            );
+            let (sa, sb) = (scout(a), scout(b));
+            let above = if sa.envelops() != sb.envelops() {
+                sb.envelops()
+            } else {
+                sb.better_than(&sa)
+            };
+            assert!(!above, "{} above {}", b.label, a.label);
             let (p, q) = (&a.initial.base, &b.initial.base);
             let apart = p.rotation.angle_to(&q.rotation) > 1e-3
                 || (p.translation.vector - q.translation.vector).norm() > 1e-3;
