@@ -89,7 +89,11 @@ fn judged_grasps(outcome: &Outcome) -> Vec<JudgedGrasp> {
         .map(|(k, a)| JudgedGrasp {
             kind: GraspKind::Approach {
                 index: k,
-                label: a.label.clone(),
+                label: if a.kept_scout {
+                    format!("{}; its scout's closed grasp", a.label)
+                } else {
+                    a.label.clone()
+                },
             },
             kept: outcome.chosen_approach == Some(k),
             reported: a.reported,

@@ -78,7 +78,9 @@ fn a_refined_grasp_is_free_deterministic_and_ranks_at_least_as_high_as_the_plan(
 /// the bit, improvements and all.
 #[test]
 fn two_states_at_a_time_walk_as_one_at_a_time() {
-    let setup = coarse_setup(16);
+    // From the scene's pose alone: its grasp is one the walk improves more than once.
+    let mut setup = coarse_setup(16);
+    setup.scene.search.approaches = 1;
     let (one, two) = (
         plan(&setup, &Control::new(), &mut |_| {}).unwrap(),
         plan_on_the_pool(&setup, &Control::new(), &mut |_| {}).unwrap(),
