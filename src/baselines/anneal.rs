@@ -203,7 +203,7 @@ pub fn run(
     let pairs = meeting_pairs(robot, MEETING_MARGIN);
     let closing = ClosingSettings {
         step: setup.scene.closing.step.max(SEARCH_CLOSING_STEP),
-        contact_gap: setup.scene.closing.contact_gap,
+        ..ClosingSettings::of(&setup.scene.closing)
     };
     let judge = Judge {
         setup,

@@ -16,6 +16,7 @@ use nalgebra::{Isometry3, Point3};
 use crate::model::collision::ObjectShape;
 use crate::model::kinematics::{link_poses, Configuration};
 use crate::model::robot::{Drive, JointKind, Robot};
+use crate::model::scene::ClosingSpec;
 
 /// The closest points `(on the object, on a link's hull)`, planning frame (m).
 type ClosestPoints = (Point3<f64>, Point3<f64>);
@@ -27,6 +28,16 @@ pub struct ClosingSettings {
     pub step: f64,
     /// A finger stops once one of its links is within this distance of the object, m.
     pub contact_gap: f64,
+}
+
+impl ClosingSettings {
+    /// The scene's `[closing]` step and contact gap.
+    pub fn of(spec: &ClosingSpec) -> ClosingSettings {
+        ClosingSettings {
+            step: spec.step,
+            contact_gap: spec.contact_gap,
+        }
+    }
 }
 
 /// Why a joint variable stopped closing.

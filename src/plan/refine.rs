@@ -206,10 +206,7 @@ pub fn refine(
     let spec = &setup.scene.refine;
     let robot = &setup.robot;
     let pairs = meeting_pairs(robot, MEETING_MARGIN);
-    let settings = ClosingSettings {
-        step: setup.scene.closing.step,
-        contact_gap: setup.scene.closing.contact_gap,
-    };
+    let settings = ClosingSettings::of(&setup.scene.closing);
     // One closer per core: a closer keeps each link's nearest triangle between its checks.
     let [mut closer, mut other_closer] =
         [0, 1].map(|_| Closer::new(robot, &setup.object_shape, &pairs, settings));

@@ -90,7 +90,7 @@ pub fn ranked(setup: &Setup, judge: Judge, candidates: Vec<Approach>) -> Vec<App
 /// and one finger is a press the SQP, which starts from the open hand, does not come back to;
 /// one that wraps is a start the SQP refines (on the tuning split, scouts on one finger that
 /// held in all six directions led to plans that held in at most two).
-fn ranks_above(a: &Judgement, b: &Judgement) -> bool {
+pub fn ranks_above(a: &Judgement, b: &Judgement) -> bool {
     if a.envelops() != b.envelops() {
         a.envelops()
     } else {
@@ -117,10 +117,7 @@ fn scout(
     initial: &Configuration,
 ) -> Option<Scout> {
     let robot = &setup.robot;
-    let settings = ClosingSettings {
-        step: setup.scene.closing.step,
-        contact_gap: setup.scene.closing.contact_gap,
-    };
+    let settings = ClosingSettings::of(&setup.scene.closing);
     let closer = Closer::new(robot, &setup.object_shape, pairs, settings);
     let centre = approach::hand_centre(robot, initial);
     let mut delta = vec![0.0; initial.dimension()];

@@ -277,10 +277,10 @@ pub fn plan_params(scene: &Scene) -> PlanParams {
             window: s.stall_window,
             tolerance: s.stall_tolerance,
         }),
-        closing: scene.closing.enabled.then_some(ClosingSettings {
-            step: scene.closing.step,
-            contact_gap: scene.closing.contact_gap,
-        }),
+        closing: scene
+            .closing
+            .enabled
+            .then(|| ClosingSettings::of(&scene.closing)),
         stop_early: scene.closing.stop_early,
     }
 }

@@ -12,10 +12,10 @@ use grasp_viz::model::mesh::PrincipalAxes;
 use grasp_viz::model::robot::{Fingers, Robot};
 use grasp_viz::model::scene::Scene;
 use grasp_viz::model::scene::MAX_APPROACHES;
-use grasp_viz::plan::approach::{along_axes, approaches};
+use grasp_viz::plan::approach::{along_axes, approaches, Approach};
 use grasp_viz::plan::control::Control;
 use grasp_viz::plan::placement::hand_frame;
-use grasp_viz::plan::scout::ranked;
+use grasp_viz::plan::scout::{ranked, ranks_above};
 use grasp_viz::plan::setup::Setup;
 use nalgebra::{Unit, Vector3};
 
@@ -97,6 +97,31 @@ fn load_setup(scene: &str, radius: f64) -> Setup {
     Setup::load(scene).unwrap()
 }
 
+/// Asserts that approach `a` of `scene` starts collision-free with the scene pose's clearance
+/// (to the placement's 2%) and the scene's joints.
+fn starts_at_the_scenes_gap(setup: &Setup, a: &Approach, scene: &str) {
+    let gap = setup.initial_clearance.0;
+    let clearance = setup
+        .object_shape
+        .hand_clearance(&setup.robot, &link_poses(&setup.robot, &a.initial));
+    assert!(
+        clearance.iter().flatten().all(|c| !c.intersects),
+        "{scene}: {}",
+        a.label
+    );
+    let closest = clearance
+        .iter()
+        .flatten()
+        .map(|c| c.distance)
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        closest >= gap * (1.0 - 1e-9) && closest <= gap * 1.03 + 1e-4,
+        "{scene}, {}: closest link {closest} m, the scene's {gap} m",
+        a.label
+    );
+    assert_eq!(a.initial.q, setup.initial.q);
+}
+
 /// Every approach starts collision-free with the scene pose's clearance (to the placement's
 /// 2%), the joints of the scene, the first being the scene's pose itself.
 #[test]
@@ -120,27 +145,8 @@ fn approaches_start_clear_at_the_scenes_gap() {
             list.len()
         );
         assert_eq!(list[0].initial, setup.initial);
-        let gap = setup.initial_clearance.0;
         for a in &list {
-            let clearance = setup
-                .object_shape
-                .hand_clearance(&setup.robot, &link_poses(&setup.robot, &a.initial));
-            assert!(
-                clearance.iter().flatten().all(|c| !c.intersects),
-                "{scene}: {}",
-                a.label
-            );
-            let closest = clearance
-                .iter()
-                .flatten()
-                .map(|c| c.distance)
-                .fold(f64::INFINITY, f64::min);
-            assert!(
-                closest >= gap * (1.0 - 1e-9) && closest <= gap * 1.03 + 1e-4,
-                "{scene}, {}: closest link {closest} m, the scene's {gap} m",
-                a.label
-            );
-            assert_eq!(a.initial.q, setup.initial.q);
+            starts_at_the_scenes_gap(&setup, a, scene);
         }
         let distinct = list.iter().filter(|a| a.initial.base != setup.initial.base);
         assert_eq!(distinct.count(), list.len() - 1, "{scene}");
@@ -271,22 +277,8 @@ fn the_hand_along_the_principal_axes_starts_clear_at_the_scenes_gap() {
             list.len()
         );
         let hand = hand_frame(&setup.robot, &setup.initial.q).unwrap();
-        let gap = setup.initial_clearance.0;
         for a in &list {
-            let clearance = setup
-                .object_shape
-                .hand_clearance(&setup.robot, &link_poses(&setup.robot, &a.initial));
-            let closest = clearance
-                .iter()
-                .flatten()
-                .map(|c| if c.intersects { 0.0 } else { c.distance })
-                .fold(f64::INFINITY, f64::min);
-            assert!(
-                closest >= gap * (1.0 - 1e-9) && closest <= gap * 1.03 + 1e-4,
-                "{scene}, {}: closest link {closest} m, the scene's {gap} m",
-                a.label
-            );
-            assert_eq!(a.initial.q, setup.initial.q);
+            starts_at_the_scenes_gap(&setup, a, scene);
             assert!(a.scout.is_none());
             let along = |v: &Unit<Vector3<f64>>| {
                 let turned = a.initial.base.rotation * v.into_inner();
@@ -345,13 +337,12 @@ fn the_scouts_rank_the_candidates_alike_on_one_thread_and_on_the_pool() {
         |a: &grasp_viz::plan::approach::Approach| a.scout.as_ref().expect("scouted").judgement;
     for (i, a) in alone.iter().enumerate() {
         for b in &alone[i + 1..] {
-            let (sa, sb) = (scout(a), scout(b));
-            let above = if sa.envelops() != sb.envelops() {
-                sb.envelops()
-            } else {
-                sb.better_than(&sa)
-            };
-            assert!(!above, "{} above {}", b.label, a.label);
+            assert!(
+                !ranks_above(&scout(b), &scout(a)),
+                "{} above {}",
+                b.label,
+                a.label
+            );
             let (p, q) = (&a.initial.base, &b.initial.base);
             let apart = p.rotation.angle_to(&q.rotation) > 1e-3
                 || (p.translation.vector - q.translation.vector).norm() > 1e-3;
