@@ -65,10 +65,12 @@ impl Judgement {
         self.fingers > 0 && self.fingers_touching + 1 >= self.fingers
     }
 
-    /// Whether the search for a grasp can stop here: it holds in all six directions, in form
-    /// closure, and envelops the object.
+    /// Whether the search for a grasp can stop here: it holds in all six directions, envelops
+    /// the object, and is in form closure or resists disturbing wrenches with Q1 of at least
+    /// [`ENOUGH_Q1`]. A surface of revolution (a bottle, a can, a glass) is never in form
+    /// closure: without the Q1 clause the search plans every approach for it.
     pub fn is_enough(&self) -> bool {
-        self.directions_held == 6 && self.form_closure && self.envelops()
+        self.directions_held == 6 && self.envelops() && (self.form_closure || self.q1 >= ENOUGH_Q1)
     }
 
     /// Whether `self` ranks strictly above `other`. Weight multiples count up to
@@ -105,3 +107,11 @@ pub const AMPLE_MULTIPLE: f64 = 10.0;
 /// would choose between them rather than Q1. A thousandth of the weight is no difference a
 /// hand could tell.
 pub const MULTIPLE_TIE: f64 = 1e-3;
+
+/// The Q1 at which a grasp that holds by friction, not form closure, ends the search
+/// ([`Judgement::is_enough`]). Chosen on the tuning subset of the generated families (66 plans,
+/// MuJoCo): with no Q1 clause (any grasp that holds and envelops is enough) the search stopped
+/// at friction-only grasps of Q1 0.05 and 0.09 that MuJoCo dropped, where the full search had
+/// gone on to ones of Q1 0.13 and 0.21 that held (57 of 66 held became 55); at 0.15 and at 0.2
+/// none was lost (57), with 290 and 322 approaches planned instead of 464.
+pub const ENOUGH_Q1: f64 = 0.15;

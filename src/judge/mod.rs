@@ -38,7 +38,7 @@ use crate::model::robot::{Fingers, Robot};
 use crate::model::scene::Scene;
 use contacts::{contact_set, Contact, ContactError, ContactRule};
 use hold::{gravity_directions, torque_bounds, HoldError, HoldProblem, GRAVITY};
-pub use judgement::{Judgement, AMPLE_MULTIPLE, MULTIPLE_TIE};
+pub use judgement::{Judgement, AMPLE_MULTIPLE, ENOUGH_Q1, MULTIPLE_TIE};
 use mass::ObjectMass;
 use q1::Q1Error;
 use settle::{SettleError, Simulated, Simulation};

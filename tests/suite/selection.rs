@@ -3,7 +3,7 @@
 use crate::common;
 
 use grasp_viz::baselines::plan;
-use grasp_viz::judge::{Judgement, AMPLE_MULTIPLE, MULTIPLE_TIE};
+use grasp_viz::judge::{Judgement, AMPLE_MULTIPLE, ENOUGH_Q1, MULTIPLE_TIE};
 use grasp_viz::model::scene::Scene;
 use grasp_viz::plan::control::Control;
 use grasp_viz::plan::selection::{best, continuation_done, Candidate, ABANDON_AFTER};
@@ -108,7 +108,8 @@ fn by_friction_only(judgement: Judgement) -> Judgement {
 }
 
 /// Of grasps that hold alike, the one in form closure ranks first whatever its fingers and
-/// margins; the search goes on past a grasp that holds only by friction.
+/// margins; a grasp that holds by friction only ends the search when its Q1 is at least
+/// `ENOUGH_Q1` (a bottle's grasp is never in form closure).
 #[test]
 fn form_closure_ranks_above_envelopment_and_margins() {
     let caged = on_fingers(3, 5, judgement(6, 2.0, 0.01));
@@ -118,7 +119,10 @@ fn form_closure_ranks_above_envelopment_and_margins() {
     // Holding comes first.
     assert!(by_friction_only(gripped).better_than(&judgement(5, 900.0, 0.5)));
     assert!(gripped.is_enough());
-    assert!(!by_friction_only(gripped).is_enough());
+    assert!(by_friction_only(gripped).is_enough());
+    let slight = judgement(6, 900.0, 0.99 * ENOUGH_Q1);
+    assert!(!by_friction_only(slight).is_enough());
+    assert!(slight.is_enough(), "in form closure, any Q1 will do");
     assert!(!caged.is_enough(), "form closure alone does not envelop");
 }
 #[test]
@@ -152,11 +156,13 @@ fn the_continuation_is_done_when_the_judged_grasp_stops_improving() {
         !done(&[enough, enough], None),
         "a tie keeps the later, which has none after it"
     );
-    let friction_only = by_friction_only(enough);
+    // Held by friction only: enough with Q1 from ENOUGH_Q1 up, not below.
+    assert!(done(&[by_friction_only(enough), short], None));
+    let friction_only = by_friction_only(judgement(6, 900.0, 0.9 * ENOUGH_Q1));
     assert!(!done(&[friction_only, short, short, short], None));
     // Below a bar: given up after ABANDON_AFTER stage ends without improvement.
     let bar = Some(enough);
-    let mut stuck = vec![by_friction_only(weaker); 1 + ABANDON_AFTER];
+    let mut stuck = vec![by_friction_only(judgement(6, 900.0, 0.8 * ENOUGH_Q1)); 1 + ABANDON_AFTER];
     stuck[0] = friction_only;
     assert!(done(&stuck, bar));
     assert!(!done(&stuck[..ABANDON_AFTER], bar));
@@ -166,7 +172,7 @@ fn the_continuation_is_done_when_the_judged_grasp_stops_improving() {
         "a plan above the bar goes on until it is enough"
     );
     let mut rising = stuck.clone();
-    rising.push(by_friction_only(judgement(6, 900.0, 0.4)));
+    rising.push(by_friction_only(judgement(6, 900.0, 0.95 * ENOUGH_Q1)));
     assert!(!done(&rising, bar), "it improved at its last stage end");
 }
 
