@@ -44,7 +44,6 @@ use crate::judge::contacts::{contact_set, ContactRule};
 use crate::judge::mass::ObjectMass;
 use crate::judge::q1::q1;
 use crate::model::kinematics::{link_poses, Configuration};
-use crate::model::robot::pairs::{meeting_pairs, MEETING_MARGIN};
 use crate::model::scene::AnnealSpec;
 use crate::plan::closing::{Closer, ClosingSettings, DofClosing};
 use crate::plan::control::Control;
@@ -200,14 +199,14 @@ pub fn run(
     let clock = Instant::now();
     let spec = &setup.scene.anneal;
     let robot = &setup.robot;
-    let pairs = meeting_pairs(robot, MEETING_MARGIN);
+    let pairs = &setup.meeting_pairs;
     let closing = ClosingSettings {
         step: setup.scene.closing.step.max(SEARCH_CLOSING_STEP),
         ..ClosingSettings::of(&setup.scene.closing)
     };
     let judge = Judge {
         setup,
-        closer: Closer::new(robot, &setup.object_shape, &pairs, closing),
+        closer: Closer::new(robot, &setup.object_shape, pairs, closing),
         space: PostureSpace::for_robot(robot)?,
         rule: ContactRule {
             max_contacts: SEARCH_MAX_CONTACTS,

@@ -458,6 +458,7 @@ fn plan_from<O: Objective>(
         &setup.robot,
         &setup.object_shape,
         &setup.barrier_points,
+        &setup.plane_pairs,
         objective,
         params.barrier,
         initial,

@@ -34,7 +34,6 @@ use rand_chacha::ChaCha8Rng;
 use crate::judge::Judgement;
 use crate::model::collision::contact_proximity;
 use crate::model::kinematics::{link_poses, Configuration, BASE_DOFS};
-use crate::model::robot::pairs::{meeting_pairs, MEETING_MARGIN};
 use crate::model::robot::Robot;
 use crate::model::scene::RefineSpec;
 use crate::plan::closing::{Closer, ClosingSettings, DofClosing};
@@ -205,11 +204,11 @@ pub fn refine(
     let clock = Instant::now();
     let spec = &setup.scene.refine;
     let robot = &setup.robot;
-    let pairs = meeting_pairs(robot, MEETING_MARGIN);
+    let pairs = &setup.meeting_pairs;
     let settings = ClosingSettings::of(&setup.scene.closing);
     // One closer per core: a closer keeps each link's nearest triangle between its checks.
     let [mut closer, mut other_closer] =
-        [0, 1].map(|_| Closer::new(robot, &setup.object_shape, &pairs, settings));
+        [0, 1].map(|_| Closer::new(robot, &setup.object_shape, pairs, settings));
     let joints = outcome.configuration.q.len();
     // Two states at once only on a thread of rayon's pool (a single plan runs there,
     // `pipeline::plan_on_the_pool`). A batch runs its plans on threads of its own, side by

@@ -22,7 +22,6 @@ use rayon::prelude::*;
 
 use crate::judge::Judgement;
 use crate::model::kinematics::Configuration;
-use crate::model::robot::pairs::{meeting_pairs, MEETING_MARGIN};
 use crate::plan::approach::{self, Approach};
 use crate::plan::closing::{Closer, ClosingSettings, DofClosing};
 use crate::plan::refine::moved_clear;
@@ -57,9 +56,9 @@ pub fn ranked(setup: &Setup, judge: Judge, candidates: Vec<Approach>) -> Vec<App
             distinct.push(candidate);
         }
     }
-    let pairs = meeting_pairs(&setup.robot, MEETING_MARGIN);
+    let pairs = &setup.meeting_pairs;
     let scouted = |a: Approach| Approach {
-        scout: scout(setup, &pairs, judge, &a.initial),
+        scout: scout(setup, pairs, judge, &a.initial),
         ..a
     };
     // On rayon's pool only when the plan has the machine to itself (as the refinement does):
@@ -109,7 +108,7 @@ fn same_pose(a: &Isometry3<f64>, b: &Isometry3<f64>) -> bool {
 
 /// The grasp closed at `initial`: the hand slid toward the object's centre until a link comes
 /// within half the contact gap, then the fingers closed (`pairs`: the links that may meet,
-/// [`meeting_pairs`]), and judged; `None` when the pose is not free.
+/// [`Setup::meeting_pairs`]), and judged; `None` when the pose is not free.
 fn scout(
     setup: &Setup,
     pairs: &[(usize, usize)],

@@ -7,6 +7,7 @@ use std::time::{Duration, Instant};
 
 use nalgebra::Point3;
 
+use crate::ipcc::barrier::SelfCollision;
 use crate::ipcc::continuation::Schedule;
 use crate::ipcc::problem::BarrierSettings;
 use crate::ipcc::sqp::{SqpSettings, TrustBox};
@@ -18,6 +19,7 @@ use crate::model::mesh::{
     self, expected_samples, MeshError, NormalizedMesh, SurfaceSamples, TriMesh,
 };
 use crate::model::robot::allowed::{self, AllowReason};
+use crate::model::robot::pairs::{meeting_pairs, MEETING_MARGIN};
 use crate::model::robot::{Robot, RobotError};
 use crate::model::scene::{DirectionSet, KernelMethod, Placement, Scene, SceneError};
 use crate::plan::closing::ClosingSettings;
@@ -49,6 +51,14 @@ pub struct Setup {
     /// The smallest distance (m) between the object mesh and a link hull at the initial pose,
     /// and that link's index.
     pub initial_clearance: (f64, usize),
+    /// The link pairs that can come within [`MEETING_MARGIN`] of each other over the joints'
+    /// ranges ([`meeting_pairs`]): the pairs the closings' exact checks test (scouts, closing
+    /// stage, refinement, annealing). A branch and bound over the joint ranges, so found once
+    /// per scene rather than by each of them.
+    pub meeting_pairs: Vec<(usize, usize)>,
+    /// The pairs that get a separating plane: those that can meet within
+    /// [`SelfCollision::reach`] of the self-collision barrier's `d0`.
+    pub plane_pairs: Vec<(usize, usize)>,
     pub timing: SetupTiming,
 }
 
@@ -167,6 +177,13 @@ impl Setup {
                     })?;
         }
         let initial_clearance = initial_clearance(&scene, &robot, &object_shape, &initial)?;
+        let meeting = meeting_pairs(&robot, MEETING_MARGIN);
+        let reach = SelfCollision::reach(scene.barrier.self_d0);
+        let plane_pairs = if reach == MEETING_MARGIN {
+            meeting.clone()
+        } else {
+            meeting_pairs(&robot, reach)
+        };
 
         Ok(Setup {
             params: plan_params(&scene),
@@ -181,6 +198,8 @@ impl Setup {
             initial,
             object_shape,
             initial_clearance,
+            meeting_pairs: meeting,
+            plane_pairs,
             timing,
         })
     }

@@ -21,6 +21,12 @@ fn close_and_check(setup: &Setup) -> Vec<Stop> {
         contact_gap: 2e-4,
     };
     let pairs = meeting_pairs(&setup.robot, MEETING_MARGIN);
+    // The setup finds them once for every closing of the plan.
+    assert_eq!(setup.meeting_pairs, pairs);
+    assert_eq!(
+        setup.plane_pairs, pairs,
+        "d0 2 mm: planes for the same pairs"
+    );
     let closer = Closer::new(&setup.robot, &setup.object_shape, &pairs, settings);
     let mut visited = Vec::new();
     let (closed, report) = closer.close(&setup.initial, &mut |cfg| visited.push(cfg.clone()));

@@ -119,14 +119,31 @@ impl SelfCollision {
         d0: f64,
         weight: f64,
     ) -> Result<SelfCollision, PlaneError> {
+        let meeting = crate::model::robot::pairs::meeting_pairs(robot, SelfCollision::reach(d0));
+        SelfCollision::between(robot, &meeting, poses, d0, weight)
+    }
+
+    /// How near (m) two links must be able to come for their pair to get a plane: a pair that
+    /// stays `2 d0` apart never feels the barrier.
+    pub fn reach(d0: f64) -> f64 {
+        (2.0 * d0).max(crate::model::robot::pairs::MEETING_MARGIN)
+    }
+
+    /// As [`new`](Self::new), with the pairs that can meet within [`reach`](Self::reach)`(d0)`
+    /// given (`meeting_pairs(robot, SelfCollision::reach(d0))`, computed once per scene).
+    pub fn between(
+        robot: &Robot,
+        meeting: &[(usize, usize)],
+        poses: &[Isometry3<f64>],
+        d0: f64,
+        weight: f64,
+    ) -> Result<SelfCollision, PlaneError> {
         assert!(
             d0 > 0.0,
             "the barrier support d0 must be positive, got {d0}"
         );
         let mut pairs = Vec::new();
-        // A pair that stays 2 d0 apart never feels the barrier: only pairs that can meet.
-        let reach = (2.0 * d0).max(crate::model::robot::pairs::MEETING_MARGIN);
-        for (p, q) in crate::model::robot::pairs::meeting_pairs(robot, reach) {
+        for &(p, q) in meeting {
             let (normal, offset) = max_margin_plane(robot, poses, p, q)?;
             let (yp, yq) = (
                 world_vertices(robot, poses, p),

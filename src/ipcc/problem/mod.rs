@@ -107,11 +107,14 @@ pub struct GraspProblem<'a, O: Objective> {
 impl<'a, O: Objective> GraspProblem<'a, O> {
     /// The problem for `robot` against the object `object_shape` (exact mesh) sampled by
     /// `barrier_points` (the object barrier's samples, planning frame); the separating planes
-    /// start at the maximum-margin planes of the configuration `initial`.
+    /// are those of the link pairs `meeting` (the pairs that can meet within
+    /// [`SelfCollision::reach`] of the self-collision `d0`) and start at the maximum-margin
+    /// planes of the configuration `initial`.
     pub fn new(
         robot: &'a Robot,
         object_shape: &'a ObjectShape,
         barrier_points: &[Point3<f64>],
+        meeting: &[(usize, usize)],
         objective: O,
         settings: BarrierSettings,
         initial: &Configuration,
@@ -122,7 +125,7 @@ impl<'a, O: Objective> GraspProblem<'a, O> {
             object_shape,
             objective,
             object_barrier: ObjectBarrier::new(robot, barrier_points, settings.object_d0, 1.0),
-            self_collision: SelfCollision::new(robot, &poses, settings.self_d0, 1.0)?,
+            self_collision: SelfCollision::between(robot, meeting, &poses, settings.self_d0, 1.0)?,
             settings,
             joint_limits: robot.dofs.iter().map(|d| (d.lower, d.upper)).collect(),
             proximity_memos: vec![ProximityMemo::default(); robot.links.len()],
