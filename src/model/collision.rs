@@ -198,9 +198,9 @@ impl ObjectShape {
                 let corners = [triangle.a, triangle.b, triangle.c].map(|v| to_hull * v);
                 let bound = best + tie_margin(best);
                 (box_gap(&Aabb::from_points(corners), &hull_local_box) < bound
-                    && hull.separation_bound(&corners) < best + PLANE_ROUNDING)
-                    .then(|| distance_below(&triangle, pose, &hull.polyhedron, bound))
-                    .flatten()
+                    && !hull.separated_by(&corners, best + PLANE_ROUNDING))
+                .then(|| distance_below(&triangle, pose, &hull.polyhedron, bound))
+                .flatten()
             },
         );
         // The search finds only triangles strictly nearer than the seed.

@@ -425,7 +425,8 @@ fn the_bounded_projection_is_the_full_projection_within_reach() {
 }
 
 /// The face-plane bound that lets the bounded distance skip a triangle never exceeds the true
-/// triangle-to-hull distance (parry's), and is tight for a triangle facing a face.
+/// triangle-to-hull distance (parry's), and is tight for a triangle facing a face; the
+/// early-exit test the distance uses (`separated_by`) decides as the bound does.
 #[test]
 fn the_face_plane_bound_is_a_lower_bound_of_the_distance() {
     use parry3d_f64::shape::Triangle;
@@ -436,6 +437,14 @@ fn the_face_plane_bound_is_a_lower_bound_of_the_distance() {
         let mut corner = || Point3::from(uniform_vector(&mut rng, 0.04));
         let corners = [corner(), corner(), corner()];
         let bound = hull.separation_bound(&corners);
+        // The early-exit test decides as the bound does, at every gap.
+        for gap in [-0.01, 0.0, 0.3 * bound, bound, bound + 1e-12, 0.01] {
+            assert_eq!(
+                hull.separated_by(&corners, gap),
+                bound >= gap,
+                "gap {gap}, bound {bound}"
+            );
+        }
         let distance = parry3d_f64::query::distance(
             &Isometry3::identity(),
             &Triangle::new(corners[0], corners[1], corners[2]),

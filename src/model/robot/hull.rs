@@ -77,6 +77,17 @@ impl ConvexHull {
             .fold(f64::NEG_INFINITY, f64::max)
     }
 
+    /// Whether [`separation_bound`](Self::separation_bound)`(points) >= gap`: some face plane
+    /// has every point at least `gap` outside it. Decided at the first such plane, so a point
+    /// set beside the hull costs a few planes rather than all of them (a detailed URDF mesh's
+    /// hull has hundreds of faces, and the bounded distance asks this of every triangle it
+    /// visits).
+    pub fn separated_by(&self, points: &[Point3<f64>], gap: f64) -> bool {
+        self.planes
+            .iter()
+            .any(|(n, offset)| points.iter().all(|p| n.dot(&p.coords) - offset >= gap))
+    }
+
     /// The farthest any point of the hull moves (m) when the link goes from pose `from` to
     /// pose `to`: its farthest moving vertex's distance, since the displacement
     /// `|T' x - T x|` is convex in `x`. Nothing comes nearer to or farther from the hull by
