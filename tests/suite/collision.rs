@@ -424,9 +424,9 @@ fn the_bounded_projection_is_the_full_projection_within_reach() {
     );
 }
 
-/// The face-plane bound that lets the bounded distance skip a triangle never exceeds the true
-/// triangle-to-hull distance (parry's), and is tight for a triangle facing a face; the
-/// early-exit test the distance uses (`separated_by`) decides as the bound does.
+/// The face-plane test that lets the bounded distance skip a triangle never claims more
+/// separation than the true triangle-to-hull distance (parry's), and is tight for a triangle
+/// facing a face.
 #[test]
 fn the_face_plane_bound_is_a_lower_bound_of_the_distance() {
     use parry3d_f64::shape::Triangle;
@@ -436,15 +436,6 @@ fn the_face_plane_bound_is_a_lower_bound_of_the_distance() {
     for _ in 0..2000 {
         let mut corner = || Point3::from(uniform_vector(&mut rng, 0.04));
         let corners = [corner(), corner(), corner()];
-        let bound = hull.separation_bound(&corners);
-        // The early-exit test decides as the bound does, at every gap.
-        for gap in [-0.01, 0.0, 0.3 * bound, bound, bound + 1e-12, 0.01] {
-            assert_eq!(
-                hull.separated_by(&corners, gap),
-                bound >= gap,
-                "gap {gap}, bound {bound}"
-            );
-        }
         let distance = parry3d_f64::query::distance(
             &Isometry3::identity(),
             &Triangle::new(corners[0], corners[1], corners[2]),
@@ -452,21 +443,30 @@ fn the_face_plane_bound_is_a_lower_bound_of_the_distance() {
             &hull.polyhedron,
         )
         .unwrap();
-        assert!(
-            bound <= distance + 1e-15,
-            "bound {bound} > distance {distance}"
-        );
-        positive += usize::from(bound > 0.0);
+        for gap in [0.0, 0.25 * distance, 0.5 * distance, distance + 1e-15, 0.01] {
+            if hull.separated_by(&corners, gap) {
+                assert!(
+                    gap <= distance + 1e-15,
+                    "separated by {gap} at distance {distance}"
+                );
+            }
+        }
+        positive += usize::from(distance > 0.0 && hull.separated_by(&corners, 0.25 * distance));
     }
     assert!(
         positive > 100,
         "the bound proved something {positive} times"
     );
-    // A triangle parallel to the +x face, 5 mm beyond it: bound and distance are both 5 mm.
+    // A triangle parallel to the +x face, 5 mm beyond it: separated by 5 mm, not more.
     let facing = [
         Point3::new(0.015, -0.002, -0.002),
         Point3::new(0.015, 0.002, -0.002),
         Point3::new(0.015, 0.0, 0.003),
     ];
-    assert!((hull.separation_bound(&facing) - 0.005).abs() < 1e-15);
+    assert!(hull.separated_by(&facing, 0.005 - 1e-15));
+    assert!(!hull.separated_by(&facing, 0.005 + 1e-15));
+    assert!(
+        hull.separated_by(&facing, -1.0),
+        "any point set is beyond a negative gap"
+    );
 }

@@ -61,27 +61,12 @@ impl ConvexHull {
         })
     }
 
-    /// A lower bound of the distance (m) from the convex hull of `points` (link frame) to the
-    /// hull: the largest over the face planes of the points' smallest signed distance to it
-    /// (every point of their hull lies at least that far outside that plane). Negative or zero
-    /// when it proves nothing.
-    pub fn separation_bound(&self, points: &[Point3<f64>]) -> f64 {
-        self.planes
-            .iter()
-            .map(|(n, offset)| {
-                points
-                    .iter()
-                    .map(|p| n.dot(&p.coords) - offset)
-                    .fold(f64::INFINITY, f64::min)
-            })
-            .fold(f64::NEG_INFINITY, f64::max)
-    }
-
-    /// Whether [`separation_bound`](Self::separation_bound)`(points) >= gap`: some face plane
-    /// has every point at least `gap` outside it. Decided at the first such plane, so a point
-    /// set beside the hull costs a few planes rather than all of them (a detailed URDF mesh's
-    /// hull has hundreds of faces, and the bounded distance asks this of every triangle it
-    /// visits).
+    /// Whether some face plane has every one of `points` (link frame) at least `gap` (m)
+    /// outside it: then every point of their convex hull lies that far outside the plane, so
+    /// their hull is at least `gap` from this one (a lower bound of the distance). Decided at
+    /// the first such plane, so a point set beside the hull costs a few planes rather than all
+    /// of them (a detailed URDF mesh's hull has hundreds of faces, and the bounded distance
+    /// asks this of every triangle it visits).
     pub fn separated_by(&self, points: &[Point3<f64>], gap: f64) -> bool {
         self.planes
             .iter()
