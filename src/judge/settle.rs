@@ -430,12 +430,17 @@ impl Program {
 
     fn solve(self, vars: usize) -> Result<Vec<f64>, SettleError> {
         // Tolerances of 1e-6 (Clarabel's default 1e-8): a third of the cost, and as good a
-        // prediction on the tuning split (141 of 150 agree with MuJoCo, 140 at 1e-8).
+        // prediction on the tuning split (141 of 150 agree with MuJoCo, 140 at 1e-8). No
+        // iterative refinement of the KKT solves: at these tolerances the interior point takes
+        // the same number of iterations without it (12.2 on the default scene's 324 steps),
+        // each step costs 28% less (5.8 -> 4.2 ms), and the verdicts of the 216 calibration
+        // grasps are the same (203 agree with MuJoCo either way).
         let settings = DefaultSettingsBuilder::default()
             .verbose(false)
             .tol_gap_abs(1e-6)
             .tol_gap_rel(1e-6)
             .tol_feas(1e-6)
+            .iterative_refinement_enable(false)
             .build()
             .map_err(|e| SettleError::Solver(format!("settings: {e:?}")))?;
         let p = self.p.matrix(vars, vars);
