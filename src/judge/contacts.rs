@@ -35,7 +35,7 @@ use parry3d_f64::query::{self, PointQuery};
 use parry3d_f64::shape::Triangle;
 
 use crate::model::mesh::{poisson_disk, MeshError, TriMesh};
-use crate::model::robot::{ConvexHull, Robot};
+use crate::model::robot::{ConvexHull, Robot, PLANE_ROUNDING};
 
 /// One point contact between a link and the object.
 #[derive(Clone, Debug, PartialEq)]
@@ -191,10 +191,16 @@ fn touching_samples(
     // the pieces (and so the samples) come in. Only those (and pieces) whose box meets the
     // hull's are taken (collecting all of them, per link and evaluation, was a third of the
     // contact set's time).
+    // A triangle (or piece) whose corners a hull face plane puts beyond the tolerance cannot
+    // touch, nor can any piece of it (they lie in its convex hull): skipped before it is split
+    // or handed to GJK. In a power grasp most triangles in a link's box are beside the link.
+    let inverse = pose.inverse();
+    let beyond = rule.tolerance + PLANE_ROUNDING;
     let meets = |tri: &[Point3<f64>; 3]| {
         let (tlo, thi) = bounds(tri);
-        !(tlo.iter().zip(hi.iter()).any(|(a, b)| a > b)
-            || thi.iter().zip(lo.iter()).any(|(a, b)| a < b))
+        let boxes_meet = !(tlo.iter().zip(hi.iter()).any(|(a, b)| a > b)
+            || thi.iter().zip(lo.iter()).any(|(a, b)| a < b));
+        boxes_meet && !hull.separated_by(&tri.map(|v| inverse * v), beyond)
     };
     let mut next = (0..object.triangles.len())
         .rev()
@@ -235,7 +241,6 @@ fn touching_samples(
             .collect(),
     };
     let dense = poisson_disk(&patch, rule.sample_spacing, seed)?;
-    let inverse = pose.inverse();
     let touch = |(p, n): Sample| touch(hull, pose, &inverse, p, n, rule.tolerance);
     // The closest point always touches: along the direction to the link if its face turns away.
     let mut samples = vec![match touch(nearest) {

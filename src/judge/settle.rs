@@ -46,7 +46,7 @@ use super::q1::tangent_basis;
 use super::squeeze::{closing_directions, SERVO_KP, SQUEEZE};
 use crate::model::kinematics::{link_jacobians, link_poses, Configuration, BASE_DOFS};
 use crate::model::mesh::{MeshError, NormalizedMesh, SurfaceSamples};
-use crate::model::robot::Robot;
+use crate::model::robot::{Robot, PLANE_ROUNDING};
 
 /// How far the object may move under its weight from where the squeeze left it and still be
 /// held, m (the check's threshold).
@@ -301,6 +301,11 @@ impl<'a> Simulation<'a> {
             let w = state.object * c.point;
             let pose = &poses[c.link];
             let local = pose.inverse_transform_point(&w);
+            // Most candidates are beyond the active gap at a step; a face plane shows it for
+            // the cost of a few dot products, before the hull projection (GJK).
+            if hull.separated_by(&[local], ACTIVE_GAP + PLANE_ROUNDING) {
+                continue;
+            }
             let projection = hull.polyhedron.project_local_point(&local, false);
             let offset = local - projection.point;
             // A candidate inside the hull (the hull's corner passed between candidates) touches

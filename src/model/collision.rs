@@ -16,12 +16,8 @@ use parry3d_f64::shape::{
 };
 
 use crate::model::mesh::{MeshError, TriMesh, IN_MEMORY};
-use crate::model::robot::{ConvexHull, Robot};
+use crate::model::robot::{ConvexHull, Robot, PLANE_ROUNDING};
 use rayon::prelude::*;
-
-/// A triangle is skipped by the face-plane bound only when the bound exceeds the best distance
-/// by more than this, m: the planes are rounded, and skipping must never change the minimum.
-const PLANE_ROUNDING: f64 = 1e-12;
 
 /// A node or triangle is pruned by a box bound only when the bound exceeds the best distance
 /// by more than this, m. The bounds are rounded, and the triangles that share a link's nearest

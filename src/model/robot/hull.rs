@@ -20,6 +20,11 @@ pub enum HullError {
     Polyhedron,
 }
 
+/// The margin (m) by which a face-plane bound ([`ConvexHull::separated_by`]) must clear a
+/// distance before a test skips what the bound puts beyond it: the planes are rounded, and
+/// GJK's distances too, and a skip must never change what the exact query would answer.
+pub const PLANE_ROUNDING: f64 = 1e-12;
+
 /// The convex hull of a link's geometry, in the link frame.
 #[derive(Clone, Debug)]
 pub struct ConvexHull {

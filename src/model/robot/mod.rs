@@ -20,7 +20,7 @@ use nalgebra::{Isometry3, Unit, Vector3};
 pub use allowed::{AllowReason, AllowedPair};
 pub use fingers::Fingers;
 pub(crate) use hull::max_displacement;
-pub use hull::{ConvexHull, HullError};
+pub use hull::{ConvexHull, HullError, PLANE_ROUNDING};
 pub use shape::{Geometry, Shape};
 
 use crate::model::mesh::{MeshError, SurfaceSamples};
