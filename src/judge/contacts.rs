@@ -190,10 +190,10 @@ fn touching_samples(
     // The triangles are taken last first, each split depth first before the next: the order
     // the pieces (and so the samples) come in. Only those (and pieces) whose box meets the
     // hull's are taken (collecting all of them, per link and evaluation, was a third of the
-    // contact set's time).
-    // A triangle (or piece) whose corners a hull face plane puts beyond the tolerance cannot
-    // touch, nor can any piece of it (they lie in its convex hull): skipped before it is split
-    // or handed to GJK. In a power grasp most triangles in a link's box are beside the link.
+    // contact set's time), and of those only the ones that no face plane of the hull puts
+    // beyond the tolerance: no piece of such a triangle can touch (the pieces lie in its convex
+    // hull), so it is neither split nor handed to GJK. Most triangles in a link's box are
+    // beside the link.
     let inverse = pose.inverse();
     let beyond = rule.tolerance + PLANE_ROUNDING;
     let meets = |tri: &[Point3<f64>; 3]| {
