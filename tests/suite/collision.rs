@@ -470,3 +470,52 @@ fn the_face_plane_bound_is_a_lower_bound_of_the_distance() {
         "any point set is beyond a negative gap"
     );
 }
+
+/// The skips the judge takes on the face-plane test (`judge::contacts`: a triangle before its
+/// contact query with the link's hull; `judge::settle`: a candidate before its projection onto
+/// it) answer as the exact queries would: a triangle that the planes put beyond the tolerance
+/// (plus `PLANE_ROUNDING`) has no contact within it, a point put beyond the gap projects
+/// farther than the gap. Random triangles and points about a hull at a random pose, as the
+/// judge sees them (planning frame, tested in the link frame).
+#[test]
+fn what_the_face_planes_skip_the_exact_queries_reject() {
+    use grasp_viz::model::robot::PLANE_ROUNDING;
+    use parry3d_f64::query::PointQuery;
+    use parry3d_f64::shape::Triangle;
+    let hull = cube_hull(0.01);
+    let mut rng = common::TestRng::new(11);
+    let (mut skipped, mut touching) = (0, 0);
+    for _ in 0..2000 {
+        let axis = uniform_vector(&mut rng, 1.0);
+        let pose = Isometry3::new(uniform_vector(&mut rng, 0.01), axis);
+        let inverse = pose.inverse();
+        let mut corner = || Point3::from(uniform_vector(&mut rng, 0.03));
+        let corners = [corner(), corner(), corner()];
+        let local = corners.map(|c| inverse * c);
+        for tolerance in [0.0, 0.001, 0.003] {
+            let found = parry3d_f64::query::contact(
+                &Isometry3::identity(),
+                &Triangle::new(corners[0], corners[1], corners[2]),
+                &pose,
+                &hull.polyhedron,
+                tolerance,
+            )
+            .unwrap();
+            if hull.separated_by(&local, tolerance + PLANE_ROUNDING) {
+                assert!(found.is_none(), "skipped, yet in contact: {found:?}");
+                skipped += 1;
+            } else {
+                touching += usize::from(found.is_some());
+            }
+            let projection = hull.polyhedron.project_local_point(&local[0], false);
+            if hull.separated_by(&local[..1], tolerance + PLANE_ROUNDING) {
+                let gap = (local[0] - projection.point).norm();
+                assert!(!projection.is_inside && gap > tolerance, "gap {gap}");
+            }
+        }
+    }
+    assert!(
+        skipped > 500 && touching > 500,
+        "the test decided {skipped} skips and {touching} contacts"
+    );
+}
