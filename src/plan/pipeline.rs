@@ -243,7 +243,8 @@ fn q_inf_objective(setup: &Setup) -> QInf<'_> {
 /// ([`crate::plan::approach`]) in the order their scouts rank them ([`scout::ranked`]), until a
 /// grasp is enough ([`Judgement::is_enough`]: it holds in all six directions, envelops the
 /// object, and is in form closure or has Q1 of at least [`crate::judge::ENOUGH_Q1`]), or from
-/// every approach when the search is exhaustive, keeping the best judged. An interrupted approach ends the search, and the result is marked interrupted.
+/// every approach when the search is exhaustive, keeping the best judged. An interrupted
+/// approach ends the search, and the result is marked interrupted.
 pub fn plan_sqp<O: Objective>(
     setup: &Setup,
     objective: impl Fn() -> O,
