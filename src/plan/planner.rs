@@ -102,8 +102,10 @@ struct Run {
     /// Notable events since the last reported iterate; they go out with the next one.
     notes: Vec<String>,
     kernel_stages: Vec<KernelStage>,
-    /// The stage ends closed and judged so far.
+    /// The stage ends closed and judged so far, and the configuration the latest was closed
+    /// from.
     candidates: Vec<Candidate>,
+    judged_from: Option<Configuration>,
     phases: Phases,
 }
 
@@ -170,6 +172,7 @@ impl<'a, O: Objective> Planner<'a, O> {
             notes: Vec::new(),
             kernel_stages: Vec::new(),
             candidates: Vec::new(),
+            judged_from: None,
             phases: Phases::default(),
         };
         run.stage_started(self.continuation.alpha(), self.problem.objective.method());
@@ -213,7 +216,7 @@ impl<'a, O: Objective> Planner<'a, O> {
         'a: 'scope,
     {
         let mut next_stage = false;
-        let mut judging: Option<ScopedJoinHandle<'_, Candidate>> = None;
+        let mut judging: Option<Judging<'_>> = None;
         while run.iteration < self.params.max_iterations {
             let clock = Instant::now();
             if std::mem::take(&mut next_stage) && !self.next_stage(state, run, control) {
@@ -318,12 +321,16 @@ impl<'a, O: Objective> Planner<'a, O> {
     /// With a judge and the closing stage on: starts closing the fingers from the stage's last
     /// configuration (silently; the SQP goes on from the unclosed one) and judging the grasp,
     /// on a thread of `scope`.
+    ///
+    /// A stage that took no step ends where the stage before it ended (the SQP stalled at once
+    /// at the narrower kernel; on a thin rim five stages in a row can): that stage end's
+    /// closing and judgement are its own, only the alpha and the place on the timeline differ.
     fn judge_stage_end<'scope>(
         &self,
         state: &SqpState<State<O::State>>,
-        run: &Run,
+        run: &mut Run,
         scope: &'scope Scope<'scope, '_>,
-    ) -> Option<ScopedJoinHandle<'scope, Candidate>>
+    ) -> Option<Judging<'scope>>
     where
         'a: 'scope,
     {
@@ -341,7 +348,19 @@ impl<'a, O: Objective> Planner<'a, O> {
             run.iteration,
             run.iteration_reported,
         );
-        Some(scope.spawn(move || {
+        // The stage end before this one was judged from `judged_from` and recorded last.
+        let judged_before = run.judged_from.replace(from.clone());
+        if let Some(last) = run.candidates.last() {
+            if judged_before.as_ref() == Some(&from) {
+                return Some(Judging::Done(Candidate {
+                    alpha,
+                    iteration,
+                    reported,
+                    ..last.clone()
+                }));
+            }
+        }
+        Some(Judging::Running(scope.spawn(move || {
             let closer = Closer::new(robot, object, &pairs, settings);
             let (configuration, closing) = closer.close(&from, &mut |_| {});
             Candidate {
@@ -352,7 +371,7 @@ impl<'a, O: Objective> Planner<'a, O> {
                 configuration,
                 closing,
             }
-        }))
+        })))
     }
 
     /// With a judge: records the final closed grasp and returns the best of all stage ends
@@ -595,9 +614,19 @@ fn asked_to_end_stage(control: &Control, run: &mut Run) -> bool {
     asked
 }
 
-/// The stage end a judging thread produced, the wait for it counted in `phases`; a panic
-/// there is the planner's own.
-fn joined(job: ScopedJoinHandle<'_, Candidate>, phases: &mut Phases) -> Candidate {
+/// A stage end being judged on a thread of its own, or judged already.
+enum Judging<'scope> {
+    Running(ScopedJoinHandle<'scope, Candidate>),
+    Done(Candidate),
+}
+
+/// The judged stage end, the wait for its thread counted in `phases`; a panic there is the
+/// planner's own.
+fn joined(job: Judging<'_>, phases: &mut Phases) -> Candidate {
+    let job = match job {
+        Judging::Running(job) => job,
+        Judging::Done(candidate) => return candidate,
+    };
     let clock = Instant::now();
     let candidate = job
         .join()
