@@ -340,8 +340,6 @@ impl<'a, O: Objective> Planner<'a, O> {
         if run.iteration >= self.params.max_iterations {
             return None; // the run ends here: the final closing judges this configuration
         }
-        let (robot, object) = (self.problem.robot(), self.problem.object_shape());
-        let pairs = self.problem.self_collision_pairs();
         let (from, alpha, iteration, reported) = (
             state.cfg.clone(),
             self.continuation.alpha(),
@@ -360,6 +358,8 @@ impl<'a, O: Objective> Planner<'a, O> {
                 }));
             }
         }
+        let (robot, object) = (self.problem.robot(), self.problem.object_shape());
+        let pairs = self.problem.self_collision_pairs();
         Some(Judging::Running(scope.spawn(move || {
             let closer = Closer::new(robot, object, &pairs, settings);
             let (configuration, closing) = closer.close(&from, &mut |_| {});
