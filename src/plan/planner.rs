@@ -102,10 +102,8 @@ struct Run {
     /// Notable events since the last reported iterate; they go out with the next one.
     notes: Vec<String>,
     kernel_stages: Vec<KernelStage>,
-    /// The stage ends closed and judged so far, and the configuration the latest was closed
-    /// from.
+    /// The stage ends closed and judged so far.
     candidates: Vec<Candidate>,
-    judged_from: Option<Configuration>,
     phases: Phases,
 }
 
@@ -172,7 +170,6 @@ impl<'a, O: Objective> Planner<'a, O> {
             notes: Vec::new(),
             kernel_stages: Vec::new(),
             candidates: Vec::new(),
-            judged_from: None,
             phases: Phases::default(),
         };
         run.stage_started(self.continuation.alpha(), self.problem.objective.method());
@@ -328,7 +325,7 @@ impl<'a, O: Objective> Planner<'a, O> {
     fn judge_stage_end<'scope>(
         &self,
         state: &SqpState<State<O::State>>,
-        run: &mut Run,
+        run: &Run,
         scope: &'scope Scope<'scope, '_>,
     ) -> Option<Judging<'scope>>
     where
@@ -346,17 +343,15 @@ impl<'a, O: Objective> Planner<'a, O> {
             run.iteration,
             run.iteration_reported,
         );
-        // The stage end before this one was judged from `judged_from` and recorded last.
-        let judged_before = run.judged_from.replace(from.clone());
-        if let Some(last) = run.candidates.last() {
-            if judged_before.as_ref() == Some(&from) {
-                return Some(Judging::Done(Candidate {
-                    alpha,
-                    iteration,
-                    reported,
-                    ..last.clone()
-                }));
-            }
+        // Only an accepted step moves the configuration, and each counts an iteration: a stage
+        // end at the iteration of the one before it (recorded last) was closed from the same.
+        if let Some(last) = run.candidates.last().filter(|c| c.iteration == iteration) {
+            return Some(Judging::Done(Candidate {
+                alpha,
+                iteration,
+                reported,
+                ..last.clone()
+            }));
         }
         let (robot, object) = (self.problem.robot(), self.problem.object_shape());
         let pairs = self.problem.self_collision_pairs();
