@@ -6,7 +6,8 @@
 //! the fingers branch from ([`Fingers`]) and `c_p` its hull's centroid; the fingers are flexed
 //! halfway to the far end of each joint's range from its default value (URDF hands open at their
 //! default, 0, and close toward the other limit), and `c_g`, the mean of the finger links' hull
-//! centroids there, is where a half-closed hand wraps: the **grasp centre**. The approach axis is
+//! centroids there (the joints above the palm, a wrist or an arm, stay as they are), is where a
+//! half-closed hand wraps: the **grasp centre**. The approach axis is
 //! `d = (c_g - c_p) / |c_g - c_p|`, the fingers' extension `e` the direction from `c_p` to their
 //! first links, made perpendicular to `d`, and the spread axis `s = d x e` the axis the fingers
 //! wrap around.
@@ -93,13 +94,16 @@ pub fn hand_frame(robot: &Robot, q: &[f64]) -> Result<HandFrame, PlacementError>
         )
     };
     let open = at(q.to_vec());
+    // Only the fingers flex: a joint above the palm (a wrist, an arm) would carry the palm and
+    // the fingers together and turn the approach axis (on the Shadow Hand's own URDF, with its
+    // two wrist joints, the hand then met the object with its fingertips).
     let half: Vec<f64> = robot
         .dofs
         .iter()
         .zip(q)
         .map(|(d, &v)| {
             let far = d.far_limit(v);
-            if far.is_finite() {
+            if far.is_finite() && fingers.of_link[robot.joints[d.joint].child].is_some() {
                 v + 0.5 * (far - v)
             } else {
                 v

@@ -348,3 +348,95 @@ fn write_the_validation_grasps() {
         grasp_viz::util::atomic_write::write_atomically(&path, &text).unwrap();
     }
 }
+
+/// A hand rooted at a link called `world` (as many URDFs are, the Shadow Hand's own among
+/// them) and with a link called `object`: MuJoCo's world body and the object's body have those
+/// names, so the links' bodies are renamed, each to a name no other body has.
+#[test]
+fn links_named_as_the_scene_s_own_bodies_get_bodies_of_their_own() {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("mjcf_names");
+    std::fs::create_dir_all(&dir).unwrap();
+    let block = |name: &str| {
+        format!(
+            "<link name=\"{name}\"><collision><geometry><box size=\"0.02 0.02 0.02\"/></geometry>\
+             </collision></link>"
+        )
+    };
+    let hinge = |name: &str, parent: &str, child: &str| {
+        format!(
+            "<joint name=\"{name}\" type=\"revolute\"><parent link=\"{parent}\"/>\
+             <child link=\"{child}\"/><origin xyz=\"0 0 0.03\"/><axis xyz=\"1 0 0\"/>\
+             <limit lower=\"0\" upper=\"1.5\" effort=\"1\" velocity=\"1\"/></joint>"
+        )
+    };
+    let urdf = format!(
+        "<robot name=\"named\"><link name=\"world\"/>{}{}{}\
+         <joint name=\"mount\" type=\"fixed\"><parent link=\"world\"/><child link=\"palm\"/></joint>\
+         {}{}</robot>",
+        block("palm"),
+        block("hand_world"),
+        block("object"),
+        hinge("j1", "palm", "hand_world"),
+        hinge("j2", "hand_world", "object"),
+    );
+    let path = dir.join("named.urdf");
+    std::fs::write(&path, urdf).unwrap();
+    let robot = Robot::load(&path).unwrap();
+    let object = grasp_viz::model::mesh::normalize(
+        &common::box_mesh(
+            Point3::new(-0.02, -0.02, -0.02),
+            Point3::new(0.02, 0.02, 0.02),
+        ),
+        0.04,
+    )
+    .unwrap();
+    let cfg = grasp_viz::model::kinematics::Configuration {
+        base: nalgebra::Isometry3::translation(0.0, 0.0, 0.2),
+        q: vec![0.0; robot.dofs.len()],
+    };
+    let out = dir.join("named.xml");
+    grasp_viz::judge::export::mjcf::export_mjcf(
+        &robot,
+        &object,
+        &cfg,
+        &grasp_viz::judge::export::mjcf::MjcfOptions::new(0.05, 0.5),
+        &out,
+    )
+    .unwrap();
+    let text = std::fs::read_to_string(&out).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    let bodies: Vec<&str> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("body"))
+        .filter_map(|b| b.attribute("name"))
+        .collect();
+    let unique: BTreeSet<&str> = bodies.iter().copied().collect();
+    assert_eq!(
+        unique.len(),
+        bodies.len(),
+        "repeated body names: {bodies:?}"
+    );
+    assert_eq!(
+        unique,
+        [
+            "hand_hand_world",
+            "palm",
+            "hand_world",
+            "hand_object",
+            "object"
+        ]
+        .into_iter()
+        .collect(),
+    );
+    // The object is still the free body called `object`, and the excluded pairs name bodies.
+    let object = doc
+        .descendants()
+        .find(|n| n.has_tag_name("body") && n.attribute("name") == Some("object"))
+        .unwrap();
+    assert!(object.children().any(|c| c.has_tag_name("freejoint")));
+    for exclude in doc.descendants().filter(|n| n.has_tag_name("exclude")) {
+        for end in ["body1", "body2"] {
+            assert!(unique.contains(exclude.attribute(end).unwrap()));
+        }
+    }
+}

@@ -127,3 +127,51 @@ fn new_scene_writes_a_scene_that_loads_where_it_was_placed() {
     assert_eq!(code, Some(2));
     assert!(stderr.contains("absent.urdf"), "{stderr}");
 }
+
+/// The Shadow Hand's own URDF (dex-urdf) has two wrist joints between its root and the palm.
+/// Placement reads the hand from the palm: bending the wrist carries the palm and the fingers
+/// together, so the approach and spread axes seen from the palm do not depend on the wrist's
+/// values (before, the half-closed hand bent the wrist as well, and the hand met the object
+/// with its fingertips).
+#[test]
+fn placement_reads_the_hand_from_its_palm_whatever_the_wrist_does() {
+    let Some(urdf) = common::fixture("shadow_hand_dexurdf/shadow_hand_right.urdf") else {
+        return;
+    };
+    let robot = Robot::load(&urdf).unwrap();
+    let palm = Fingers::of(&robot).palm;
+    assert_eq!(robot.links[palm].name, "palm");
+    let mut q: Vec<f64> = robot.dofs.iter().map(|d| d.default_value()).collect();
+    let seen_from_palm = |q: &[f64]| {
+        let hand = hand_frame(&robot, q).unwrap();
+        let poses = grasp_viz::model::kinematics::link_poses(
+            &robot,
+            &grasp_viz::model::kinematics::Configuration {
+                base: nalgebra::Isometry3::identity(),
+                q: q.to_vec(),
+            },
+        );
+        let to_palm = poses[palm].rotation.inverse();
+        (to_palm * hand.approach, to_palm * hand.spread)
+    };
+    let straight = seen_from_palm(&q);
+    for (name, value) in [("WRJ1", 0.3), ("WRJ2", -0.3)] {
+        let k = robot
+            .dofs
+            .iter()
+            .position(|d| robot.joints[d.joint].name == name)
+            .unwrap();
+        q[k] = value;
+    }
+    let bent = seen_from_palm(&q);
+    for (a, b, axis) in [
+        (straight.0, bent.0, "approach"),
+        (straight.1, bent.1, "spread"),
+    ] {
+        let turned = (a.into_inner() - b.into_inner()).norm();
+        assert!(
+            turned < 1e-9,
+            "the {axis} axis turned {turned} rad with the wrist"
+        );
+    }
+}

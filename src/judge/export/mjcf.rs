@@ -3,7 +3,8 @@
 //!
 //! The scene, in the planning frame (the object frame, SI units, radians):
 //!
-//! - the hand as a body tree, one body per link, each with its convex hull as a mesh geom (MuJoCo
+//! - the hand as a body tree, one body per link (named as the link, unless MuJoCo's scene has a
+//!   body of that name already: `world`, `object`), each with its convex hull as a mesh geom (MuJoCo
 //!   collides meshes by their convex hulls, so this is exactly the planner's link geometry); the
 //!   root body has no joint, so it is welded to the world at the planned base pose; every moving
 //!   joint is a hinge or slide with its axis and limits, every mimic joint is tied to its DOF by
@@ -48,6 +49,7 @@
 //!   links get the inertia of their hulls at [`LINK_DENSITY`], and their weight, which a real
 //!   arm's controller would carry, would only load the finger servos of a base that is fixed.
 
+use std::collections::HashSet;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -154,11 +156,6 @@ pub fn export_mjcf(
             options.mass
         )));
     }
-    if robot.link_index("object").is_some() {
-        return Err(ExportError::Invalid(
-            "the robot has a link called `object`, the name of the object's body".into(),
-        ));
-    }
     let mass = ObjectMass::of(object)
         .ok_or_else(|| ExportError::Invalid("the object mesh encloses no volume".into()))?;
     let poses = link_poses(robot, cfg);
@@ -179,6 +176,7 @@ pub fn export_mjcf(
         robot,
         cfg,
         options,
+        bodies: body_names(robot),
     };
     let text = scene.document(&assets, &mass, tiling.tiles.len(), &closing);
     write_file(out, &text)?;
@@ -289,6 +287,33 @@ struct Scene<'a> {
     robot: &'a Robot,
     cfg: &'a Configuration,
     options: &'a MjcfOptions,
+    /// Per link, its body's name ([`body_names`]).
+    bodies: Vec<String>,
+}
+
+/// The body names MuJoCo's scene already uses: its world body's and the object's.
+const TAKEN_BODY_NAMES: [&str; 2] = ["world", "object"];
+
+/// Per link of `robot`, the name of its body: the link's own, or, for a link named as a body
+/// MuJoCo's scene has already ([`TAKEN_BODY_NAMES`]; many URDFs root the hand at a link called
+/// `world`), the link's name behind as many `hand_` as make it unique.
+fn body_names(robot: &Robot) -> Vec<String> {
+    let mut taken: HashSet<String> = TAKEN_BODY_NAMES.iter().map(|n| n.to_string()).collect();
+    let own: HashSet<&str> = robot.links.iter().map(|l| l.name.as_str()).collect();
+    robot
+        .links
+        .iter()
+        .map(|link| {
+            let mut name = link.name.clone();
+            if TAKEN_BODY_NAMES.contains(&name.as_str()) {
+                while taken.contains(&name) || own.contains(name.as_str()) {
+                    name.insert_str(0, "hand_");
+                }
+            }
+            taken.insert(name.clone());
+            name
+        })
+        .collect()
 }
 
 impl Scene<'_> {
@@ -353,7 +378,7 @@ impl Scene<'_> {
         let _ = writeln!(
             s,
             "{pad}<body name=\"{}\" {} gravcomp=\"1\">",
-            xml(&link.name),
+            xml(&self.bodies[l]),
             placement(&frame)
         );
         if let Some(joint) = joint {
@@ -445,8 +470,8 @@ impl Scene<'_> {
                     let _ = writeln!(
                         pairs,
                         "    <exclude body1=\"{}\" body2=\"{}\"/>",
-                        xml(&robot.links[p].name),
-                        xml(&robot.links[q].name)
+                        xml(&self.bodies[p]),
+                        xml(&self.bodies[q])
                     );
                 }
             }
