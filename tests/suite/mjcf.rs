@@ -351,7 +351,8 @@ fn write_the_validation_grasps() {
 
 /// A hand rooted at a link called `world` (as many URDFs are, the Shadow Hand's own among
 /// them) and with a link called `object`: MuJoCo's world body and the object's body have those
-/// names, so the links' bodies are renamed, each to a name no other body has.
+/// names, so the links' bodies are renamed, each to a name no other body has. The scene goes
+/// into a folder the export makes.
 #[test]
 fn links_named_as_the_scene_s_own_bodies_get_bodies_of_their_own() {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("mjcf_names");
@@ -394,7 +395,9 @@ fn links_named_as_the_scene_s_own_bodies_get_bodies_of_their_own() {
         base: nalgebra::Isometry3::translation(0.0, 0.0, 0.2),
         q: vec![0.0; robot.dofs.len()],
     };
-    let out = dir.join("named.xml");
+    // Into a folder that does not exist yet: the export makes it.
+    let _ = std::fs::remove_dir_all(dir.join("scene"));
+    let out = dir.join("scene/named.xml");
     grasp_viz::judge::export::mjcf::export_mjcf(
         &robot,
         &object,

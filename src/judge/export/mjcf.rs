@@ -171,6 +171,10 @@ pub fn export_mjcf(
 
     // The meshes first, the scene that names them last: a scene on disk is always complete.
     let mut files = MeshFiles::beside(out);
+    std::fs::create_dir_all(&files.folder).map_err(|source| ExportError::Io {
+        path: files.folder.clone(),
+        source,
+    })?;
     let assets = assets(robot, object, &tiling, &mut files)?;
     let scene = Scene {
         robot,
