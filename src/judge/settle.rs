@@ -24,8 +24,11 @@
 //! The test, as the check does it: squeeze without load until the hand and object stop; then
 //! from there, for each of the six axis directions, load the object with its weight and step
 //! until it stops or has moved more than [`HOLD_THRESHOLD`] (the grasp drops it). Contacts are
-//! candidate points on the exact object mesh near each link at the start ([`REACH`]): a grasp
-//! whose object leaves their reach during the squeeze has lost it.
+//! candidate points on the exact object mesh near each link ([`REACH`]), gathered at the start
+//! and again whenever the squeeze has carried the object [`REGATHER`] from where they were
+//! gathered: a squeeze may push the object a long way before the hand catches it (a full-hand
+//! wrap of the mug by the Shadow Hand's own URDF: 16 mm in MuJoCo, and then it held in all six
+//! directions). A squeeze after which no link touches the object has lost it.
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
@@ -51,10 +54,18 @@ use crate::model::robot::{Robot, PLANE_ROUNDING};
 /// How far the object may move under its weight from where the squeeze left it and still be
 /// held, m (the check's threshold).
 pub const HOLD_THRESHOLD: f64 = 0.01;
-/// Object points within this distance of a link at the start are contact candidates, m.
+/// Object points within this distance of a link when the candidates are gathered are contact
+/// candidates, m.
 pub const REACH: f64 = 0.015;
 /// A candidate takes part in a step when its gap is at most this, m (more than a step moves).
 const ACTIVE_GAP: f64 = 0.003;
+/// The squeeze gathers the candidates again when the object's centre has moved this far from
+/// where they were gathered, m: the margin a point of the object may travel before a contact
+/// could arise where no candidate is. Not less: gathering at half of it (6 mm) changed 3 of the
+/// 60 validation plans, and two that had held in MuJoCo in all six directions dropped
+/// (`shadow_box_01` 6 -> 0, `shadow_rim_04` 6 -> 1); squeezes that move the object less are
+/// simulated as when the test was calibrated.
+const REGATHER: f64 = REACH - ACTIVE_GAP;
 /// The quasi-dynamic time step h, s: an unsupported object falls `g h²` (1 mm) per step.
 const STEP: f64 = 0.01;
 /// The trust box of one step: object translation (m) and rotation (rad), joint motion (rad
@@ -85,8 +96,8 @@ pub struct Simulated {
 pub struct SimulatedLoad {
     /// `+x`, `-x`, `+y`, `-y`, `+z` or `-z` (object frame).
     pub gravity: String,
-    /// How far the load moved the object's centre, m (none when the squeeze had already lost
-    /// it).
+    /// How far the load moved the object's centre, m (none when no link touched the object
+    /// after the squeeze: it had lost it).
     pub displacement_m: Option<f64>,
     /// The object came to rest less than [`HOLD_THRESHOLD`] from where the squeeze left it.
     pub holds: bool,
@@ -115,17 +126,35 @@ struct Candidate {
     normal: Unit<Vector3<f64>>,
 }
 
+/// The contact candidates of a stretch of the simulation.
+struct Candidates {
+    points: Vec<Candidate>,
+    /// The largest distance of a candidate from the object's centre, m: turns a step's rotation
+    /// into the motion of the object's farthest touched point.
+    arm: f64,
+}
+
+impl Candidates {
+    fn new(points: Vec<Candidate>, centre: &Point3<f64>) -> Candidates {
+        let arm = points
+            .iter()
+            .map(|c| (c.point - centre).norm())
+            .fold(0.0, f64::max);
+        Candidates { points, arm }
+    }
+}
+
 /// The simulation of one grasp; see the module documentation.
 pub struct Simulation<'a> {
     robot: &'a Robot,
-    candidates: Vec<Candidate>,
+    /// The object's surface samples, from which the candidates are gathered.
+    surface: &'a SurfaceSamples,
+    /// The candidates at the start: the samples near the links and the evaluation's contacts.
+    start: Candidates,
     /// The object's mass (kg), centre (object frame) and inertia (kg·m², object frame).
     mass: f64,
     centre: Point3<f64>,
     inertia: Matrix3<f64>,
-    /// The largest distance of a candidate from the centre, m: turns a step's rotation into the
-    /// motion of the object's farthest touched point.
-    arm: f64,
     friction: f64,
     /// The servo targets and the base.
     target: Vec<f64>,
@@ -146,14 +175,15 @@ impl<'a> Simulation<'a> {
     /// check's export does.
     pub fn new(
         robot: &'a Robot,
-        object: &NormalizedMesh,
+        object: &'a NormalizedMesh,
         cfg: &Configuration,
         model: &ObjectMass,
         mass: f64,
         friction: f64,
         contacts: &[Contact],
     ) -> Result<Simulation<'a>, SettleError> {
-        let mut candidates = candidates(robot, cfg, object.surface_samples()?);
+        let surface = object.surface_samples()?;
+        let mut candidates = candidates(robot, cfg, surface);
         // Where the links touch, exactly: the samples may fall beside an edge or a fingertip.
         candidates.extend(contacts.iter().map(|c| Candidate {
             link: c.link,
@@ -180,14 +210,10 @@ impl<'a> Simulation<'a> {
             .collect();
         let rotation = model.principal_frame.to_rotation_matrix();
         let principal = Matrix3::from_diagonal(&model.principal_inertia) * (mass / model.volume);
-        let arm = candidates
-            .iter()
-            .map(|c| (c.point - model.centre).norm())
-            .fold(0.0, f64::max);
         Ok(Simulation {
             robot,
-            candidates,
-            arm,
+            surface,
+            start: Candidates::new(candidates, &model.centre),
             mass,
             centre: model.centre,
             inertia: rotation * principal * rotation.transpose(),
@@ -204,15 +230,26 @@ impl<'a> Simulation<'a> {
             q: start.to_vec(),
         };
         let zero = Vector3::zeros();
+        let mut gathered = None;
+        let mut gathered_at = self.centre;
         for _ in 0..SQUEEZE_STEPS {
-            if self.step(&mut state, &zero)?.at_rest() {
+            let candidates = gathered.as_ref().unwrap_or(&self.start);
+            if self.step(&mut state, &zero, candidates)?.at_rest() {
                 break;
             }
+            let centre = state.object * self.centre;
+            if (centre - gathered_at).norm() > REGATHER {
+                gathered = Some(self.gather(&state));
+                gathered_at = centre;
+            }
         }
+        let candidates = gathered.as_ref().unwrap_or(&self.start);
         let shift = (state.object * self.centre - self.centre).norm();
         let directions = gravity_directions();
-        // A squeeze that carried the object out of its candidates' reach has lost it.
-        let loads = if shift > REACH - ACTIVE_GAP {
+        // A squeeze after which no link touches the object has lost it: a load would only
+        // watch it fall.
+        let poses = link_poses(self.robot, &self.hand(&state));
+        let loads = if self.active(&state, candidates, &poses).is_empty() {
             directions
                 .iter()
                 .map(|(name, _)| SimulatedLoad {
@@ -224,7 +261,7 @@ impl<'a> Simulation<'a> {
         } else {
             directions
                 .par_iter()
-                .map(|(name, d)| self.load(&state, name, d))
+                .map(|(name, d)| self.load(&state, candidates, name, d))
                 .collect::<Result<Vec<SimulatedLoad>, SettleError>>()?
         };
         Ok(Simulated {
@@ -237,6 +274,7 @@ impl<'a> Simulation<'a> {
     fn load(
         &self,
         state: &State,
+        candidates: &Candidates,
         name: &str,
         d: &Unit<Vector3<f64>>,
     ) -> Result<SimulatedLoad, SettleError> {
@@ -246,7 +284,7 @@ impl<'a> Simulation<'a> {
         let mut displacement = 0.0;
         let mut at_rest = false;
         for _ in 0..LOAD_STEPS {
-            let motion = self.step(&mut loaded, &gravity)?;
+            let motion = self.step(&mut loaded, &gravity, candidates)?;
             displacement = (loaded.object * self.centre - start).norm();
             at_rest = motion.at_rest();
             if at_rest || displacement > HOLD_THRESHOLD {
@@ -260,15 +298,30 @@ impl<'a> Simulation<'a> {
         })
     }
 
-    /// One step under gravity `gravity` (m/s², planning frame): the state moved by the cone
-    /// program's minimiser; returns how far it moved.
-    fn step(&self, state: &mut State, gravity: &Vector3<f64>) -> Result<Motion, SettleError> {
+    /// One step under gravity `gravity` (m/s², planning frame) on `candidates`: the state moved
+    /// by the cone program's minimiser; returns how far it moved.
+    fn step(
+        &self,
+        state: &mut State,
+        gravity: &Vector3<f64>,
+        candidates: &Candidates,
+    ) -> Result<Motion, SettleError> {
         let mut program = Program::default();
         self.limits(&mut program, state);
-        self.contacts(&mut program, state);
+        self.contacts(&mut program, state, candidates);
         self.objective(&mut program, state, gravity);
         let x = program.solve(6 + self.robot.dofs.len())?;
-        Ok(self.apply(state, &x))
+        Ok(self.apply(state, &x, candidates.arm))
+    }
+
+    /// The candidates at `state`: the surface samples near the links, seen from the object
+    /// (whose frame the candidates are in).
+    fn gather(&self, state: &State) -> Candidates {
+        let cfg = Configuration {
+            base: state.object.inverse() * self.base,
+            q: state.q.clone(),
+        };
+        Candidates::new(candidates(self.robot, &cfg, self.surface), &self.centre)
     }
 
     /// The trust box and the joint limits: `x ≤ upper` and `-x ≤ -lower`.
@@ -286,15 +339,24 @@ impl<'a> Simulation<'a> {
         program.cones.push(NonnegativeConeT(program.b.len()));
     }
 
-    /// One friction cone per candidate within [`ACTIVE_GAP`] of its link.
-    fn contacts(&self, program: &mut Program, state: &State) {
-        let cfg = Configuration {
+    /// The hand's configuration at `state`.
+    fn hand(&self, state: &State) -> Configuration {
+        Configuration {
             base: self.base,
             q: state.q.clone(),
-        };
-        let (poses, jacobians) = link_jacobians(self.robot, &cfg);
-        let centre = state.object * self.centre;
-        for c in &self.candidates {
+        }
+    }
+
+    /// The candidates within [`ACTIVE_GAP`] of their links at `state`, where the links are at
+    /// `poses`.
+    fn active(
+        &self,
+        state: &State,
+        candidates: &Candidates,
+        poses: &[Isometry3<f64>],
+    ) -> Vec<Active> {
+        let mut active = Vec::new();
+        for c in &candidates.points {
             let Some(hull) = &self.robot.links[c.link].hull else {
                 continue;
             };
@@ -325,10 +387,31 @@ impl<'a> Simulation<'a> {
                 Some(out) => out,
                 None => -(state.object.rotation * c.normal),
             };
+            active.push(Active {
+                link: c.link,
+                point: w,
+                gap,
+                push,
+            });
+        }
+        active
+    }
+
+    /// One friction cone per candidate within [`ACTIVE_GAP`] of its link.
+    fn contacts(&self, program: &mut Program, state: &State, candidates: &Candidates) {
+        let (poses, jacobians) = link_jacobians(self.robot, &self.hand(state));
+        let centre = state.object * self.centre;
+        for Active {
+            link,
+            point: w,
+            gap,
+            push,
+        } in self.active(state, candidates, &poses)
+        {
             let (t1, t2) = tangent_basis(&push);
             let motion = RelativeMotion {
                 arm: w - centre,
-                jacobian: jacobians[c.link].point_jacobian(&w),
+                jacobian: jacobians[link].point_jacobian(&w),
             };
             program.row(&motion, &push, gap);
             program.row(&motion, &(t1 * self.friction), 0.0);
@@ -365,8 +448,9 @@ impl<'a> Simulation<'a> {
         }
     }
 
-    /// Moves `state` by the step `x`.
-    fn apply(&self, state: &mut State, x: &[f64]) -> Motion {
+    /// Moves `state` by the step `x`; `arm` is the candidates' farthest distance from the
+    /// object's centre.
+    fn apply(&self, state: &mut State, x: &[f64], arm: f64) -> Motion {
         let centre = state.object * self.centre;
         let dt = Vector3::new(x[0], x[1], x[2]);
         let dr = Vector3::new(x[3], x[4], x[5]);
@@ -382,10 +466,19 @@ impl<'a> Simulation<'a> {
             state.q[k] = q;
         }
         Motion {
-            object: dt.norm() + dr.norm() * self.arm,
+            object: dt.norm() + dr.norm() * arm,
             joints: largest,
         }
     }
+}
+
+/// A candidate within [`ACTIVE_GAP`] of its link: the point (planning frame), its gap (m) and
+/// the direction the link's hull pushes it.
+struct Active {
+    link: usize,
+    point: Point3<f64>,
+    gap: f64,
+    push: Unit<Vector3<f64>>,
 }
 
 /// How a contact point's relative motion `u = δt + δr × arm − J δq` depends on the step.

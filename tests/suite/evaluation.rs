@@ -677,6 +677,31 @@ fn the_verdict_fails_a_pinch_that_squeezes_a_plate_out_and_passes_a_wrap() {
     }
 }
 
+/// A full-hand wrap that the squeeze pushes a long way before the hand catches it: the Shadow
+/// Hand of dex-urdf round the mug (tools/validation, MuJoCo: moved 16 mm by the squeeze, then
+/// held in 6 of 6). The simulated squeeze carries the mug beyond the contact candidates
+/// gathered at the start, gathers them again and holds it; before, a squeeze that went beyond
+/// them counted as losing the object.
+#[test]
+fn a_squeeze_that_carries_the_object_beyond_its_first_candidates_can_still_hold() {
+    if common::fixture("shadow_hand_dexurdf/shadow_hand_right.urdf").is_none() {
+        return;
+    }
+    let file = common::repo().join("tools/validation/shadow_dexurdf_mug_wrap.result.json");
+    let wrap = evaluate_result_file(&file, None, None).unwrap();
+    let simulated = wrap.simulated.as_ref().unwrap();
+    // The first candidates cover 12 mm of motion: REACH less the 3 mm a candidate may be from
+    // its link and take part.
+    assert!(
+        simulated.squeeze_shift_m > grasp_viz::judge::settle::REACH - 0.003,
+        "{simulated:?}"
+    );
+    assert!(wrap.holds, "{simulated:?}");
+    for load in &simulated.loads {
+        assert!(load.displacement_m.unwrap() < 0.002, "{load:?}");
+    }
+}
+
 /// The object's surface is sampled once for every grasp judged on it (the simulation's contact
 /// candidates), as a Poisson-disk set at the stated spacing covering the whole surface.
 #[test]
