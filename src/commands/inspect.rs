@@ -8,6 +8,7 @@ use super::overrides::positive_flag;
 use super::{exit, load, Error, Overrides};
 use crate::model::robot::{AllowReason, Drive, Robot};
 use crate::model::scene::DEFAULT_RADIUS;
+use crate::plan::placement::read_hand;
 use crate::plan::setup::Setup;
 
 /// Load a scene (or a bare URDF) and print the robot and the object as the planner sees them.
@@ -194,11 +195,58 @@ fn describe_robot(
         }
     }
     let _ = writeln!(out, "  total hand samples: {total}");
+    describe_hand(&mut out, robot);
     describe_allowed(&mut out, robot);
     for w in &robot.warnings {
         let _ = writeln!(out, "warning: {w}");
     }
     out
+}
+
+/// The palm, axes, fingers and closing directions that automatic placement reads from the
+/// tree, with the joints at their defaults ([`read_hand`]).
+fn describe_hand(out: &mut String, robot: &Robot) {
+    let q = robot.default_dofs();
+    let hand = match read_hand(robot, &q) {
+        Ok(hand) => hand,
+        Err(e) => {
+            let _ = writeln!(out, "hand: {e}");
+            return;
+        }
+    };
+    let vector = |v: &nalgebra::Vector3<f64>| format!("[{:.3}, {:.3}, {:.3}]", v.x, v.y, v.z);
+    let f = &hand.frame;
+    let _ = writeln!(
+        out,
+        "hand (as automatic placement reads it, joints at their defaults; the root link's frame):"
+    );
+    let _ = writeln!(
+        out,
+        "  palm `{}`; approach axis (palm toward the half-closed fingers) {}, spread axis (the \
+         fingers wrap round it) {}, grasp centre {:.1} mm from the palm",
+        robot.links[hand.fingers.palm].name,
+        vector(&f.approach),
+        vector(&f.spread),
+        1e3 * (f.grasp_centre - f.palm_centre).norm()
+    );
+    let _ = writeln!(
+        out,
+        "  {} fingers, each closing its DOFs toward the far end of their range (+ upper, - lower):",
+        hand.fingers.names.len()
+    );
+    for (name, dofs) in hand.fingers.names.iter().zip(&hand.closing) {
+        let dofs: Vec<String> = dofs
+            .iter()
+            .map(|&(k, sign)| {
+                format!(
+                    "{} {}",
+                    robot.dofs[k].name,
+                    if sign > 0.0 { '+' } else { '-' }
+                )
+            })
+            .collect();
+        let _ = writeln!(out, "    {name:<22} {}", dofs.join(", "));
+    }
 }
 
 /// The pairs of links with hulls that may touch, and why: the adjacent ones as a count, the

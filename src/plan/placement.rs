@@ -75,6 +75,68 @@ fn mean(points: &[Vector3<f64>]) -> Option<Vector3<f64>> {
     (!points.is_empty()).then(|| points.iter().sum::<Vector3<f64>>() / points.len() as f64)
 }
 
+/// The finger DOFs of `robot` moved from `q` halfway to the far end of their range (the way
+/// URDF hands close, see the module docs); the others as they are.
+fn half_closed(robot: &Robot, fingers: &Fingers, q: &[f64]) -> Vec<f64> {
+    robot
+        .dofs
+        .iter()
+        .zip(q)
+        .enumerate()
+        .map(|(k, (d, &v))| match closing_sign(robot, fingers, k, v) {
+            Some(_) => v + 0.5 * (d.far_limit(v) - v),
+            None => v,
+        })
+        .collect()
+}
+
+/// The way DOF `k` closes the hand from `v`: +1 toward its upper limit, -1 toward its lower
+/// (the far end of its range); `None` for a DOF above the palm or without finite limits. Only
+/// the fingers flex: a joint above the palm (a wrist, an arm) would carry the palm and the
+/// fingers together and turn the approach axis (on the Shadow Hand's own URDF, with its two
+/// wrist joints, the hand then met the object with its fingertips).
+fn closing_sign(robot: &Robot, fingers: &Fingers, k: usize, v: f64) -> Option<f64> {
+    let d = &robot.dofs[k];
+    let far = d.far_limit(v);
+    let finger = fingers.of_link[robot.joints[d.joint].child].is_some();
+    (far.is_finite() && finger).then(|| if far >= v { 1.0 } else { -1.0 })
+}
+
+/// How a hand closes, as placement reads it ([`read_hand`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct HandReading {
+    pub frame: HandFrame,
+    pub fingers: Fingers,
+    /// Per finger (in [`Fingers`] order), its DOFs and the way each closes (+1 toward the upper
+    /// limit, -1 toward the lower).
+    pub closing: Vec<Vec<(usize, f64)>>,
+}
+
+/// The palm, the axes, the fingers and the way each closes of `robot` at the joint values `q`
+/// (open), for `grasp-viz inspect`. No finger is told apart as the thumb: the planner uses
+/// none (every finger closes by its own DOFs), and neither rule tried named it on all six hands
+/// of the bundle and the fixtures (the finger leaving the palm farthest from the others named
+/// the Shadow's little finger and an Allegro finger; the finger closing most against the
+/// others named none on the Shadow and the Inspire, whose thumbs lie beside the palm when open).
+pub fn read_hand(robot: &Robot, q: &[f64]) -> Result<HandReading, PlacementError> {
+    let frame = hand_frame(robot, q)?;
+    let fingers = Fingers::of(robot);
+    let mut closing = vec![Vec::new(); fingers.names.len()];
+    for (k, d) in robot.dofs.iter().enumerate() {
+        if let (Some(f), Some(sign)) = (
+            fingers.of_link[robot.joints[d.joint].child],
+            closing_sign(robot, &fingers, k, q[k]),
+        ) {
+            closing[f].push((k, sign));
+        }
+    }
+    Ok(HandReading {
+        frame,
+        fingers,
+        closing,
+    })
+}
+
 /// The hand's palm, grasp centre and axes at the joint values `q` (see the module docs).
 pub fn hand_frame(robot: &Robot, q: &[f64]) -> Result<HandFrame, PlacementError> {
     let fingers = Fingers::of(robot);
@@ -94,23 +156,7 @@ pub fn hand_frame(robot: &Robot, q: &[f64]) -> Result<HandFrame, PlacementError>
         )
     };
     let open = at(q.to_vec());
-    // Only the fingers flex: a joint above the palm (a wrist, an arm) would carry the palm and
-    // the fingers together and turn the approach axis (on the Shadow Hand's own URDF, with its
-    // two wrist joints, the hand then met the object with its fingertips).
-    let half: Vec<f64> = robot
-        .dofs
-        .iter()
-        .zip(q)
-        .map(|(d, &v)| {
-            let far = d.far_limit(v);
-            if far.is_finite() && fingers.of_link[robot.joints[d.joint].child].is_some() {
-                v + 0.5 * (far - v)
-            } else {
-                v
-            }
-        })
-        .collect();
-    let half = at(half);
+    let half = at(half_closed(robot, &fingers, q));
     let palm = hull_centroid(robot, fingers.palm, &open[fingers.palm])
         .unwrap_or(open[fingers.palm].translation.vector);
     let centroids = |poses: &[Isometry3<f64>], links: &[usize]| {

@@ -175,3 +175,28 @@ fn placement_reads_the_hand_from_its_palm_whatever_the_wrist_does() {
         );
     }
 }
+
+/// `grasp-viz inspect HAND.urdf` prints what placement reads from the tree: the palm, the axes,
+/// and each finger with the way its DOFs close.
+#[test]
+fn inspect_prints_the_palm_the_fingers_and_how_they_close() {
+    let urdf = common::repo().join("robots/shadow/shadow_hand_right_coupled.urdf");
+    let (code, out, err) = common::grasp_viz(&["inspect", &urdf.display().to_string()]);
+    assert_eq!(code, Some(0), "{err}");
+    for part in [
+        "palm `palm`; approach axis",
+        "5 fingers, each closing",
+        "ffknuckle              FFJ4 +, FFJ3 +, FFJ2 +",
+        "thbase                 THJ5 +, THJ4 +, THJ3 +, THJ2 +, THJ1 +",
+    ] {
+        assert!(out.contains(part), "inspect lacks `{part}`:\n{out}");
+    }
+    let robot = Robot::load(&urdf).unwrap();
+    let q: Vec<f64> = robot.dofs.iter().map(|d| d.default_value()).collect();
+    let hand = grasp_viz::plan::placement::read_hand(&robot, &q).unwrap();
+    assert_eq!(hand.frame, hand_frame(&robot, &q).unwrap());
+    // Every DOF of the Shadow Hand is a finger's, and each is listed once.
+    let mut listed: Vec<usize> = hand.closing.iter().flatten().map(|&(k, _)| k).collect();
+    listed.sort_unstable();
+    assert_eq!(listed, (0..robot.dofs.len()).collect::<Vec<_>>());
+}
