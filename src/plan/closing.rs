@@ -15,8 +15,9 @@ use nalgebra::{Isometry3, Point3};
 
 use crate::model::collision::ObjectShape;
 use crate::model::kinematics::{link_poses, Configuration};
-use crate::model::robot::{Drive, JointKind, Robot};
+use crate::model::robot::{Drive, Fingers, JointKind, Robot};
 use crate::model::scene::ClosingSpec;
+use crate::plan::placement;
 
 /// The closest points `(on the object, on a link's hull)`, planning frame (m).
 type ClosestPoints = (Point3<f64>, Point3<f64>);
@@ -85,6 +86,10 @@ pub struct Closer<'a> {
     pairs: &'a [(usize, usize)],
     /// Per joint variable, the links with hulls it moves.
     moved: Vec<Vec<usize>>,
+    /// Per joint variable, whether it is a flexion ([`flexions`]): a finger's first flexion is
+    /// swept when its closest point gives no sign
+    /// ([`closing_direction`](Self::closing_direction)).
+    flexion: Vec<bool>,
     settings: ClosingSettings,
     /// Per link, the object triangle nearest to its hull at the last round's check: the next
     /// check starts from it ([`ObjectShape::distance_within_from`]; the same distances).
@@ -105,6 +110,12 @@ const MEASURED_MARGIN: f64 = 1e-7;
 /// A joint variable moves its links at least this share of their speed toward the object to
 /// count as closing.
 const CLOSING_SHARE: f64 = 0.3;
+/// The samples and the largest range, rad, of the sweep that judges a finger's first flexion
+/// whose closest point neither approaches nor leaves the object ([`Closer::swept_direction`]).
+const SWEEP_SAMPLES: usize = 8;
+const SWEEP_RANGE: f64 = std::f64::consts::PI;
+/// A joint axis at most about 30 degrees from the hand's spread axis is a flexion's.
+const FLEXION_COS: f64 = 0.85;
 /// Two joint axes at most about 10 degrees apart count as parallel: the flexion joints of one
 /// planar finger.
 const PARALLEL_COS: f64 = 0.985;
@@ -122,6 +133,7 @@ impl<'a> Closer<'a> {
     ) -> Closer<'a> {
         Closer {
             moved: moved_links(robot),
+            flexion: flexions(robot),
             nearest: vec![Cell::new(None); robot.links.len()],
             measured: vec![Cell::new(None); robot.links.len()],
             robot,
@@ -161,10 +173,15 @@ impl<'a> Closer<'a> {
                 points
             })
         };
-        let own: Vec<f64> = (0..self.robot.dofs.len())
-            .map(|k| self.closing_direction(&cfg, &here, k, &closest_of))
-            .collect();
         let neighbour = parallel_neighbours(self.robot, &here);
+        // A further flexion of a finger follows its neighbour (below); only a finger's first
+        // flexion is swept.
+        let own: Vec<f64> = (0..self.robot.dofs.len())
+            .map(|k| {
+                let sweep = self.flexion[k] && neighbour[k].is_none();
+                self.closing_direction(&cfg, &here, k, &closest_of, sweep)
+            })
+            .collect();
         let mut report: Vec<DofClosing> = Vec::with_capacity(own.len());
         for k in 0..own.len() {
             let (direction, after) = Self::resolve(k, &own, &neighbour);
@@ -385,8 +402,9 @@ impl<'a> Closer<'a> {
 
     /// +1 or -1 when moving variable `k` that way moves the point of its links closest to the
     /// object toward the object, at least [`CLOSING_SHARE`] of that point's speed (a flexion
-    /// toward the object); 0 when it moves it mostly sideways (a spread) or away, or when a
-    /// link already touches.
+    /// toward the object), or, with `sweep`, by a sweep over its range when the point moves
+    /// too little toward or away from the object to tell ([`swept_direction`](Self::swept_direction));
+    /// 0 when it moves it mostly sideways (a spread) or away, or when a link already touches.
     ///
     /// `here` are the link poses at `cfg`, and `closest_of(l)` link `l`'s closest points
     /// `(on the object, on its hull)` there ([`ObjectShape::closest_points`]).
@@ -396,6 +414,7 @@ impl<'a> Closer<'a> {
         here: &[Isometry3<f64>],
         k: usize,
         closest_of: &dyn Fn(usize) -> Option<ClosestPoints>,
+        sweep: bool,
     ) -> f64 {
         let closest = self.moved[k]
             .iter()
@@ -418,6 +437,61 @@ impl<'a> Closer<'a> {
             let approach = -away.dot(&moved);
             if moved.norm() > 0.0 && approach >= CLOSING_SHARE * moved.norm() {
                 return direction;
+            }
+        }
+        if sweep {
+            self.swept_direction(cfg, k, l, &local, &on_hull, (on_hull - on_object).norm())
+        } else {
+            0.0
+        }
+    }
+
+    /// The closing direction of a finger's first flexion `k` whose closest point gives no
+    /// sign: +1 or -1 when a sweep that way over its range (at most [`SWEEP_RANGE`], in
+    /// [`SWEEP_SAMPLES`] steps) brings the links it moves within the contact gap of the object,
+    /// or nearer than `before` (m) by [`CLOSING_SHARE`] of how far the point `local` of link `l`
+    /// (at `on_hull` in `cfg`) has moved; else 0.
+    ///
+    /// The closest point of a flexion may move sideways at first and the finger still close: a
+    /// phalanx lying flat beneath a plate (the Barrett BH282's own meshes under a disc, the
+    /// point by the flexion axis) rises past the plate's rim before it bends onto it. A spread
+    /// or a thumb's rotation is not swept: swinging a finger round the object would reach it
+    /// too, and close nothing.
+    fn swept_direction(
+        &self,
+        cfg: &Configuration,
+        k: usize,
+        l: usize,
+        local: &Point3<f64>,
+        on_hull: &Point3<f64>,
+        before: f64,
+    ) -> f64 {
+        let dof = &self.robot.dofs[k];
+        for direction in [1.0, -1.0] {
+            let room = if direction > 0.0 {
+                dof.upper - cfg.q[k]
+            } else {
+                cfg.q[k] - dof.lower
+            };
+            let room = room.min(SWEEP_RANGE);
+            if room <= 0.0 {
+                continue;
+            }
+            for i in 1..=SWEEP_SAMPLES {
+                let mut c = cfg.clone();
+                c.q[k] += direction * room * i as f64 / SWEEP_SAMPLES as f64;
+                let poses = link_poses(self.robot, &c);
+                let moved = (poses[l] * local - on_hull).norm();
+                let after = self.moved[k]
+                    .iter()
+                    .filter_map(|&m| {
+                        let hull = self.robot.links[m].hull.as_ref()?;
+                        self.object.distance_within(hull, &poses[m], before)
+                    })
+                    .fold(before, f64::min);
+                if after <= self.settings.contact_gap || before - after >= CLOSING_SHARE * moved {
+                    return direction;
+                }
             }
         }
         0.0
@@ -446,6 +520,37 @@ fn moved_links(robot: &Robot) -> Vec<Vec<usize>> {
         }
     }
     moved
+}
+
+/// Per joint variable, whether it is a flexion: a revolute joint of a finger (below the palm, not
+/// a wrist) whose axis, at the default joint values, is within [`FLEXION_COS`] of the hand's
+/// spread axis, the axis the fingers wrap round ([`placement::hand_frame`]). On the seven hands of the bundle and the fixtures the
+/// flexions lie within 23 degrees of it, the spreads 68 degrees or more from it; a thumb's
+/// joints lie anywhere between. A hand placement cannot read has none.
+fn flexions(robot: &Robot) -> Vec<bool> {
+    let q = robot.default_dofs();
+    let Ok(hand) = placement::hand_frame(robot, &q) else {
+        return vec![false; robot.dofs.len()];
+    };
+    let fingers = Fingers::of(robot);
+    let poses = link_poses(
+        robot,
+        &Configuration {
+            base: Isometry3::identity(),
+            q,
+        },
+    );
+    robot
+        .dofs
+        .iter()
+        .map(|dof| {
+            let joint = &robot.joints[dof.joint];
+            let axis = poses[joint.child].rotation * joint.axis;
+            joint.kind == JointKind::Revolute
+                && fingers.of_link[joint.child].is_some()
+                && axis.dot(&hand.spread).abs() >= FLEXION_COS
+        })
+        .collect()
 }
 
 /// Per joint variable, its parallel neighbour: the nearest revolute joint variable up its chain

@@ -4,9 +4,14 @@
 
 use crate::common;
 
+use nalgebra::{Isometry3, Point3};
+
+use grasp_viz::model::collision::ObjectShape;
+use grasp_viz::model::kinematics::Configuration;
 use grasp_viz::model::robot::pairs::{meeting_pairs, MEETING_MARGIN};
+use grasp_viz::model::robot::Robot;
 use grasp_viz::model::scene::Scene;
-use grasp_viz::plan::closing::{Closer, ClosingSettings, Stop};
+use grasp_viz::plan::closing::{Closer, ClosingSettings, DofClosing, Stop};
 use grasp_viz::plan::setup::Setup;
 
 fn setup(scene: &str) -> Setup {
@@ -138,4 +143,67 @@ fn further_flexions_curl_after_their_parallel_neighbour_has_stopped() {
         let j4 = index(&format!("{finger}J4"));
         assert_eq!(report[j4].after, None);
     }
+}
+
+/// A palm with two fingers lying flat beside it, opposite: phalanxes hinged 50 mm out on
+/// either side (axes -y and +y, so the flexions lift them), each 72 mm long from 12 mm inboard
+/// of its hinge, 6 mm thick.
+const FLAT_FINGERS: &str = "<robot name=\"flat_fingers\">\
+  <link name=\"palm\"><collision><origin xyz=\"0 0 -0.01\"/>\
+    <geometry><box size=\"0.06 0.06 0.01\"/></geometry></collision></link>\
+  <link name=\"phalanx\"><collision><origin xyz=\"0.024 0 0\"/>\
+    <geometry><box size=\"0.072 0.02 0.006\"/></geometry></collision></link>\
+  <joint name=\"flex\" type=\"revolute\"><parent link=\"palm\"/><child link=\"phalanx\"/>\
+    <origin xyz=\"0.05 0 0\"/><axis xyz=\"0 -1 0\"/>\
+    <limit lower=\"0\" upper=\"2.44\" effort=\"1\" velocity=\"1\"/></joint>\
+  <link name=\"other\"><collision><origin xyz=\"-0.024 0 0\"/>\
+    <geometry><box size=\"0.072 0.02 0.006\"/></geometry></collision></link>\
+  <joint name=\"other_flex\" type=\"revolute\"><parent link=\"palm\"/><child link=\"other\"/>\
+    <origin xyz=\"-0.05 0 0\"/><axis xyz=\"0 1 0\"/>\
+    <limit lower=\"0\" upper=\"2.44\" effort=\"1\" velocity=\"1\"/></joint></robot>";
+
+/// Closes the flat fingers onto a plate 48 mm square, 1 to 24 mm above the hinges' height, its
+/// centre `offset` (m) along x from the palm's: what the first finger did.
+fn close_the_flat_fingers_onto_a_plate(offset: f64) -> DofClosing {
+    let dir = tempfile::tempdir().unwrap();
+    let urdf = dir.path().join("flat_fingers.urdf");
+    std::fs::write(&urdf, FLAT_FINGERS).unwrap();
+    let robot = Robot::load(&urdf).unwrap();
+    let plate = common::box_mesh(
+        Point3::new(offset - 0.024, -0.024, 0.001),
+        Point3::new(offset + 0.024, 0.024, 0.024),
+    );
+    let object = ObjectShape::new(&plate).unwrap();
+    let settings = ClosingSettings {
+        step: 0.02,
+        contact_gap: 2e-4,
+    };
+    let closer = Closer::new(&robot, &object, &[], settings);
+    let open = Configuration {
+        base: Isometry3::identity(),
+        q: vec![0.0, 0.0],
+    };
+    let (_, report) = closer.close(&open, &mut |_| {});
+    report[0]
+}
+
+#[test]
+fn a_finger_lying_flat_below_a_plate_rises_past_its_rim_and_bends_onto_it() {
+    // The phalanx's point nearest the plate is on its inboard end, 1 to 3 mm above the hinge's
+    // axis and 12 mm from it: the flexion moves it mostly up, not toward the plate (at most
+    // 0.24 of its speed), so the sweep over the range decides.
+    let closing = close_the_flat_fingers_onto_a_plate(0.0);
+    assert_eq!(closing.direction, 1.0, "{closing:?}");
+    assert_eq!(closing.stop, Stop::Contact, "{closing:?}");
+    // It rises through upright (pi/2) and leans over the plate onto its top edge, which it
+    // meets at about 2.3 rad.
+    assert!(
+        (2.1..2.44).contains(&closing.travel),
+        "stopped at {} rad",
+        closing.travel
+    );
+    // The same finger with the plate beyond its tip, 16 mm off: rising, it only leaves it.
+    let away = close_the_flat_fingers_onto_a_plate(0.15);
+    assert_eq!(away.stop, Stop::NotClosing, "{away:?}");
+    assert_eq!(away.travel, 0.0);
 }
