@@ -8,6 +8,7 @@ use super::overrides::positive_flag;
 use super::{exit, load, Error, Overrides};
 use crate::model::robot::{AllowReason, Drive, Robot};
 use crate::model::scene::DEFAULT_RADIUS;
+use crate::plan::closing::flexions;
 use crate::plan::placement::read_hand;
 use crate::plan::setup::Setup;
 
@@ -231,17 +232,20 @@ fn describe_hand(out: &mut String, robot: &Robot) {
     );
     let _ = writeln!(
         out,
-        "  {} fingers, each closing its DOFs toward the far end of their range (+ upper, - lower):",
+        "  {} fingers, each closing its DOFs toward the far end of their range (+ upper, - lower; \
+         `flexion`: turning within 30 deg of the spread axis, which the closing stage may sweep):",
         hand.fingers.names.len()
     );
+    let flexion = flexions(robot);
     for (name, dofs) in hand.fingers.names.iter().zip(&hand.closing) {
         let dofs: Vec<String> = dofs
             .iter()
             .map(|&(k, sign)| {
                 format!(
-                    "{} {}",
+                    "{} {}{}",
                     robot.dofs[k].name,
-                    if sign > 0.0 { '+' } else { '-' }
+                    if sign > 0.0 { '+' } else { '-' },
+                    if flexion[k] { " flexion" } else { "" }
                 )
             })
             .collect();

@@ -527,7 +527,7 @@ fn moved_links(robot: &Robot) -> Vec<Vec<usize>> {
 /// spread axis, the axis the fingers wrap round ([`placement::hand_frame`]). On the seven hands of the bundle and the fixtures the
 /// flexions lie within 23 degrees of it, the spreads 68 degrees or more from it; a thumb's
 /// joints lie anywhere between. A hand placement cannot read has none.
-fn flexions(robot: &Robot) -> Vec<bool> {
+pub fn flexions(robot: &Robot) -> Vec<bool> {
     let q = robot.default_dofs();
     let Ok(hand) = placement::hand_frame(robot, &q) else {
         return vec![false; robot.dofs.len()];

@@ -177,7 +177,8 @@ fn placement_reads_the_hand_from_its_palm_whatever_the_wrist_does() {
 }
 
 /// `grasp-viz inspect HAND.urdf` prints what placement reads from the tree: the palm, the axes,
-/// and each finger with the way its DOFs close.
+/// and each finger with the way its DOFs close and which are flexions (the spreads and the
+/// thumb's joints are not).
 #[test]
 fn inspect_prints_the_palm_the_fingers_and_how_they_close() {
     let urdf = common::repo().join("robots/shadow/shadow_hand_right_coupled.urdf");
@@ -186,7 +187,7 @@ fn inspect_prints_the_palm_the_fingers_and_how_they_close() {
     for part in [
         "palm `palm`; approach axis",
         "5 fingers, each closing",
-        "ffknuckle              FFJ4 +, FFJ3 +, FFJ2 +",
+        "ffknuckle              FFJ4 +, FFJ3 + flexion, FFJ2 + flexion",
         "thbase                 THJ5 +, THJ4 +, THJ3 +, THJ2 +, THJ1 +",
     ] {
         assert!(out.contains(part), "inspect lacks `{part}`:\n{out}");
