@@ -15,7 +15,7 @@ use nalgebra::{Isometry3, Point3};
 
 use crate::model::collision::ObjectShape;
 use crate::model::kinematics::{link_poses, Configuration};
-use crate::model::robot::{Drive, Fingers, JointKind, Robot};
+use crate::model::robot::{Drive, JointKind, Robot};
 use crate::model::scene::ClosingSpec;
 use crate::plan::placement;
 
@@ -524,15 +524,15 @@ fn moved_links(robot: &Robot) -> Vec<Vec<usize>> {
 
 /// Per joint variable, whether it is a flexion: a revolute joint of a finger (below the palm, not
 /// a wrist) whose axis, at the default joint values, is within [`FLEXION_COS`] of the hand's
-/// spread axis, the axis the fingers wrap round ([`placement::hand_frame`]). On the seven hands of the bundle and the fixtures the
-/// flexions lie within 23 degrees of it, the spreads 68 degrees or more from it; a thumb's
-/// joints lie anywhere between. A hand placement cannot read has none.
+/// spread axis, the axis the fingers wrap round ([`placement::read_hand`]). On the seven hands
+/// of the bundle and the fixtures the flexions lie within 23 degrees of it, the spreads 68
+/// degrees or more from it; a thumb's joints lie anywhere between. A hand placement cannot read
+/// has none.
 pub fn flexions(robot: &Robot) -> Vec<bool> {
     let q = robot.default_dofs();
-    let Ok(hand) = placement::hand_frame(robot, &q) else {
+    let Ok(hand) = placement::read_hand(robot, &q) else {
         return vec![false; robot.dofs.len()];
     };
-    let fingers = Fingers::of(robot);
     let poses = link_poses(
         robot,
         &Configuration {
@@ -547,8 +547,8 @@ pub fn flexions(robot: &Robot) -> Vec<bool> {
             let joint = &robot.joints[dof.joint];
             let axis = poses[joint.child].rotation * joint.axis;
             joint.kind == JointKind::Revolute
-                && fingers.of_link[joint.child].is_some()
-                && axis.dot(&hand.spread).abs() >= FLEXION_COS
+                && hand.fingers.of_link[joint.child].is_some()
+                && axis.dot(&hand.frame.spread).abs() >= FLEXION_COS
         })
         .collect()
 }
