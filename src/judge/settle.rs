@@ -1,17 +1,14 @@
-//! The squeeze and the load simulated: a contact model of the physics check
+//! The squeeze and the load simulated: a quasi-static model of the physics check
 //! (`tools/hold_in_mujoco.py`), so that the verdict sees what the static tests cannot — the
-//! hand's own squeeze pushing the object out or knocking it away, and the object sliding to
-//! where it is caught.
+//! hand's own squeeze pushing the object out, and the object sliding to where it is caught.
 //!
-//! The state is the object's pose and velocity (a free body) and the hand's DOFs `q` (the base
-//! is held by the arm). Each step moves both by the minimiser `x = (δt, δr, δq)` of the
-//! quasi-dynamic contact model of Pang et al. (*Global planning for contact-rich manipulation
-//! via local smoothing of quasi-dynamic contact models*, 2023), a convex cone program, with the
-//! object's momentum kept from step to step (implicit Euler: `v` and `ω` are the last step's
-//! `δt/h` and `δr/h`):
+//! The state is the object's pose (a free body) and the hand's DOFs `q` (the base is held by
+//! the arm). Each step moves both by the minimiser `x = (δt, δr, δq)` of the quasi-dynamic
+//! contact model of Pang et al. (*Global planning for contact-rich manipulation via local
+//! smoothing of quasi-dynamic contact models*, 2023), a convex cone program:
 //!
 //! ```text
-//! min ½ m/h² |δt − h v|² + ½ (δr − h ω)ᵀ (I/h²) (δr − h ω) − m g dᵀ δt   (object: momentum, the load)
+//! min ½ m/h² |δt|² + ½ δrᵀ (I/h²) δr − m g dᵀ δt            (object: inertia over one step, the load)
 //!   + Σ_k ½ k_p (q_k + δq_k − q̂_k)²                         (the hand's position servos)
 //! s.t. (φ_i + ν_iᵀ u_i(x), μ T_iᵀ u_i(x)) ∈ second-order cone   (every contact candidate i)
 //!      joint limits, and a trust box on each step
@@ -20,12 +17,7 @@
 //! with `u_i = δt + δr × (w_i − c) − J_i δq` the motion of the object's point `w_i` relative to
 //! the link's, `φ_i` its gap to the link's hull, `ν_i` the direction the hull pushes it and
 //! `T_i` two tangents: Anitescu's relaxation of Coulomb friction, whose dual variables are the
-//! contact forces inside the friction cones. The hand has no inertia (its servos move it as
-//! springs); the object keeps its momentum, because what MuJoCo's squeeze does to a light
-//! object is a kick: the fingers strike it in the first tens of milliseconds and it coasts out
-//! of the hand (a 9 g coin in the Barrett's grasp leaves at 0.07 m/s after 20 ms of contact),
-//! while without momentum it stops where the kick ends and the hand catches it. The servo
-//! targets `q̂` are those of the check:
+//! contact forces inside the friction cones. The servo targets `q̂` are those of the check:
 //! the planned joints, moved [`SQUEEZE`] past the grasp in each closing DOF, with gain
 //! [`SERVO_KP`] and the torque clamped to the URDF effort.
 //!
@@ -174,10 +166,6 @@ pub struct Simulation<'a> {
 struct State {
     object: Isometry3<f64>,
     q: Vec<f64>,
-    /// The object's velocity (m/s) and angular velocity (rad/s, about its centre), planning
-    /// frame: the last step's motion over its length.
-    velocity: Vector3<f64>,
-    spin: Vector3<f64>,
 }
 
 impl<'a> Simulation<'a> {
@@ -240,8 +228,6 @@ impl<'a> Simulation<'a> {
         let mut state = State {
             object: Isometry3::identity(),
             q: start.to_vec(),
-            velocity: Vector3::zeros(),
-            spin: Vector3::zeros(),
         };
         let zero = Vector3::zeros();
         let mut gathered = None;
@@ -435,15 +421,14 @@ impl<'a> Simulation<'a> {
     }
 
     /// The objective `½ xᵀ P x + cᵀ x` (P upper triangular): the object's inertia over a step
-    /// about the motion its momentum carries it (`−(m/h) v` and `−(I/h) ω` in `c`), its weight,
-    /// the servos' springs.
+    /// and its weight, the servos' springs.
     fn objective(&self, program: &mut Program, state: &State, gravity: &Vector3<f64>) {
         let n = self.robot.dofs.len();
         program.c = vec![0.0; 6 + n];
         let h2 = STEP * STEP;
         for i in 0..3 {
             program.p.push(i, i, self.mass / h2);
-            program.c[i] = -self.mass * gravity[i] - self.mass * state.velocity[i] / STEP;
+            program.c[i] = -self.mass * gravity[i];
         }
         let rotation = state.object.rotation.to_rotation_matrix();
         let inertia = rotation * self.inertia * rotation.transpose();
@@ -456,11 +441,6 @@ impl<'a> Simulation<'a> {
                     .p
                     .push(3 + i, 3 + j, (inertia[(i, j)] + diagonal) / h2);
             }
-        }
-        let momentum = (inertia + Matrix3::identity() * floor) * state.spin;
-        // The same floor as in P, so that a spinning object coasts at its spin.
-        for i in 0..3 {
-            program.c[3 + i] = -momentum[i] / STEP;
         }
         for k in 0..n {
             program.p.push(6 + k, 6 + k, SERVO_KP);
@@ -475,8 +455,6 @@ impl<'a> Simulation<'a> {
         let dt = Vector3::new(x[0], x[1], x[2]);
         let dr = Vector3::new(x[3], x[4], x[5]);
         let turn = UnitQuaternion::from_scaled_axis(dr);
-        state.velocity = dt / STEP;
-        state.spin = dr / STEP;
         state.object = Translation3::from(centre.coords + dt)
             * turn
             * Translation3::from(-centre.coords)

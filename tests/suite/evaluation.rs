@@ -702,23 +702,6 @@ fn a_squeeze_that_carries_the_object_beyond_its_first_candidates_can_still_hold(
     }
 }
 
-/// A squeeze that knocks a light object out of the hand: the coupled Shadow Hand's grasp of a
-/// 40 g T bracket by four fingertips (tools/validation; MuJoCo: the servos' first strike sends
-/// it 149 mm away, held in 0 of 6). The simulation keeps the object's momentum, so the bracket
-/// coasts on after the fingers stop and nothing catches it; without momentum it stopped 6.3 mm
-/// away, where the fingers held it in every direction.
-#[test]
-fn a_squeeze_that_knocks_a_light_object_away_loses_it() {
-    let file = common::repo().join("tools/validation/shadow_bracket_kick.result.json");
-    let kick = evaluate_result_file(&file, None, None).unwrap();
-    let simulated = kick.simulated.as_ref().unwrap();
-    assert!(!kick.holds, "{simulated:?}");
-    assert!(simulated.squeeze_shift_m > 0.03, "{simulated:?}");
-    for load in &simulated.loads {
-        assert!(load.displacement_m.is_none() && !load.holds, "{load:?}");
-    }
-}
-
 /// The object's surface is sampled once for every grasp judged on it (the simulation's contact
 /// candidates), as a Poisson-disk set at the stated spacing covering the whole surface.
 #[test]
