@@ -251,6 +251,14 @@ fn describe_hand(out: &mut String, robot: &Robot) {
             .collect();
         let _ = writeln!(out, "    {name:<22} {}", dofs.join(", "));
     }
+    let _ = match hand.thumb {
+        Some(t) => writeln!(
+            out,
+            "  thumb `{}` (its links lie across the grasp centre from the other fingers')",
+            hand.fingers.names[t]
+        ),
+        None => writeln!(out, "  no thumb (no one finger opposes the others)"),
+    };
 }
 
 /// The pairs of links with hulls that may touch, and why: the adjacent ones as a count, the

@@ -110,17 +110,71 @@ pub struct HandReading {
     /// Per finger (in [`Fingers`] order), its DOFs and the way each closes (+1 toward the upper
     /// limit, -1 toward the lower).
     pub closing: Vec<Vec<(usize, f64)>>,
+    /// The thumb (in [`Fingers`] order), when one finger opposes the others ([`thumb`]).
+    pub thumb: Option<usize>,
 }
 
-/// The palm, the axes, the fingers and the way each closes of `robot` at the joint values `q`
-/// (open), for `grasp-viz inspect`. No finger is told apart as the thumb: the planner uses
-/// none (every finger closes by its own DOFs), and neither rule tried named it on all six hands
-/// of the bundle and the fixtures (the finger leaving the palm farthest from the others named
-/// the Shadow's little finger and an Allegro finger; the finger closing most against the
-/// others named none on the Shadow and the Inspire, whose thumbs lie beside the palm when open).
+/// How far the thumb's opposition must stand below the next finger's (a difference of cosines)
+/// for it to be named: a gripper whose two fingers oppose each other alike has no thumb.
+const THUMB_MARGIN: f64 = 0.2;
+
+/// The finger that opposes the others across the grasp: seen from the grasp centre, across the
+/// approach axis, the mean of a finger's link origins (at the open pose `poses`) lies in a
+/// direction `u_f`; the thumb is the finger whose `u_f` points most against the sum of the
+/// others', with a cosine below 0 and [`THUMB_MARGIN`] below the next finger's. Measured on the
+/// six hands of the bundle and the fixtures at their defaults: the Barrett's and the BH282's
+/// fixed finger -1.00 (the next -0.56), the Shadow's thumb -0.18 and -0.20 (the little
+/// finger +0.35, +0.37), the Allegro's -0.46 (+0.26), the Inspire's -0.49 (+0.44). Two rules
+/// tried before named the wrong finger or none: the finger leaving the palm farthest from the
+/// others (the Shadow's little finger, whose metacarpal sits low), and the finger closing most
+/// against the others (the Shadow's and the Inspire's thumbs lie beside the palm when open and
+/// close across it). Nothing plans by it: every finger closes by its own DOFs.
+fn thumb(
+    robot: &Robot,
+    fingers: &Fingers,
+    frame: &HandFrame,
+    poses: &[Isometry3<f64>],
+) -> Option<usize> {
+    let d = frame.approach.into_inner();
+    let directions: Vec<Vector3<f64>> = (0..fingers.names.len())
+        .map(|f| {
+            let origins: Vec<Vector3<f64>> = (0..robot.links.len())
+                .filter(|&l| fingers.of_link[l] == Some(f))
+                .map(|l| poses[l].translation.vector)
+                .collect();
+            let r = frame.grasp_centre.coords - mean(&origins).unwrap_or(frame.grasp_centre.coords);
+            (r - d * d.dot(&r)).try_normalize(1e-9).unwrap_or_default()
+        })
+        .collect();
+    let total: Vector3<f64> = directions.iter().sum();
+    let mut opposition: Vec<(f64, usize)> = directions
+        .iter()
+        .enumerate()
+        .map(|(f, u)| {
+            let others = (total - u).try_normalize(1e-9).unwrap_or_default();
+            (u.dot(&others), f)
+        })
+        .collect();
+    opposition.sort_by(|a, b| a.0.total_cmp(&b.0));
+    match opposition.as_slice() {
+        [(lowest, f), (next, _), ..] if *lowest < 0.0 && next - lowest > THUMB_MARGIN => Some(*f),
+        _ => None,
+    }
+}
+
+/// The palm, the axes, the fingers, the way each closes and the thumb of `robot` at the joint
+/// values `q` (open), for `grasp-viz inspect`.
 pub fn read_hand(robot: &Robot, q: &[f64]) -> Result<HandReading, PlacementError> {
     let frame = hand_frame(robot, q)?;
     let fingers = Fingers::of(robot);
+    let open = link_poses(
+        robot,
+        &Configuration {
+            base: Isometry3::identity(),
+            q: q.to_vec(),
+        },
+    );
+    let thumb = thumb(robot, &fingers, &frame, &open);
     let mut closing = vec![Vec::new(); fingers.names.len()];
     for (k, d) in robot.dofs.iter().enumerate() {
         if let (Some(f), Some(sign)) = (
@@ -134,6 +188,7 @@ pub fn read_hand(robot: &Robot, q: &[f64]) -> Result<HandReading, PlacementError
         frame,
         fingers,
         closing,
+        thumb,
     })
 }
 

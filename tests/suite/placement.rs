@@ -189,6 +189,7 @@ fn inspect_prints_the_palm_the_fingers_and_how_they_close() {
         "5 fingers, each closing",
         "ffknuckle              FFJ4 +, FFJ3 + flexion, FFJ2 + flexion",
         "thbase                 THJ5 +, THJ4 +, THJ3 +, THJ2 +, THJ1 +",
+        "thumb `thbase`",
     ] {
         assert!(out.contains(part), "inspect lacks `{part}`:\n{out}");
     }
@@ -200,4 +201,63 @@ fn inspect_prints_the_palm_the_fingers_and_how_they_close() {
     let mut listed: Vec<usize> = hand.closing.iter().flatten().map(|&(k, _)| k).collect();
     listed.sort_unstable();
     assert_eq!(listed, (0..robot.dofs.len()).collect::<Vec<_>>());
+}
+
+/// A gripper of two fingers standing opposite each other on a palm, 40 mm apart, each closing
+/// toward the other.
+const TWO_FINGERS: &str = "<robot name=\"two_fingers\">\
+  <link name=\"palm\"><collision><geometry><box size=\"0.06 0.03 0.01\"/></geometry></collision></link>\
+  <link name=\"left\"><collision><origin xyz=\"0 0 0.03\"/>\
+    <geometry><box size=\"0.01 0.02 0.06\"/></geometry></collision></link>\
+  <joint name=\"left_flex\" type=\"revolute\"><parent link=\"palm\"/><child link=\"left\"/>\
+    <origin xyz=\"-0.02 0 0.005\"/><axis xyz=\"0 1 0\"/>\
+    <limit lower=\"0\" upper=\"1.2\" effort=\"1\" velocity=\"1\"/></joint>\
+  <link name=\"right\"><collision><origin xyz=\"0 0 0.03\"/>\
+    <geometry><box size=\"0.01 0.02 0.06\"/></geometry></collision></link>\
+  <joint name=\"right_flex\" type=\"revolute\"><parent link=\"palm\"/><child link=\"right\"/>\
+    <origin xyz=\"0.02 0 0.005\"/><axis xyz=\"0 -1 0\"/>\
+    <limit lower=\"0\" upper=\"1.2\" effort=\"1\" velocity=\"1\"/></joint></robot>";
+
+/// The thumb is the finger that opposes the others across the grasp: the Barrett's fixed
+/// finger, the Shadow's thumb, and on the fixtures (when present) the Allegro's, the Inspire's
+/// and the BH282's; a gripper whose two fingers oppose each other alike has none.
+#[test]
+fn the_thumb_is_the_finger_that_opposes_the_others() {
+    let thumb = |urdf: &Path| {
+        let robot = Robot::load(urdf).unwrap();
+        let q: Vec<f64> = robot.dofs.iter().map(|d| d.default_value()).collect();
+        let hand = grasp_viz::plan::placement::read_hand(&robot, &q).unwrap();
+        hand.thumb.map(|t| hand.fingers.names[t].clone())
+    };
+    let repo = common::repo();
+    let mut hands = vec![
+        (repo.join("robots/barrett/barrett.urdf"), "knuckle_3"),
+        (
+            repo.join("robots/shadow/shadow_hand_right_coupled.urdf"),
+            "thbase",
+        ),
+    ];
+    for (fixture, name) in [
+        ("allegro_dexurdf/allegro_hand_right.urdf", "link_12.0"),
+        (
+            "inspire_dexurdf/inspire_hand_right.urdf",
+            "thumb_proximal_base",
+        ),
+        ("barrett_bh282_robotnik/bh282.urdf", "bh_finger_31_link"),
+        ("shadow_hand_dexurdf/shadow_hand_right.urdf", "thbase"),
+    ] {
+        if let Some(path) = common::fixture(fixture) {
+            hands.push((path, name));
+        }
+    }
+    for (urdf, name) in &hands {
+        assert_eq!(thumb(urdf).as_deref(), Some(*name), "{}", urdf.display());
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let gripper = dir.path().join("two_fingers.urdf");
+    std::fs::write(&gripper, TWO_FINGERS).unwrap();
+    assert_eq!(thumb(&gripper), None);
+    let (code, out, err) = common::grasp_viz(&["inspect", &gripper.display().to_string()]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(out.contains("no thumb"), "{out}");
 }
