@@ -9,7 +9,7 @@ use super::{exit, load, Error, Overrides};
 use crate::model::robot::{AllowReason, Drive, Robot};
 use crate::model::scene::DEFAULT_RADIUS;
 use crate::plan::closing::flexions;
-use crate::plan::placement::read_hand;
+use crate::plan::placement::{read_hand, thumb};
 use crate::plan::setup::Setup;
 
 /// Load a scene (or a bare URDF) and print the robot and the object as the planner sees them.
@@ -251,7 +251,7 @@ fn describe_hand(out: &mut String, robot: &Robot) {
             .collect();
         let _ = writeln!(out, "    {name:<22} {}", dofs.join(", "));
     }
-    let _ = match hand.thumb {
+    let _ = match thumb(robot, &hand, &q) {
         Some(t) => writeln!(
             out,
             "  thumb `{}` (its links lie across the grasp centre from the other fingers')",

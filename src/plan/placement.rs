@@ -110,16 +110,15 @@ pub struct HandReading {
     /// Per finger (in [`Fingers`] order), its DOFs and the way each closes (+1 toward the upper
     /// limit, -1 toward the lower).
     pub closing: Vec<Vec<(usize, f64)>>,
-    /// The thumb (in [`Fingers`] order), when one finger opposes the others ([`thumb`]).
-    pub thumb: Option<usize>,
 }
 
 /// How far the thumb's opposition must stand below the next finger's (a difference of cosines)
 /// for it to be named: a gripper whose two fingers oppose each other alike has no thumb.
 const THUMB_MARGIN: f64 = 0.2;
 
-/// The finger that opposes the others across the grasp: seen from the grasp centre, across the
-/// approach axis, the mean of a finger's link origins (at the open pose `poses`) lies in a
+/// The thumb of the hand read as `hand` at the joint values `q` (open), in [`Fingers`] order,
+/// for `grasp-viz inspect`: the finger that opposes the others across the grasp. Seen from the
+/// grasp centre, across the approach axis, the mean of a finger's link origins lies in a
 /// direction `u_f`; the thumb is the finger whose `u_f` points most against the sum of the
 /// others', with a cosine below 0 and [`THUMB_MARGIN`] below the next finger's. Measured on the
 /// six hands of the bundle and the fixtures at their defaults: the Barrett's and the BH282's
@@ -129,12 +128,15 @@ const THUMB_MARGIN: f64 = 0.2;
 /// others (the Shadow's little finger, whose metacarpal sits low), and the finger closing most
 /// against the others (the Shadow's and the Inspire's thumbs lie beside the palm when open and
 /// close across it). Nothing plans by it: every finger closes by its own DOFs.
-fn thumb(
-    robot: &Robot,
-    fingers: &Fingers,
-    frame: &HandFrame,
-    poses: &[Isometry3<f64>],
-) -> Option<usize> {
+pub fn thumb(robot: &Robot, hand: &HandReading, q: &[f64]) -> Option<usize> {
+    let (fingers, frame) = (&hand.fingers, &hand.frame);
+    let poses = link_poses(
+        robot,
+        &Configuration {
+            base: Isometry3::identity(),
+            q: q.to_vec(),
+        },
+    );
     let d = frame.approach.into_inner();
     let directions: Vec<Vector3<f64>> = (0..fingers.names.len())
         .map(|f| {
@@ -162,19 +164,12 @@ fn thumb(
     }
 }
 
-/// The palm, the axes, the fingers, the way each closes and the thumb of `robot` at the joint
-/// values `q` (open), for `grasp-viz inspect`.
+/// The palm, the axes, the fingers and the way each closes of `robot` at the joint values `q`
+/// (open), for `grasp-viz inspect` and the closing stage's flexions
+/// ([`crate::plan::closing::flexions`]).
 pub fn read_hand(robot: &Robot, q: &[f64]) -> Result<HandReading, PlacementError> {
     let frame = hand_frame(robot, q)?;
     let fingers = Fingers::of(robot);
-    let open = link_poses(
-        robot,
-        &Configuration {
-            base: Isometry3::identity(),
-            q: q.to_vec(),
-        },
-    );
-    let thumb = thumb(robot, &fingers, &frame, &open);
     let mut closing = vec![Vec::new(); fingers.names.len()];
     for (k, d) in robot.dofs.iter().enumerate() {
         if let (Some(f), Some(sign)) = (
@@ -188,7 +183,6 @@ pub fn read_hand(robot: &Robot, q: &[f64]) -> Result<HandReading, PlacementError
         frame,
         fingers,
         closing,
-        thumb,
     })
 }
 

@@ -227,7 +227,7 @@ fn the_thumb_is_the_finger_that_opposes_the_others() {
         let robot = Robot::load(urdf).unwrap();
         let q: Vec<f64> = robot.dofs.iter().map(|d| d.default_value()).collect();
         let hand = grasp_viz::plan::placement::read_hand(&robot, &q).unwrap();
-        hand.thumb.map(|t| hand.fingers.names[t].clone())
+        grasp_viz::plan::placement::thumb(&robot, &hand, &q).map(|t| hand.fingers.names[t].clone())
     };
     let repo = common::repo();
     let mut hands = vec![
