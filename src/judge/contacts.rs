@@ -31,7 +31,7 @@
 use std::collections::BTreeMap;
 
 use nalgebra::{Isometry3, Point3, Unit, Vector3};
-use parry3d_f64::query::{self, PointQuery};
+use parry3d_f64::query;
 use parry3d_f64::shape::Triangle;
 
 use crate::model::mesh::{poisson_disk, MeshError, TriMesh};
@@ -217,14 +217,19 @@ fn touching_samples(
             continue;
         };
         let shape = Triangle::new(a, b, c);
-        let found = query::contact(
-            &Isometry3::identity(),
+        // `query::contact`'s own path for two support maps, with the hull's climbing support.
+        let (identity, support) = (Isometry3::identity(), hull.support());
+        let found = query::details::contact_support_map_support_map(
+            &identity.inv_mul(pose),
             &shape,
-            pose,
-            &hull.polyhedron,
+            &support,
             rule.tolerance,
-        );
-        if let Ok(Some(contact)) = found {
+        )
+        .map(|mut contact| {
+            contact.transform_by_mut(&identity, pose);
+            contact
+        });
+        if let Some(contact) = found {
             if closest.as_ref().is_none_or(|(d, _)| contact.dist < *d) {
                 closest = Some((contact.dist, (contact.point1, normal)));
             }
@@ -280,7 +285,7 @@ pub(super) fn touch(
     n: Unit<Vector3<f64>>,
     tolerance: f64,
 ) -> Touch {
-    let projection = hull.polyhedron.project_local_point(&(inverse * p), true);
+    let projection = hull.project_local_point(&(inverse * p), true);
     if projection.is_inside {
         return Touch::Facing;
     }
@@ -432,7 +437,7 @@ mod tests {
         }
         // Without the rule the side face would touch: its points near the edge are within 1 mm.
         let side = Point3::new(0.02, 0.0, 0.0198);
-        let projection = link.polyhedron.project_local_point(&side, true);
+        let projection = link.project_local_point(&side, true);
         assert!((projection.point - side).norm() < 0.001);
     }
 

@@ -38,7 +38,6 @@ use clarabel::solver::{
 use nalgebra::{
     Isometry3, Matrix3, Matrix3xX, Point3, Translation3, Unit, UnitQuaternion, Vector3,
 };
-use parry3d_f64::query::PointQuery;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -368,7 +367,7 @@ impl<'a> Simulation<'a> {
             if hull.separated_by(&[local], ACTIVE_GAP + PLANE_ROUNDING) {
                 continue;
             }
-            let projection = hull.polyhedron.project_local_point(&local, false);
+            let projection = hull.project_local_point(&local, false);
             let offset = local - projection.point;
             // A candidate inside the hull (the hull's corner passed between candidates) touches
             // it: with no gap below zero, standing still is always feasible, so every step's

@@ -10,10 +10,8 @@ use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry3d_f64::math::DEFAULT_EPSILON;
 use parry3d_f64::partitioning::BvhNode;
 use parry3d_f64::query::gjk::{self, CSOPoint, GJKResult, VoronoiSimplex};
-use parry3d_f64::query::{self, PointProjection, PointQuery, PointQueryWithLocation};
-use parry3d_f64::shape::{
-    ConvexPolyhedron, Shape, TriMesh as ParryTriMesh, TriMeshFlags, Triangle,
-};
+use parry3d_f64::query::{self, PointProjection, PointQueryWithLocation};
+use parry3d_f64::shape::{Shape, TriMesh as ParryTriMesh, TriMeshFlags, Triangle};
 
 use crate::model::mesh::{MeshError, TriMesh, IN_MEMORY};
 use crate::model::robot::{ConvexHull, Robot, PLANE_ROUNDING};
@@ -160,7 +158,7 @@ impl ObjectShape {
         nearest: &mut Option<u32>,
     ) -> Option<f64> {
         let seed = nearest.and_then(|t| {
-            distance_below(&self.shape.triangle(t), pose, &hull.polyhedron, reach).map(|d| (t, d))
+            distance_below(&self.shape.triangle(t), pose, hull, reach).map(|d| (t, d))
         });
         let hull_box = hull.polyhedron.compute_aabb(pose);
         let (centre, half) = (hull_box.center().coords, hull_box.half_extents());
@@ -195,7 +193,7 @@ impl ObjectShape {
                 let bound = best + tie_margin(best);
                 (box_gap(&Aabb::from_points(corners), &hull_local_box) < bound
                     && !hull.separated_by(&corners, best + PLANE_ROUNDING))
-                .then(|| distance_below(&triangle, pose, &hull.polyhedron, bound))
+                .then(|| distance_below(&triangle, pose, hull, bound))
                 .flatten()
             },
         );
@@ -267,9 +265,9 @@ impl ObjectShape {
         let inverse = pose.inverse();
         for v in self.shape.vertices() {
             let local = inverse * v;
-            let proj = hull.polyhedron.project_local_point(&local, true);
+            let proj = hull.project_local_point(&local, true);
             if proj.is_inside {
-                let depth = hull.polyhedron.project_local_point(&local, false).point - local;
+                let depth = hull.project_local_point(&local, false).point - local;
                 penetration = penetration.max(depth.norm());
             }
         }
@@ -342,24 +340,26 @@ impl ObjectShape {
 fn distance_below(
     triangle: &Triangle,
     pose: &Isometry3<f64>,
-    hull: &ConvexPolyhedron,
+    hull: &ConvexHull,
     bound: f64,
 ) -> Option<f64> {
     // The start `query::distance` takes, so that the figures agree to the last bit.
     let start =
         Unit::try_new(-pose.translation.vector, DEFAULT_EPSILON).unwrap_or(Vector3::x_axis());
+    let support = hull.support();
     let mut simplex = VoronoiSimplex::new();
-    simplex.reset(CSOPoint::from_shapes(pose, triangle, hull, &start));
-    match gjk::closest_points(pose, triangle, hull, bound, true, &mut simplex) {
+    simplex.reset(CSOPoint::from_shapes(pose, triangle, &support, &start));
+    match gjk::closest_points(pose, triangle, &support, bound, true, &mut simplex) {
         GJKResult::Intersection => Some(0.0),
         GJKResult::ClosestPoints(a, b, _) => {
             Some(nalgebra::distance(&a, &b)).filter(|&d| d < bound)
         }
         // GJK also gives up this way after 100 iterations, which `query::distance` reads as
         // touching: ask it.
-        GJKResult::NoIntersection(direction) if direction == Vector3::x_axis() => {
-            Some(query::distance(&Isometry3::identity(), triangle, pose, hull).unwrap_or(0.0))
-        }
+        GJKResult::NoIntersection(direction) if direction == Vector3::x_axis() => Some(
+            query::distance(&Isometry3::identity(), triangle, pose, &hull.polyhedron)
+                .unwrap_or(0.0),
+        ),
         GJKResult::NoIntersection(_) | GJKResult::Proximity(_) => None,
     }
 }
@@ -390,7 +390,7 @@ pub fn contact_proximity(
         .map(|x| {
             let d = hulls
                 .iter()
-                .map(|(h, inverse)| h.polyhedron.distance_to_local_point(&(inverse * x), true))
+                .map(|(h, inverse)| h.distance_to_local_point(&(inverse * x), true))
                 .fold(f64::INFINITY, f64::min);
             (-(d / scale).powi(2)).exp()
         })

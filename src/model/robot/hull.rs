@@ -2,7 +2,11 @@
 //! collision geometry, however many elements it has, is replaced by their common hull.
 
 use nalgebra::{Isometry3, Point3, Vector3};
+use parry3d_f64::query::gjk::VoronoiSimplex;
+use parry3d_f64::query::{self, PointProjection};
 use parry3d_f64::shape::ConvexPolyhedron;
+
+use super::climb::{Climber, VertexGraph};
 
 use crate::model::mesh::TriMesh;
 
@@ -37,6 +41,9 @@ pub struct ConvexHull {
     /// The distinct face planes in the link frame (coplanar triangles merged): unit outward
     /// normal `n` and offset `o`, the hull being `{x : n . x <= o}` over all of them.
     pub planes: Vec<(Vector3<f64>, f64)>,
+    /// The vertex graph the support point is found by hill climbing on (a detailed hull's;
+    /// `None` for small hulls, which are scanned), [`super::climb`].
+    graph: Option<VertexGraph>,
 }
 
 impl ConvexHull {
@@ -58,12 +65,48 @@ impl ConvexHull {
         let polyhedron = ConvexPolyhedron::from_convex_mesh(mesh.vertices.clone(), &mesh.triangles)
             .ok_or(HullError::Polyhedron)?;
         let planes = face_planes(&mesh);
+        // The walk runs over the triangulation's edges, on parry's points: they must be the same.
+        let graph = (polyhedron.points() == &mesh.vertices[..])
+            .then(|| VertexGraph::of(&mesh.vertices, &mesh.triangles))
+            .flatten();
         Ok(ConvexHull {
             mesh,
             polyhedron,
             volume,
             planes,
+            graph,
         })
+    }
+
+    /// The hull as GJK's support map for one query: parry's polyhedron, with its support
+    /// point found by hill climbing where the hull is detailed ([`super::climb`]; the same
+    /// points, so the same answers to the bit).
+    pub fn support(&self) -> Climber<'_> {
+        Climber::new(&self.polyhedron, self.graph.as_ref())
+    }
+
+    /// The projection of `point` (link frame) onto the hull: parry's
+    /// `ConvexPolyhedron::project_local_point` through [`Self::support`].
+    pub fn project_local_point(&self, point: &Point3<f64>, solid: bool) -> PointProjection {
+        let support = self.support();
+        query::details::local_point_projection_on_support_map(
+            &support,
+            &mut VoronoiSimplex::new(),
+            point,
+            solid,
+        )
+    }
+
+    /// The distance from `point` (link frame) to the hull, negative inside unless `solid`:
+    /// parry's `distance_to_local_point` through [`Self::support`].
+    pub fn distance_to_local_point(&self, point: &Point3<f64>, solid: bool) -> f64 {
+        let projection = self.project_local_point(point, solid);
+        let distance = nalgebra::distance(point, &projection.point);
+        if solid || !projection.is_inside {
+            distance
+        } else {
+            -distance
+        }
     }
 
     /// Whether some face plane has every one of `points` (link frame) at least `gap` (m)

@@ -6,6 +6,7 @@
 //! matrix ([`allowed`]).
 
 pub mod allowed;
+mod climb;
 mod fingers;
 mod hull;
 pub mod pairs;

@@ -28,10 +28,10 @@ use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
 use nalgebra::Isometry3;
-use parry3d_f64::shape::ConvexPolyhedron;
+
 use rayon::prelude::*;
 
-use super::{Drive, JointKind, Robot};
+use super::{ConvexHull, Drive, JointKind, Robot};
 
 /// The default margin (m): pairs proven to stay more than this apart are dropped.
 pub const MEETING_MARGIN: f64 = 0.005;
@@ -182,13 +182,13 @@ pub fn verdict(robot: &Robot, p: usize, q: usize, margin: f64) -> Verdict {
 struct PairGeometry<'a> {
     robot: &'a Robot,
     chains: [Vec<usize>; 2],
-    hulls: [&'a ConvexPolyhedron; 2],
+    hulls: [&'a ConvexHull; 2],
 }
 
 impl<'a> PairGeometry<'a> {
     /// `None` when a link has no hull.
     fn new(robot: &'a Robot, p: usize, q: usize) -> Option<PairGeometry<'a>> {
-        let hull = |l: usize| robot.links[l].hull.as_ref().map(|h| &h.polyhedron);
+        let hull = |l: usize| robot.links[l].hull.as_ref();
         let (chain_p, chain_q) = relative_chains(robot, p, q);
         Some(PairGeometry {
             robot,
@@ -198,7 +198,7 @@ impl<'a> PairGeometry<'a> {
     }
 
     /// The distance (m) between the hulls at the independent joint values `values`; 0 when they
-    /// intersect, or when parry cannot answer (which then proves nothing).
+    /// intersect.
     fn distance(&self, values: &[f64]) -> f64 {
         let [a, b] = self.chains.each_ref().map(|chain| {
             chain.iter().fold(Isometry3::identity(), |pose, &j| {
@@ -206,7 +206,9 @@ impl<'a> PairGeometry<'a> {
                 pose * joint.transform(joint.value(values))
             })
         });
-        parry3d_f64::query::distance(&a, self.hulls[0], &b, self.hulls[1]).unwrap_or(0.0)
+        // `query::distance`'s own path for two support maps, with the hulls' climbing support.
+        let [p, q] = self.hulls.map(ConvexHull::support);
+        parry3d_f64::query::details::distance_support_map_support_map(&a.inv_mul(&b), &p, &q)
     }
 }
 
