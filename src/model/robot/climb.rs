@@ -20,6 +20,8 @@
 use nalgebra::{Point3, Vector3};
 use parry3d_f64::shape::{ConvexPolyhedron, SupportMap};
 
+use super::cube_map;
+
 /// Hulls with fewer vertices than this are scanned (the scan is as quick as the walk there,
 /// and the bundled hands' hulls, of about 40 vertices, keep parry's own code).
 pub const CLIMB_FROM: usize = 128;
@@ -39,7 +41,7 @@ pub struct VertexGraph {
     starts: Vec<u32>,
     neighbours: Vec<u32>,
     /// The support vertex of the centre direction of each cell of a cube map of directions
-    /// ([`cell_of`]): the walk starts from its direction's cell's, an edge or two from the top.
+    /// ([`cube_map`]): the walk starts from its direction's cell's, an edge or two from the top.
     starts_by_direction: Vec<u32>,
     /// The largest vertex distance from the origin, m.
     radius: f64,
@@ -87,8 +89,8 @@ impl VertexGraph {
             neighbours[fill[b as usize] as usize] = a;
             fill[b as usize] += 1;
         }
-        let starts_by_direction = (0..6 * CUBE_CELLS * CUBE_CELLS)
-            .map(|cell| scan(points, &cell_centre(cell)) as u32)
+        let starts_by_direction = (0..cube_map::CELLS)
+            .map(|cell| scan(points, &cube_map::centre(cell)) as u32)
             .collect();
         let radius = points.iter().map(|p| p.coords.norm()).fold(0.0, f64::max);
         Some(VertexGraph {
@@ -102,37 +104,6 @@ impl VertexGraph {
     fn neighbours(&self, v: u32) -> &[u32] {
         &self.neighbours[self.starts[v as usize] as usize..self.starts[v as usize + 1] as usize]
     }
-}
-
-/// Cells per side of each face of the cube map of directions.
-const CUBE_CELLS: usize = 16;
-
-/// The cell of the cube map that `dir` (finite, not zero) points through: the face of its
-/// largest component, then its other two components over that one, in `CUBE_CELLS` steps each.
-fn cell_of(dir: &Vector3<f64>) -> usize {
-    let axis = dir.iamax();
-    let face = 2 * axis + usize::from(dir[axis] < 0.0);
-    let (u, v) = (dir[(axis + 1) % 3], dir[(axis + 2) % 3]);
-    let step = |t: f64| {
-        let t = (t / dir[axis].abs() + 1.0) * 0.5 * CUBE_CELLS as f64;
-        (t as usize).min(CUBE_CELLS - 1)
-    };
-    (face * CUBE_CELLS + step(u)) * CUBE_CELLS + step(v)
-}
-
-/// The direction through the centre of cube-map cell `cell` ([`cell_of`]).
-fn cell_centre(cell: usize) -> Vector3<f64> {
-    let (face, rest) = (
-        cell / (CUBE_CELLS * CUBE_CELLS),
-        cell % (CUBE_CELLS * CUBE_CELLS),
-    );
-    let centre = |i: usize| (i as f64 + 0.5) / CUBE_CELLS as f64 * 2.0 - 1.0;
-    let (axis, sign) = (face / 2, if face % 2 == 0 { 1.0 } else { -1.0 });
-    let mut dir = Vector3::zeros();
-    dir[axis] = sign;
-    dir[(axis + 1) % 3] = centre(rest / CUBE_CELLS);
-    dir[(axis + 2) % 3] = centre(rest % CUBE_CELLS);
-    dir
 }
 
 /// The first of the vertices of largest `p·dir`: parry's scan
@@ -172,7 +143,7 @@ impl<'a> Climber<'a> {
             return scan(points, dir);
         }
         let dot = |v: u32| points[v as usize].coords.dot(dir);
-        let start = graph.starts_by_direction[cell_of(dir)];
+        let start = graph.starts_by_direction[cube_map::cell_of(dir)];
         // Uphill, steepest first, until no neighbour is higher.
         let (mut top, mut top_dot) = (start, dot(start));
         loop {
@@ -302,8 +273,8 @@ mod tests {
                     }
                 }
             }
-            for i in 0..=CUBE_CELLS {
-                let edge = i as f64 / CUBE_CELLS as f64 * 2.0 - 1.0;
+            for i in 0..=cube_map::SIDE {
+                let edge = i as f64 / cube_map::SIDE as f64 * 2.0 - 1.0;
                 dirs.push(Vector3::new(1.0, edge, 0.3));
                 dirs.push(Vector3::new(-0.2, -1.0, edge));
             }
@@ -316,15 +287,6 @@ mod tests {
                 assert_eq!(climber.local_support_point(d), expected, "hull {h}, {d:?}");
             }
         }
-    }
-
-    #[test]
-    fn every_cell_of_the_cube_map_holds_its_centre() {
-        for cell in 0..6 * CUBE_CELLS * CUBE_CELLS {
-            assert_eq!(cell_of(&cell_centre(cell)), cell);
-            assert_eq!(cell_of(&(cell_centre(cell) * 3.5)), cell);
-        }
-        assert!(cell_of(&Vector3::zeros()) < 6 * CUBE_CELLS * CUBE_CELLS);
     }
 
     #[test]

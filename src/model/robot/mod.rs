@@ -7,6 +7,7 @@
 
 pub mod allowed;
 mod climb;
+mod cube_map;
 mod fingers;
 mod hull;
 pub mod pairs;
