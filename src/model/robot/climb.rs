@@ -2,7 +2,7 @@
 //!
 //! GJK asks a convex shape for its support point `argmax_v v·d` a few times per query, and
 //! parry's [`ConvexPolyhedron`] answers by scanning every vertex. The hulls of real URDFs'
-//! collision meshes have hundreds of vertices (the Inspire Hand's 700 to 1100), and there the
+//! collision meshes have hundreds of vertices (the Inspire Hand's 682 to 1153), and there the
 //! scans were an eighth of a plan's time (`perf` of the Inspire's mug: `CSOPoint::from_shapes`
 //! 13%). A linear function over a convex polytope has no local maximum on the polytope's graph
 //! of vertices and edges that is not the global one, so walking uphill from a good start
@@ -10,12 +10,12 @@
 //!
 //! The answer is parry's, to the bit: the vertex of largest `v·d`, the first in the hull's
 //! order among equals. The walk runs over the edges of the hull's triangulation and starts
-//! from a table of support vertices over a cube map of directions. Rounding can make it stop
-//! short on a face that is almost perpendicular to `d`, so from where it stops every vertex of the cap `v·d >= top - slack`
-//! is visited (the vertices of a polytope on one side of a plane are connected through its
-//! edges, so the cap is reached whole from any of them) and the best of the cap, taken as the
-//! scan takes it, is the answer; a cap of more than [`CAP_LIMIT`] vertices (a big flat face
-//! toward `d`) is scanned instead.
+//! from a table of support vertices over a [`cube_map`] of directions. Rounding can make it
+//! stop short on a face that is almost perpendicular to `d`, so from where it stops every
+//! vertex of the cap `v·d >= top - slack` is visited (the vertices of a polytope on one side
+//! of a plane are connected through its edges, so the cap is reached whole from any of them)
+//! and the best of the cap, taken as the scan takes it, is the answer; a cap of more than
+//! [`CAP_LIMIT`] vertices (a big flat face toward `d`) is scanned instead.
 
 use nalgebra::{Point3, Vector3};
 use parry3d_f64::shape::{ConvexPolyhedron, SupportMap};
