@@ -8,7 +8,7 @@
 //! principal axes, [`approach::along_axes`]): the hand is slid toward the object until a link
 //! meets it (the move the refinement seats the palm with), the fingers closed ([`Closer`]) and
 //! the closed grasp judged. The search then plans the candidates in the order of those
-//! judgements (enveloping grasps first, then [`Judgement::better_than`]), best first: the SQP
+//! judgements ([`planning_order`]: enveloping grasps first, then [`Judgement::better_than`]), best first: the SQP
 //! starts where closing the hand already grasps, and the approaches that would only brush the
 //! object are planned last or not at all. An approach keeps its scout's grasp when that ranks
 //! above its plan's (`pipeline::keep_the_better`).
@@ -63,28 +63,57 @@ pub fn ranked(setup: &Setup, judge: Judge, candidates: Vec<Approach>) -> Vec<App
     };
     // On rayon's pool only when the plan has the machine to itself (as the refinement does):
     // a batch's plans run side by side on threads of their own.
-    let mut scouted: Vec<Approach> = if rayon::current_thread_index().is_some() {
+    let scouted: Vec<Approach> = if rayon::current_thread_index().is_some() {
         distinct.into_par_iter().map(scouted).collect()
     } else {
         distinct.into_iter().map(scouted).collect()
     };
-    // A selection by `better_than` (not a sort: its tie on weight multiples is not transitive),
-    // the first of equals first.
-    let mut order = Vec::with_capacity(scouted.len());
-    while !scouted.is_empty() {
-        let best = (1..scouted.len()).fold(0, |b, k| {
-            if ranks_above(&judged(&scouted[k]), &judged(&scouted[b])) {
+    let judgements: Vec<Judgement> = scouted.iter().map(judged).collect();
+    let mut slots: Vec<Option<Approach>> = scouted.into_iter().map(Some).collect();
+    planning_order(&judgements)
+        .into_iter()
+        .filter_map(|i| slots[i].take())
+        .collect()
+}
+
+/// The order in which the scouts' approaches are planned (indices into `judgements`), best
+/// first: by [`ranks_above`], except when no scout that wraps the hand round the object holds
+/// in any direction: then the scouts that hold in some direction come first. On the Inspire
+/// Hand's mug every enveloping scout held nothing and the one that became the grasp (one
+/// direction, three of five fingers) was planned ninth, after 40 s of approaches that held
+/// nothing; first, the plan took 16 s and kept the same grasp. When an enveloping scout holds
+/// something, envelopment stays first: letting scouts that hold one direction on three fingers
+/// ahead of all the others pushed the approach that `shadow_plate_04` of the validation split
+/// keeps out of the nine planned (MuJoCo 6 -> 3 of 6).
+///
+/// A selection, not a sort (the tie of [`Judgement::better_than`] on weight multiples is not
+/// transitive), the first of equals first.
+pub fn planning_order(judgements: &[Judgement]) -> Vec<usize> {
+    let holds = |j: &Judgement| j.directions_held > 0;
+    let holds_first = !judgements.iter().any(|j| j.envelops() && holds(j));
+    let above = |a: &Judgement, b: &Judgement| {
+        if holds_first && holds(a) != holds(b) {
+            holds(a)
+        } else {
+            ranks_above(a, b)
+        }
+    };
+    let mut left: Vec<usize> = (0..judgements.len()).collect();
+    let mut order = Vec::with_capacity(left.len());
+    while !left.is_empty() {
+        let best = (1..left.len()).fold(0, |b, k| {
+            if above(&judgements[left[k]], &judgements[left[b]]) {
                 k
             } else {
                 b
             }
         });
-        order.push(scouted.remove(best));
+        order.push(left.remove(best));
     }
     order
 }
 
-/// The order of the scouts: a grasp that wraps the hand round the object
+/// The order of the scouts ([`planning_order`]): a grasp that wraps the hand round the object
 /// ([`Judgement::envelops`]) first, then the judge's own order. A scout that holds by the palm
 /// and one finger is a press the SQP, which starts from the open hand, does not come back to;
 /// one that wraps is a start the SQP refines (on the tuning split, scouts on one finger that

@@ -15,7 +15,7 @@ use grasp_viz::model::scene::MAX_APPROACHES;
 use grasp_viz::plan::approach::{along_axes, approaches, Approach};
 use grasp_viz::plan::control::Control;
 use grasp_viz::plan::placement::hand_frame;
-use grasp_viz::plan::scout::{ranked, ranks_above};
+use grasp_viz::plan::scout::{planning_order, ranked, ranks_above};
 use grasp_viz::plan::setup::Setup;
 use nalgebra::{Unit, Vector3};
 
@@ -353,4 +353,46 @@ fn the_scouts_rank_the_candidates_alike_on_one_thread_and_on_the_pool() {
         scout(&alone[0]).directions_held > 0,
         "no scout of the torus holds"
     );
+}
+
+/// A scout's judgement: `held` directions on `touching` of five fingers, Q1 `q1`.
+fn judged(held: usize, touching: usize, q1: f64) -> Judgement {
+    Judgement {
+        directions_held: held,
+        form_closure: false,
+        fingers_touching: touching,
+        fingers: 5,
+        weakest_multiple: if held == 6 { 2.0 } else { 0.0 },
+        q1,
+    }
+}
+
+#[test]
+fn scouts_that_hold_come_first_when_no_enveloping_scout_holds() {
+    // Every enveloping scout holds nothing (the Inspire Hand's mug): the one that holds a
+    // direction on three fingers is planned first, the others by envelopment after it.
+    let none_wrap_and_hold = [
+        judged(0, 4, 0.0),
+        judged(0, 3, 0.0),
+        judged(1, 3, 0.0),
+        judged(0, 5, 0.0),
+    ];
+    assert_eq!(planning_order(&none_wrap_and_hold), vec![2, 0, 3, 1]);
+    // An enveloping scout holds something: envelopment first, as `ranks_above` orders.
+    let one_wraps_and_holds = [
+        judged(1, 3, 0.0),
+        judged(0, 4, 0.0),
+        judged(1, 4, 0.0),
+        judged(6, 3, 0.2),
+    ];
+    assert_eq!(planning_order(&one_wraps_and_holds), vec![2, 1, 3, 0]);
+    for (i, j) in [(2, 1), (1, 3), (3, 0)] {
+        assert!(ranks_above(
+            &one_wraps_and_holds[i],
+            &one_wraps_and_holds[j]
+        ));
+    }
+    // Equals keep their order.
+    assert_eq!(planning_order(&[judged(0, 2, 0.0); 3]), vec![0, 1, 2]);
+    assert!(planning_order(&[]).is_empty());
 }
