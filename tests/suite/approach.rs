@@ -369,30 +369,23 @@ fn judged(held: usize, touching: usize, q1: f64) -> Judgement {
 
 #[test]
 fn scouts_that_hold_come_first_when_no_enveloping_scout_holds() {
+    let order = |scouts: &[(usize, usize, f64)]| {
+        let judgements: Vec<Judgement> = scouts.iter().map(|&(h, t, q)| judged(h, t, q)).collect();
+        planning_order(&judgements)
+    };
     // Every enveloping scout holds nothing (the Inspire Hand's mug): the one that holds a
     // direction on three fingers is planned first, the others by envelopment after it.
-    let none_wrap_and_hold = [
-        judged(0, 4, 0.0),
-        judged(0, 3, 0.0),
-        judged(1, 3, 0.0),
-        judged(0, 5, 0.0),
-    ];
-    assert_eq!(planning_order(&none_wrap_and_hold), vec![2, 0, 3, 1]);
+    let none_wrap_and_hold = [(0, 4, 0.0), (0, 3, 0.0), (1, 3, 0.0), (0, 5, 0.0)];
+    assert_eq!(order(&none_wrap_and_hold), vec![2, 0, 3, 1]);
     // An enveloping scout holds something: envelopment first, as `ranks_above` orders.
-    let one_wraps_and_holds = [
-        judged(1, 3, 0.0),
-        judged(0, 4, 0.0),
-        judged(1, 4, 0.0),
-        judged(6, 3, 0.2),
-    ];
-    assert_eq!(planning_order(&one_wraps_and_holds), vec![2, 1, 3, 0]);
-    for (i, j) in [(2, 1), (1, 3), (3, 0)] {
-        assert!(ranks_above(
-            &one_wraps_and_holds[i],
-            &one_wraps_and_holds[j]
-        ));
-    }
+    let one_wraps_and_holds = [(1, 3, 0.0), (0, 4, 0.0), (1, 4, 0.0), (6, 3, 0.2)];
+    assert_eq!(order(&one_wraps_and_holds), vec![2, 1, 3, 0]);
+    let j = |i: usize| {
+        let (h, t, q) = one_wraps_and_holds[i];
+        judged(h, t, q)
+    };
+    assert!(ranks_above(&j(2), &j(1)) && ranks_above(&j(1), &j(3)) && ranks_above(&j(3), &j(0)));
     // Equals keep their order.
-    assert_eq!(planning_order(&[judged(0, 2, 0.0); 3]), vec![0, 1, 2]);
-    assert!(planning_order(&[]).is_empty());
+    assert_eq!(order(&[(0, 2, 0.0); 3]), vec![0, 1, 2]);
+    assert!(order(&[]).is_empty());
 }
