@@ -19,6 +19,7 @@
 
 use nalgebra::{Point3, Vector3};
 use parry3d_f64::shape::{ConvexPolyhedron, SupportMap};
+use parry3d_f64::utils::point_cloud_support_point_id as scan;
 
 use super::cube_map;
 
@@ -90,7 +91,7 @@ impl VertexGraph {
             fill[b as usize] += 1;
         }
         let starts_by_direction = (0..cube_map::CELLS)
-            .map(|cell| scan(points, &cube_map::centre(cell)) as u32)
+            .map(|cell| scan(&cube_map::centre(cell), points) as u32)
             .collect();
         let radius = points.iter().map(|p| p.coords.norm()).fold(0.0, f64::max);
         Some(VertexGraph {
@@ -106,21 +107,6 @@ impl VertexGraph {
     }
 }
 
-/// The first of the vertices of largest `p·dir`: parry's scan
-/// (`utils::point_cloud_support_point_id`).
-fn scan(points: &[Point3<f64>], dir: &Vector3<f64>) -> usize {
-    let mut best = 0;
-    let mut best_dot = points[0].coords.dot(dir);
-    for (i, p) in points.iter().enumerate().skip(1) {
-        let dot = p.coords.dot(dir);
-        if dot > best_dot {
-            best_dot = dot;
-            best = i;
-        }
-    }
-    best
-}
-
 /// A hull as GJK's support map.
 pub struct Climber<'a> {
     polyhedron: &'a ConvexPolyhedron,
@@ -132,15 +118,16 @@ impl<'a> Climber<'a> {
         Climber { polyhedron, graph }
     }
 
-    /// The index of the support vertex along `dir`, as [`scan`] finds it.
+    /// The index of the support vertex along `dir`, as parry's scan
+    /// (`point_cloud_support_point_id`, the first of the largest `p·dir`) finds it.
     fn support_id(&self, dir: &Vector3<f64>) -> usize {
         let points = self.polyhedron.points();
         let Some(graph) = self.graph else {
-            return scan(points, dir);
+            return scan(dir, points);
         };
         // A NaN direction: every comparison fails and the scan answers its first vertex.
         if !(dir.x.is_finite() && dir.y.is_finite() && dir.z.is_finite()) {
-            return scan(points, dir);
+            return scan(dir, points);
         }
         let dot = |v: u32| points[v as usize].coords.dot(dir);
         let start = graph.starts_by_direction[cube_map::cell_of(dir)];
@@ -171,7 +158,7 @@ impl<'a> Climber<'a> {
                 let d = dot(w);
                 if d >= floor && !cap[..len].contains(&w) {
                     if len == CAP_LIMIT {
-                        return scan(points, dir);
+                        return scan(dir, points);
                     }
                     cap[len] = w;
                     len += 1;

@@ -78,8 +78,8 @@ impl ConvexHull {
         })
     }
 
-    /// The hull as GJK's support map for one query: parry's polyhedron, with its support
-    /// point found by hill climbing where the hull is detailed ([`super::climb`]; the same
+    /// The hull as GJK's support map: parry's polyhedron, with its support point found by
+    /// hill climbing where the hull is detailed ([`super::climb`]; the same
     /// points, so the same answers to the bit).
     pub fn support(&self) -> Climber<'_> {
         Climber::new(&self.polyhedron, self.graph.as_ref())

@@ -28,7 +28,6 @@ use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
 use nalgebra::Isometry3;
-
 use rayon::prelude::*;
 
 use super::{ConvexHull, Drive, JointKind, Robot};
