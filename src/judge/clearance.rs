@@ -2,7 +2,7 @@
 //! links in contact, measured against the exact object mesh and link hulls.
 
 use nalgebra::{Isometry3, Point3};
-use parry3d_f64::query::{self, PointQuery};
+use parry3d_f64::query::PointQuery;
 
 use crate::model::collision::ObjectShape;
 use crate::model::kinematics::{link_poses, Configuration};
@@ -71,10 +71,7 @@ impl GraspMetrics {
 fn self_collision(robot: &Robot, poses: &[Isometry3<f64>]) -> bool {
     collision_pairs(robot).into_iter().any(|(p, q)| {
         match (&robot.links[p].hull, &robot.links[q].hull) {
-            (Some(a), Some(b)) => {
-                query::intersection_test(&poses[p], &a.polyhedron, &poses[q], &b.polyhedron)
-                    .unwrap_or(true)
-            }
+            (Some(a), Some(b)) => a.intersects(&poses[p], b, &poses[q]),
             _ => false,
         }
     })

@@ -348,13 +348,7 @@ impl<'a> Closer<'a> {
     fn hulls_intersect(&self, poses: &[Isometry3<f64>], p: usize, q: usize) -> bool {
         let links = &self.robot.links;
         match (&links[p].hull, &links[q].hull) {
-            (Some(a), Some(b)) => parry3d_f64::query::intersection_test(
-                &poses[p],
-                &a.polyhedron,
-                &poses[q],
-                &b.polyhedron,
-            )
-            .unwrap_or(true),
+            (Some(a), Some(b)) => a.intersects(&poses[p], b, &poses[q]),
             _ => false,
         }
     }

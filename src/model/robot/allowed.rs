@@ -11,8 +11,6 @@
 
 use std::path::Path;
 
-use parry3d_f64::query;
-
 use super::pairs::non_adjacent_pairs;
 use super::{Robot, RobotError};
 use crate::model::kinematics::{link_poses, Configuration};
@@ -59,14 +57,10 @@ pub struct AllowedPair {
     pub reason: AllowReason,
 }
 
-/// Whether the hulls of links `p` and `q` intersect at the link `poses`. A query parry cannot
-/// answer counts as no intersection: the pair stays checked, never allowed by mistake.
+/// Whether the hulls of links `p` and `q` intersect at the link `poses`.
 fn intersect(robot: &Robot, poses: &[nalgebra::Isometry3<f64>], p: usize, q: usize) -> bool {
     match (&robot.links[p].hull, &robot.links[q].hull) {
-        (Some(a), Some(b)) => {
-            query::intersection_test(&poses[p], &a.polyhedron, &poses[q], &b.polyhedron)
-                .unwrap_or(false)
-        }
+        (Some(a), Some(b)) => a.intersects(&poses[p], b, &poses[q]),
         _ => false,
     }
 }

@@ -109,6 +109,22 @@ impl ConvexHull {
         }
     }
 
+    /// Whether this hull at `pose` and `other` at `other_pose` (link poses in one frame)
+    /// intersect: parry's `intersection_test` of two polyhedra (GJK on their support maps),
+    /// through [`Self::support`] for both.
+    pub fn intersects(
+        &self,
+        pose: &Isometry3<f64>,
+        other: &ConvexHull,
+        other_pose: &Isometry3<f64>,
+    ) -> bool {
+        query::details::intersection_test_support_map_support_map(
+            &pose.inv_mul(other_pose),
+            &self.support(),
+            &other.support(),
+        )
+    }
+
     /// Whether some face plane has every one of `points` (link frame) at least `gap` (m)
     /// outside it: then every point of their convex hull lies that far outside the plane, so
     /// their hull is at least `gap` from this one (a lower bound of the distance). Decided at
