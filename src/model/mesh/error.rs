@@ -67,6 +67,17 @@ pub enum MeshError {
          collapsed geometry or a zero scale"
     )]
     ZeroArea { origin: String, triangles: usize },
+    /// The mesh spans no volume, nor does its convex hull: a sheet.
+    #[error(
+        "{origin}: the mesh is flat: it encloses no volume, nor does its convex hull (volume \
+         {volume:.1e} for an extent of {extent:.3e}, in the file's units); the grasp is judged by \
+         the object's weight, so give a solid: a closed mesh, or one with thickness"
+    )]
+    Flat {
+        origin: String,
+        volume: f64,
+        extent: f64,
+    },
     /// The normalisation size is not a positive finite length.
     #[error(
         "{origin}: the normalisation size must be finite and > 0 m, got {size}; pass the wanted \
@@ -112,6 +123,7 @@ impl MeshError {
             | Self::NonFiniteVertex { origin, .. }
             | Self::IndexOutOfRange { origin, .. }
             | Self::ZeroArea { origin, .. }
+            | Self::Flat { origin, .. }
             | Self::InvalidSize { origin, .. }
             | Self::InvalidRadius { origin, .. }
             | Self::RadiusTooSmall { origin, .. } => origin,

@@ -80,6 +80,28 @@ pub fn normalize(mesh: &TriMesh, size: f64) -> Result<NormalizedMesh, MeshError>
     let moments = Moments::of(&mesh, &reference);
     let closed =
         is_closed_surface(&mesh) && moments.volume.abs() > MIN_VOLUME_RATIO * moments.area * extent;
+    if !closed {
+        // An open mesh is judged as the solid of its convex hull (`judge::mass`); a sheet has
+        // none, and no weight to hold.
+        let volume = parry3d_f64::transformation::try_convex_hull(&mesh.vertices).map_or(
+            0.0,
+            |(vertices, triangles)| {
+                TriMesh {
+                    vertices,
+                    triangles,
+                }
+                .signed_volume()
+                .abs()
+            },
+        );
+        if !(volume > MIN_VOLUME_RATIO * moments.area * extent) {
+            return Err(MeshError::Flat {
+                origin: IN_MEMORY.to_owned(),
+                volume,
+                extent,
+            });
+        }
+    }
     let (offset, centre) = if closed {
         (moments.volume_moment / moments.volume, CentreKind::Volume)
     } else {

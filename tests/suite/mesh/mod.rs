@@ -500,14 +500,30 @@ fn normalize_falls_back_to_the_area_centroid_of_an_open_mesh() {
     assert_eq!(n.centre, CentreKind::Area);
     assert_points_close(&area_centroid(&n.mesh), &Point3::origin(), 1e-15);
     assert_close(n.translation.z, -0.4, 1e-15);
+}
 
-    // A watertight but flat (zero-volume) double-sided square counts as open too.
-    let flat = TriMesh {
+/// A sheet has no weight to hold: a watertight but flat (zero-volume) double-sided square,
+/// whose convex hull is flat too, is refused by name with the fix; a single open triangle as
+/// well. (It had planned: zero samples' worth of kernel, no mass to judge the grasp by.)
+#[test]
+fn a_flat_mesh_is_refused_as_no_solid() {
+    let square = TriMesh {
         vertices: box_corners(Point3::new(0.0, 0.0, 0.0), Point3::new(1.0, 1.0, 0.0))[..4].to_vec(),
         triangles: vec![[0, 2, 3], [0, 3, 1], [0, 1, 2], [1, 3, 2]],
     };
-    let n = normalize(&flat, 1.0).unwrap();
-    assert_eq!((n.closed, n.centre), (false, CentreKind::Area));
+    let triangle = TriMesh {
+        vertices: square.vertices[..3].to_vec(),
+        triangles: vec![[0, 1, 2]],
+    };
+    for flat in [square, triangle] {
+        let error = normalize(&flat, 1.0).unwrap_err();
+        assert!(matches!(error, MeshError::Flat { .. }), "{error:?}");
+        let text = error.with_origin("sheet.obj").to_string();
+        assert!(
+            text.starts_with("sheet.obj: the mesh is flat") && text.contains("give a solid"),
+            "{text}"
+        );
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
