@@ -94,7 +94,9 @@ pub fn normalize(mesh: &TriMesh, size: f64) -> Result<NormalizedMesh, MeshError>
                 .abs()
             },
         );
-        if !(volume > MIN_VOLUME_RATIO * moments.area * extent) {
+        // (A NaN volume, from a hull parry could not close, is no solid either.)
+        let solid = volume > MIN_VOLUME_RATIO * moments.area * extent;
+        if !solid {
             return Err(MeshError::Flat {
                 origin: IN_MEMORY.to_owned(),
                 volume,
