@@ -276,6 +276,43 @@ mod tests {
         }
     }
 
+    /// `ConvexHull::intersects` (GJK through the climbing support) answers as parry's own
+    /// `intersection_test` of the two polyhedra, for every pair of the test hulls at random
+    /// poses about as far apart as their sizes (about half of them intersecting).
+    #[test]
+    fn the_climbing_intersection_test_is_parrys() {
+        let mut r = stream(13);
+        // A translation within 4 cm per axis and a rotation vector within 3 rad per axis.
+        let mut pose = || {
+            let mut v = |scale: f64| Vector3::new(r() - 0.5, r() - 0.5, r() - 0.5) * scale;
+            nalgebra::Isometry3::new(v(0.08), v(6.0))
+        };
+        let hulls = hulls();
+        let mut hits = 0;
+        let mut trials = 0;
+        for a in &hulls {
+            for b in &hulls {
+                for _ in 0..300 {
+                    let (pa, pb) = (pose(), pose());
+                    let expected = parry3d_f64::query::intersection_test(
+                        &pa,
+                        &a.polyhedron,
+                        &pb,
+                        &b.polyhedron,
+                    )
+                    .unwrap();
+                    assert_eq!(a.intersects(&pa, b, &pb), expected, "{pa:?} {pb:?}");
+                    hits += usize::from(expected);
+                    trials += 1;
+                }
+            }
+        }
+        assert!(
+            (trials / 10..trials * 9 / 10).contains(&hits),
+            "{hits} of {trials} intersect: the poses test too little"
+        );
+    }
+
     #[test]
     fn small_hulls_are_scanned() {
         let cube: Vec<Point3<f64>> = (0..8)
