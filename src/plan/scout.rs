@@ -10,8 +10,8 @@
 //! the closed grasp judged. The search then plans the candidates in the order of those
 //! judgements ([`planning_order`]: enveloping grasps first, then [`Judgement::better_than`]),
 //! best first: the SQP starts where closing the hand already grasps, and the approaches that
-//! would only brush the object are planned last or not at all. An approach keeps its scout's grasp when that ranks
-//! above its plan's (`pipeline::keep_the_better`).
+//! would only brush the object are planned last or not at all. An approach keeps its scout's
+//! grasp when that ranks above its plan's (`pipeline::keep_the_better`).
 //!
 //! Every scout starts from the same pose with a fresh [`Closer`], so the ranking is the same
 //! whether the scouts run one after the other (a batch's plans) or on rayon's pool (a single
