@@ -282,7 +282,9 @@ pub fn evaluate_grasp(
     params: &EvaluationParams,
 ) -> Result<Evaluation, EvaluationError> {
     let verdict = Verdict::of(robot, object, cfg, params)?;
-    let simulated = verdict.simulate(robot, object, cfg, params)?;
+    let simulated = verdict
+        .simulation(robot, object, cfg, params)?
+        .run(&cfg.q)?;
     let q1 = q1::epsilon_and_probes(&verdict.touching.wrenches(params))?;
     verdict.evaluation(robot, params, simulated, q1)
 }
@@ -385,7 +387,7 @@ impl Touching {
 }
 
 /// The part of an evaluation that its [`Judgement`] reads before Q1: the contact set, form
-/// closure and the squeezed hold test, and [the simulation](Verdict::simulate) (the verdict).
+/// closure and the squeezed hold test, and [the simulation](Verdict::simulation) (the verdict).
 /// [`screen::evaluate_against`] stops here when the grasp cannot rank above a bar whatever its
 /// Q1, and before the simulation when it cannot even if it held in all six directions.
 struct Verdict {
@@ -404,16 +406,16 @@ impl Verdict {
         Touching::of(robot, object, cfg, params)?.squeezed(robot, cfg, params)
     }
 
-    /// The simulation ([`settle`]) of the grasp.
-    fn simulate(
+    /// The simulation ([`settle`]) of the grasp, to be run from `cfg.q`.
+    fn simulation<'a>(
         &self,
-        robot: &Robot,
-        object: &NormalizedMesh,
+        robot: &'a Robot,
+        object: &'a NormalizedMesh,
         cfg: &Configuration,
         params: &EvaluationParams,
-    ) -> Result<Simulated, EvaluationError> {
+    ) -> Result<Simulation<'a>, EvaluationError> {
         let touching = &self.touching;
-        let simulation = Simulation::new(
+        Ok(Simulation::new(
             robot,
             object,
             cfg,
@@ -421,8 +423,7 @@ impl Verdict {
             params.density * touching.mass.volume,
             params.friction,
             &touching.contacts,
-        )?;
-        Ok(simulation.run(&cfg.q)?)
+        )?)
     }
 
     /// The hold test of the object's weight on `contacts`, with the servos' bands `servos`

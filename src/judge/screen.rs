@@ -62,7 +62,12 @@ pub fn evaluate_against(
     if !verdict.judgement(params, 6, q1.0).better_than(bar) {
         return Ok(Screened::Below);
     }
-    let simulated = verdict.simulate(robot, object, cfg, params)?;
+    // Only whether it holds in as many directions as the bar, at least, is asked of the
+    // simulation here: its loads stop once too many have dropped the object.
+    let simulation = verdict.simulation(robot, object, cfg, params)?;
+    let Some(simulated) = simulation.run_needing(&cfg.q, bar.directions_held)? else {
+        return Ok(Screened::Below);
+    };
     if !verdict
         .judgement(params, simulated.directions_held(), q1.0)
         .better_than(bar)
@@ -71,4 +76,48 @@ pub fn evaluate_against(
     }
     let evaluation = verdict.evaluation(robot, params, simulated, q1)?;
     Ok(Screened::Evaluated(Box::new(evaluation)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::Verdict;
+    use crate::judge::result_file::GraspFile;
+
+    /// A simulation asked whether a grasp holds in at least `n` directions answers as the whole
+    /// one: the whole result when it does not stop early, and a stop only when the whole one
+    /// holds in fewer than `n`. On the grasps of tools/validation: the pinch that the squeeze
+    /// pushes out of the hand, the wrap that holds and the open hand that holds nothing.
+    #[test]
+    fn a_simulation_cut_short_answers_as_the_whole_one() {
+        let validation = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tools/validation");
+        let mut cut = 0;
+        for name in [
+            "barrett_disc_pinch",
+            "barrett_cylinder_wrap",
+            "barrett_cylinder_open",
+        ] {
+            let grasp = GraspFile::load(&validation.join(format!("{name}.result.json"))).unwrap();
+            let params = grasp.default_params();
+            let cfg = &grasp.configuration;
+            let verdict = Verdict::of(&grasp.robot, &grasp.object, cfg, &params).unwrap();
+            let simulation = verdict
+                .simulation(&grasp.robot, &grasp.object, cfg, &params)
+                .unwrap();
+            let whole = simulation.run(&cfg.q).unwrap();
+            for needed in 0..=6 {
+                match simulation.run_needing(&cfg.q, needed).unwrap() {
+                    Some(simulated) => assert_eq!(simulated, whole, "{name}, {needed} needed"),
+                    None => {
+                        cut += 1;
+                        assert!(
+                            whole.directions_held() < needed,
+                            "{name}: stopped short of {needed} directions, the whole holds {}",
+                            whole.directions_held()
+                        );
+                    }
+                }
+            }
+        }
+        assert!(cut > 0, "no simulation stopped early");
+    }
 }

@@ -40,6 +40,7 @@ use nalgebra::{
 };
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use super::contacts::{bounds, touch, Contact, Touch};
 use super::hold::{gravity_directions, GRAVITY};
@@ -160,6 +161,20 @@ pub struct Simulation<'a> {
     base: Isometry3<f64>,
 }
 
+/// The loads that dropped the object so far, shared by the loads running side by side, and
+/// how many may drop before the judge's question is answered against the grasp.
+struct Drops {
+    count: AtomicUsize,
+    allowed: usize,
+}
+
+impl Drops {
+    /// More loads dropped the object than allowed: the rest need not finish.
+    fn settled(&self) -> bool {
+        self.count.load(Ordering::Relaxed) > self.allowed
+    }
+}
+
 /// The state of a simulation: the object's pose (planning frame) and the hand's DOFs.
 #[derive(Clone)]
 struct State {
@@ -224,6 +239,23 @@ impl<'a> Simulation<'a> {
 
     /// The squeeze, then each load from where it left the object.
     pub fn run(&self, start: &[f64]) -> Result<Simulated, SettleError> {
+        // With none needed no load is cut short: the simulation is whole.
+        let whole = self.run_needing(start, 0)?;
+        Ok(whole.unwrap_or_else(|| unreachable!("a load stops early only below a need")))
+    }
+
+    /// [`run`](Self::run), for a judge that only asks whether the grasp holds in at least
+    /// `needed` of the six directions: `None` once that is settled against it (more than
+    /// `6 - needed` loads dropped the object), the loads still running stopped where they are.
+    /// A grasp that holds in fewer directions than a bar ranks below it whatever else its
+    /// evaluation says ([`crate::judge::Judgement::better_than`]), so the refinement's screen
+    /// needs no more; a failed load takes [`LOAD_STEPS`]-long walks toward
+    /// [`HOLD_THRESHOLD`], a held one mostly a step or two.
+    pub fn run_needing(
+        &self,
+        start: &[f64],
+        needed: usize,
+    ) -> Result<Option<Simulated>, SettleError> {
         let mut state = State {
             object: Isometry3::identity(),
             q: start.to_vec(),
@@ -251,38 +283,53 @@ impl<'a> Simulation<'a> {
         let loads = if self.active(&state, candidates, &poses).is_empty() {
             directions
                 .iter()
-                .map(|(name, _)| SimulatedLoad {
-                    gravity: name.to_string(),
-                    displacement_m: None,
-                    holds: false,
+                .map(|(name, _)| {
+                    Some(SimulatedLoad {
+                        gravity: name.to_string(),
+                        displacement_m: None,
+                        holds: false,
+                    })
                 })
                 .collect()
         } else {
+            let drops = Drops {
+                count: AtomicUsize::new(0),
+                allowed: directions.len().saturating_sub(needed),
+            };
             directions
                 .par_iter()
-                .map(|(name, d)| self.load(&state, candidates, name, d))
-                .collect::<Result<Vec<SimulatedLoad>, SettleError>>()?
+                .map(|(name, d)| self.load(&state, candidates, name, d, &drops))
+                .collect::<Result<Vec<Option<SimulatedLoad>>, SettleError>>()?
         };
-        Ok(Simulated {
-            squeeze_shift_m: shift,
-            loads,
-        })
+        // A load cut short (`None`) was stopped because too many others had dropped.
+        Ok(loads
+            .into_iter()
+            .collect::<Option<Vec<_>>>()
+            .map(|loads| Simulated {
+                squeeze_shift_m: shift,
+                loads,
+            }))
     }
 
-    /// The object's weight along `d` (named `name`), from the squeezed `state`.
+    /// The object's weight along `d` (named `name`), from the squeezed `state`; `None` when
+    /// `drops` says the outcome is settled before this load is.
     fn load(
         &self,
         state: &State,
         candidates: &Candidates,
         name: &str,
         d: &Unit<Vector3<f64>>,
-    ) -> Result<SimulatedLoad, SettleError> {
+        drops: &Drops,
+    ) -> Result<Option<SimulatedLoad>, SettleError> {
         let mut loaded = state.clone();
         let gravity = d.into_inner() * GRAVITY;
         let start = state.object * self.centre;
         let mut displacement = 0.0;
         let mut at_rest = false;
         for _ in 0..LOAD_STEPS {
+            if drops.settled() {
+                return Ok(None);
+            }
             let motion = self.step(&mut loaded, &gravity, candidates)?;
             displacement = (loaded.object * self.centre - start).norm();
             at_rest = motion.at_rest();
@@ -290,11 +337,15 @@ impl<'a> Simulation<'a> {
                 break;
             }
         }
-        Ok(SimulatedLoad {
+        let holds = at_rest && displacement < HOLD_THRESHOLD;
+        if !holds {
+            drops.count.fetch_add(1, Ordering::Relaxed);
+        }
+        Ok(Some(SimulatedLoad {
             gravity: name.to_string(),
             displacement_m: Some(displacement),
-            holds: at_rest && displacement < HOLD_THRESHOLD,
-        })
+            holds,
+        }))
     }
 
     /// One step under gravity `gravity` (m/s², planning frame) on `candidates`: the state moved
