@@ -47,7 +47,7 @@ use crate::model::kinematics::{link_poses, Configuration};
 use crate::model::scene::AnnealSpec;
 use crate::plan::closing::{Closer, ClosingSettings, DofClosing};
 use crate::plan::control::Control;
-use crate::plan::iterate::Iterate;
+use crate::plan::observer::Observer;
 use crate::plan::outcome::{Outcome, Status};
 use crate::plan::pipeline::{self, Driver, PlanError};
 use crate::plan::refine::{base_move, closed_iterate};
@@ -181,7 +181,7 @@ impl Driver for Annealing {
         setup: &Setup,
         _judge: StageJudge,
         control: &Control,
-        observer: &mut dyn FnMut(&Iterate),
+        observer: &mut dyn Observer,
     ) -> Result<Outcome, PlanError> {
         let mut outcome = run(setup, control, observer)?;
         pipeline::measure_q_inf(setup, &mut outcome);
@@ -194,7 +194,7 @@ impl Driver for Annealing {
 pub fn run(
     setup: &Setup,
     control: &Control,
-    observer: &mut dyn FnMut(&Iterate),
+    observer: &mut dyn Observer,
 ) -> Result<Outcome, PostureError> {
     let clock = Instant::now();
     let spec = &setup.scene.anneal;
@@ -249,7 +249,7 @@ pub fn run(
             ));
             best = Some(state.clone());
         }
-        observer(&closed_iterate(
+        observer.observe(&closed_iterate(
             setup,
             &state.closed,
             k + 1,

@@ -31,7 +31,7 @@ use crate::model::kinematics::LinkJacobian;
 use crate::model::mesh::SurfaceSamples;
 use crate::model::robot::Robot;
 use crate::plan::control::Control;
-use crate::plan::iterate::Iterate;
+use crate::plan::observer::Observer;
 use crate::plan::outcome::Outcome;
 use crate::plan::pipeline::{self, Driver, PlanError};
 use crate::plan::selection::Judge;
@@ -186,7 +186,7 @@ impl Driver for ClosenessSqp {
         setup: &Setup,
         judge: Judge,
         control: &Control,
-        observer: &mut dyn FnMut(&Iterate),
+        observer: &mut dyn Observer,
     ) -> Result<Outcome, PlanError> {
         let objective = || {
             Closeness::new(

@@ -8,7 +8,7 @@ pub mod closeness;
 
 use crate::model::scene::PlanMethod;
 use crate::plan::control::Control;
-use crate::plan::iterate::Iterate;
+use crate::plan::observer::Observer;
 use crate::plan::pipeline::{self, Driver, Ipcc, PlanError};
 use crate::plan::report::PlanReport;
 use crate::plan::setup::Setup;
@@ -26,7 +26,7 @@ pub fn driver(method: PlanMethod) -> &'static dyn Driver {
 pub fn plan(
     setup: &Setup,
     control: &Control,
-    observer: &mut dyn FnMut(&Iterate),
+    observer: &mut dyn Observer,
 ) -> Result<PlanReport, PlanError> {
     pipeline::plan(setup, driver(setup.scene.method), control, observer)
 }
@@ -35,7 +35,7 @@ pub fn plan(
 pub fn plan_on_the_pool(
     setup: &Setup,
     control: &Control,
-    observer: &mut (dyn FnMut(&Iterate) + Send),
+    observer: &mut (dyn Observer + Send),
 ) -> Result<PlanReport, PlanError> {
     pipeline::plan_on_the_pool(setup, driver(setup.scene.method), control, observer)
 }

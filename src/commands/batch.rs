@@ -15,6 +15,7 @@ use super::{catch_interrupts, exit, load, Error, OverrideError, Overrides, INTER
 use crate::baselines;
 use crate::model::scene::PlanMethod;
 use crate::plan::control::Control;
+use crate::plan::observer::Silent;
 use crate::util::atomic_write::write_atomically;
 use crate::viz;
 
@@ -277,14 +278,14 @@ fn plan_job(
         };
         let (streams, mut warnings) = viz::recording(&job.name, &sinks);
         let (report, more) =
-            viz::plan_with_recording(&setup, streams, control, &mut |_| {}, Some(&rrd));
+            viz::plan_with_recording(&setup, streams, control, &mut Silent, Some(&rrd));
         warnings.extend(more);
         for w in warnings {
             eprintln!("warning: {}: {w}", job.name);
         }
         report?
     } else {
-        baselines::plan(&setup, control, &mut |_| {})?
+        baselines::plan(&setup, control, &mut Silent)?
     };
     write_report(&report, result_path)
 }

@@ -8,6 +8,7 @@ use super::output::{check_writable, default_output, write_report};
 use super::{catch_interrupts, exit, load, Error, Overrides, INTERRUPTED};
 use crate::baselines;
 use crate::plan::iterate::Iterate;
+use crate::plan::observer::{Observer, Sink};
 use crate::plan::report::PlanReport;
 use crate::plan::setup::Setup;
 
@@ -32,9 +33,9 @@ pub fn run(args: PlanArgs) -> Result<u8, Error> {
 
 /// The terminal progress line: rewritten in place on a terminal, one line per 10 iterations
 /// otherwise (logs).
-pub(super) fn progress_line() -> impl FnMut(&Iterate) {
+pub(super) fn progress_line() -> impl Observer {
     let tty = std::io::stderr().is_terminal();
-    move |it: &Iterate| {
+    Sink::sqp(move |it: &Iterate| {
         let line = it.summary();
         if tty {
             eprint!("\r{line}");
@@ -47,7 +48,7 @@ pub(super) fn progress_line() -> impl FnMut(&Iterate) {
             }
             eprintln!("  {note}");
         }
-    }
+    })
 }
 
 /// Loads a scene with the command-line overrides, checks that the result can be written,

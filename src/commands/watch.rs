@@ -13,6 +13,7 @@ use super::{exit, Error, Overrides, INTERRUPTED};
 use crate::baselines;
 use crate::model::scene::Scene;
 use crate::plan::iterate::Iterate;
+use crate::plan::observer::{Observer, Sink};
 use crate::plan::report::PlanReport;
 use crate::viz;
 
@@ -138,10 +139,10 @@ fn plan_once(
         eprintln!("warning: {w}");
     }
     let mut progress = progress_line();
-    let mut observer = |it: &Iterate| {
-        progress(it);
+    let mut observer = Sink::sqp(|it: &Iterate| {
+        progress.observe(it);
         STEERING.at_iterate(it.iteration);
-    };
+    });
     let report = if streams.is_empty() {
         eprintln!("warning: no viewer or recording: planning without one");
         baselines::plan_on_the_pool(&setup, &INTERRUPTED, &mut observer)?

@@ -3,13 +3,14 @@
 //! multi-start search ([`approach`]) and their ranking ([`scout`]), the driver of the SQP through the continuation
 //! ([`planner`]) and what a plan produced ([`outcome`]), the closing of the fingers
 //! ([`closing`]), which stage's grasp to keep ([`selection`]), the local search after the plan ([`refine`]), the whole run
-//! ([`pipeline`]) and the result file it writes ([`report`]).
+//! ([`pipeline`]), what watches it ([`observer`]) and the result file it writes ([`report`]).
 
 pub mod approach;
 pub mod closing;
 pub mod control;
 pub mod iterate;
 pub mod memory;
+pub mod observer;
 pub mod outcome;
 pub mod pipeline;
 pub mod placement;

@@ -18,6 +18,7 @@ use crate::model::scene::MAX_APPROACHES;
 use crate::plan::approach::{self, Approach, Attempt};
 use crate::plan::control::Control;
 use crate::plan::iterate::Iterate;
+use crate::plan::observer::{Observer, Sink};
 use crate::plan::outcome::{Outcome, Phases, Status};
 use crate::plan::planner::{PlanInput, Planner};
 use crate::plan::refine::refine;
@@ -36,7 +37,7 @@ pub trait Driver: Sync {
         setup: &Setup,
         judge: Judge,
         control: &Control,
-        observer: &mut dyn FnMut(&Iterate),
+        observer: &mut dyn Observer,
     ) -> Result<Outcome, PlanError>;
 }
 
@@ -50,7 +51,7 @@ impl Driver for Ipcc {
         setup: &Setup,
         judge: Judge,
         control: &Control,
-        observer: &mut dyn FnMut(&Iterate),
+        observer: &mut dyn Observer,
     ) -> Result<Outcome, PlanError> {
         plan_sqp(setup, || q_inf_objective(setup), judge, control, observer)
     }
@@ -81,7 +82,7 @@ pub fn plan_on_the_pool(
     setup: &Setup,
     driver: &dyn Driver,
     control: &Control,
-    observer: &mut (dyn FnMut(&Iterate) + Send),
+    observer: &mut (dyn Observer + Send),
 ) -> Result<PlanReport, PlanError> {
     rayon::join(|| plan(setup, driver, control, observer), || ()).0
 }
@@ -93,15 +94,16 @@ pub fn plan(
     setup: &Setup,
     driver: &dyn Driver,
     control: &Control,
-    observer: &mut dyn FnMut(&Iterate),
+    observer: &mut dyn Observer,
 ) -> Result<PlanReport, PlanError> {
     let judged = Judged::default();
     // The refinement's iterates are numbered on from the plan's last one.
     let mut last_iteration = 0;
-    let mut planning = |it: &Iterate| {
+    let closing_rounds = observer.sees_closing_rounds();
+    let mut planning = Sink::new(closing_rounds, |it: &Iterate| {
         last_iteration = it.iteration;
-        observer(it)
-    };
+        observer.observe(it)
+    });
     // A stage that ends where the last one did (closeness, whose energy does not depend on
     // alpha, ends most stages so) closes to the grasp judged before: its evaluation is reused.
     let judge = |cfg: &Configuration| judged.judgement(setup, cfg);
@@ -115,11 +117,11 @@ pub fn plan(
             planned,
             &screen,
             control,
-            &mut |it: &Iterate| {
+            &mut Sink::new(closing_rounds, |it: &Iterate| {
                 let mut it = it.clone();
                 it.iteration += last_iteration;
-                observer(&it)
-            },
+                observer.observe(&it)
+            }),
         );
         if refinement.improved > 0 {
             measure_q_inf_final(setup, &mut outcome);
@@ -250,7 +252,7 @@ pub fn plan_sqp<O: Objective>(
     objective: impl Fn() -> O,
     judge: Judge,
     control: &Control,
-    observer: &mut dyn FnMut(&Iterate),
+    observer: &mut dyn Observer,
 ) -> Result<Outcome, PlanError> {
     let count = setup.scene.search.approaches;
     if count <= 1 {
@@ -282,15 +284,15 @@ pub fn plan_sqp<O: Objective>(
             .map(|&(b, _)| opening_note(k, count, &approach.label, &attempts[b]));
         // The viewer's timeline runs on through the approaches.
         let offset = reported;
-        let mut numbered = |it: &Iterate| {
+        let mut numbered = Sink::new(observer.sees_closing_rounds(), |it: &Iterate| {
             let mut it = it.clone();
             it.iteration += offset;
             if let Some(note) = opening.take() {
                 it.notes.insert(0, note);
             }
             reported = it.iteration;
-            observer(&it);
-        };
+            observer.observe(&it);
+        });
         let earlier = best.as_ref().map(|&(b, _)| attempts[b].judgement);
         let bar = bar(setup, earlier, approach);
         let mut outcome = plan_from(
@@ -452,7 +454,7 @@ fn plan_from<O: Objective>(
     judge: Judge,
     bar: Option<Judgement>,
     control: &Control,
-    observer: &mut dyn FnMut(&Iterate),
+    observer: &mut dyn Observer,
 ) -> Result<Outcome, PlanError> {
     let params = &setup.params;
     let problem = GraspProblem::new(

@@ -17,6 +17,7 @@ use crate::model::kinematics::Configuration;
 use crate::plan::closing::{Closer, ClosingSettings, DofClosing};
 use crate::plan::control::Control;
 use crate::plan::iterate::{ContactForce, Iterate};
+use crate::plan::observer::Observer;
 use crate::plan::outcome::{KernelStage, Outcome, Phases, Status};
 use crate::plan::selection::{self, Candidate, Judge};
 
@@ -152,7 +153,7 @@ impl<'a, O: Objective> Planner<'a, O> {
     /// Runs Algorithm 2 from the initial configuration. `control` ([`Control`]: stop, end
     /// the stage, the next alpha) is read at the end of every iteration; `observer` sees
     /// every accepted iterate.
-    pub fn run(&mut self, control: &Control, observer: &mut dyn FnMut(&Iterate)) -> Outcome {
+    pub fn run(&mut self, control: &Control, observer: &mut dyn Observer) -> Outcome {
         let clock = Instant::now();
         let initial = self.input.initial.clone();
         let Some(mut state) = self.sqp.start(&mut self.problem, &initial) else {
@@ -207,7 +208,7 @@ impl<'a, O: Objective> Planner<'a, O> {
         state: &mut SqpState<State<O::State>>,
         run: &mut Run,
         control: &Control,
-        observer: &mut dyn FnMut(&Iterate),
+        observer: &mut dyn Observer,
         scope: &'scope Scope<'scope, '_>,
     ) where
         'a: 'scope,
@@ -285,15 +286,16 @@ impl<'a, O: Objective> Planner<'a, O> {
         }
     }
 
-    /// The closing stage from `from`: every round is reported as an iterate (merit weight
-    /// `rho`), and the separating planes follow the fingers.
+    /// The closing stage from `from`: the separating planes follow the fingers, and every
+    /// round is reported as an iterate (merit weight `rho`) to an observer that sees them (an
+    /// iterate is an evaluation of the problem: [`crate::plan::observer`]).
     fn close_fingers(
         &mut self,
         from: &Configuration,
         rho: f64,
         settings: ClosingSettings,
         run: &mut Run,
-        observer: &mut dyn FnMut(&Iterate),
+        observer: &mut dyn Observer,
     ) -> (Configuration, Vec<DofClosing>) {
         use crate::ipcc::sqp::Problem;
         let pairs = self.problem.self_collision_pairs();
@@ -303,14 +305,18 @@ impl<'a, O: Objective> Planner<'a, O> {
             &pairs,
             settings,
         );
+        let shown = observer.sees_closing_rounds();
         closer.close(from, &mut |cfg: &Configuration| {
             // Collision-free by the closer's exact check; the planes follow the fingers.
             self.problem.refit_planes(cfg);
+            run.closing_rounds += 1;
+            if !shown {
+                return;
+            }
             if let Some(point) = self.problem.evaluate(cfg) {
-                run.closing_rounds += 1;
                 let q = min(&point.g).0;
                 let it = self.iterate(cfg, &point, q, rho, 1.0, run);
-                observer(&it);
+                observer.observe(&it);
             }
         })
     }
@@ -377,7 +383,7 @@ impl<'a, O: Objective> Planner<'a, O> {
         closing: Vec<DofClosing>,
         state: &SqpState<State<O::State>>,
         run: &mut Run,
-        observer: &mut dyn FnMut(&Iterate),
+        observer: &mut dyn Observer,
     ) -> (Configuration, Vec<DofClosing>) {
         use crate::ipcc::sqp::Problem;
         let Some(judge) = self.input.judge else {
@@ -412,7 +418,7 @@ impl<'a, O: Objective> Planner<'a, O> {
             if let Some(point) = self.problem.evaluate(&kept.configuration) {
                 let q = min(&point.g).0;
                 let it = self.iterate(&kept.configuration, &point, q, state.rho, 1.0, run);
-                observer(&it);
+                observer.observe(&it);
             }
         }
         (kept.configuration, kept.closing)
@@ -424,14 +430,14 @@ impl<'a, O: Objective> Planner<'a, O> {
         state: &SqpState<State<O::State>>,
         step: f64,
         run: &mut Run,
-        observer: &mut dyn FnMut(&Iterate),
+        observer: &mut dyn Observer,
     ) {
         run.failures = 0;
         run.iteration += 1;
         self.continuation.count_iteration();
         let it = self.iterate(&state.cfg, &state.point, state.q, state.rho, step, run);
         run.stage_merits.push(it.merit);
-        observer(&it);
+        observer.observe(&it);
     }
 
     /// No more progress at this alpha: the next stage of the continuation (the schedule's, or

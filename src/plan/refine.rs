@@ -39,6 +39,7 @@ use crate::model::scene::RefineSpec;
 use crate::plan::closing::{Closer, ClosingSettings, DofClosing};
 use crate::plan::control::Control;
 use crate::plan::iterate::{GraspKind, Iterate, JudgedGrasp};
+use crate::plan::observer::Observer;
 use crate::plan::outcome::{Outcome, Status};
 use crate::plan::setup::Setup;
 use crate::util::rng::normal;
@@ -199,7 +200,7 @@ pub fn refine(
     planned: Judgement,
     judge: Screen,
     control: &Control,
-    observer: &mut dyn FnMut(&Iterate),
+    observer: &mut dyn Observer,
 ) -> Refinement {
     let clock = Instant::now();
     let spec = &setup.scene.refine;
@@ -289,7 +290,7 @@ impl Walk {
         outcome: &mut Outcome,
         state: usize,
         visited: Option<Visited>,
-        observer: &mut dyn FnMut(&Iterate),
+        observer: &mut dyn Observer,
     ) -> bool {
         self.refinement.states += 1;
         let Some(visited) = visited else {
@@ -316,7 +317,7 @@ impl Walk {
         outcome.closing_rounds = visited.rounds;
         // The viewer's merit curve shows -Q1 here (lower is better, as for the SQP's merit);
         // the moves have no scale or temperature schedule.
-        observer(&closed_iterate(
+        observer.observe(&closed_iterate(
             setup,
             &outcome.configuration,
             self.refinement.improved,

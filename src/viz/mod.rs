@@ -30,6 +30,7 @@ use crate::baselines;
 use crate::judge::Evaluation;
 use crate::plan::control::Control;
 use crate::plan::iterate::Iterate;
+use crate::plan::observer::{Observer, Sink};
 use crate::plan::pipeline::PlanError;
 use crate::plan::report::PlanReport;
 use crate::plan::setup::Setup;
@@ -258,13 +259,15 @@ impl Viewer {
     }
 
     /// The planner's observer: the iterate into every stream's channel; never blocks.
-    pub fn observer(&self) -> impl FnMut(&Iterate) + '_ {
-        move |it: &Iterate| {
+    /// It is shown every iterate, the closing's rounds too: the viewer draws the fingers
+    /// closing.
+    pub fn observer(&self) -> impl Observer + '_ {
+        Sink::every(move |it: &Iterate| {
             let it = Arc::new(it.clone());
             for w in &self.workers {
                 let _ = w.sender.send(Event::Iterate(it.clone()));
             }
-        }
+        })
     }
 
     /// Logs the final summary and the grasp's evaluation (contacts and hold verdict), waits
@@ -352,16 +355,20 @@ pub fn plan_with_recording(
     setup: &Setup,
     streams: Vec<Stream>,
     control: &Control,
-    observer: &mut (dyn FnMut(&Iterate) + Send),
+    observer: &mut (dyn Observer + Send),
     saved: Option<&Path>,
 ) -> (Result<PlanReport, PlanError>, Vec<String>) {
     let viewer = Viewer::start(streams, SceneData::new(setup));
     let report = {
         let mut to_viewer = viewer.observer();
-        baselines::plan_on_the_pool(setup, control, &mut |it: &Iterate| {
-            to_viewer(it);
-            observer(it);
-        })
+        baselines::plan_on_the_pool(
+            setup,
+            control,
+            &mut Sink::every(|it: &Iterate| {
+                to_viewer.observe(it);
+                observer.observe(it);
+            }),
+        )
     };
     let (summary, evaluation, ghosts) = match &report {
         Ok(r) => (

@@ -14,6 +14,8 @@ use grasp_viz::model::scene::Scene;
 use grasp_viz::model::scene::MAX_APPROACHES;
 use grasp_viz::plan::approach::{along_axes, approaches, Approach};
 use grasp_viz::plan::control::Control;
+use grasp_viz::plan::iterate::Iterate;
+use grasp_viz::plan::observer::{Silent, Sink};
 use grasp_viz::plan::placement::hand_frame;
 use grasp_viz::plan::scout::{planning_order, ranked, ranks_above};
 use grasp_viz::plan::setup::Setup;
@@ -174,9 +176,11 @@ fn the_search_plans_each_approach_and_keeps_the_best() {
     // The search itself: the refinement after it would move the kept grasp.
     setup.scene.refine.states = 0;
     let mut numbers = Vec::new();
-    let report = plan(&setup, &Control::new(), &mut |it| {
-        numbers.push(it.iteration)
-    })
+    let report = plan(
+        &setup,
+        &Control::new(),
+        &mut Sink::every(|it: &Iterate| numbers.push(it.iteration)),
+    )
     .unwrap();
     let search = report.search.as_ref().expect("a search section");
     assert_eq!(search.approaches.len(), 3);
@@ -222,7 +226,7 @@ fn the_search_plans_each_approach_and_keeps_the_best() {
     }
 
     setup.scene.search.approaches = 1;
-    let single = plan(&setup, &Control::new(), &mut |_| {}).unwrap();
+    let single = plan(&setup, &Control::new(), &mut Silent).unwrap();
     assert!(single.search.is_none());
     assert_eq!(single.iterations, search.approaches[0].iterations);
 }
@@ -235,7 +239,7 @@ fn an_exhaustive_search_goes_on_past_a_grasp_that_is_enough() {
     let mut setup = load_setup("barrett_mug.toml", 0.01);
     setup.scene.search.approaches = 2;
     setup.scene.refine.states = 0;
-    let stopping = plan(&setup, &Control::new(), &mut |_| {}).unwrap();
+    let stopping = plan(&setup, &Control::new(), &mut Silent).unwrap();
     let stopping = stopping.search.expect("a search section");
     assert_eq!(stopping.approaches.len(), 1);
     let first = &stopping.approaches[0].judgement;
@@ -246,7 +250,7 @@ fn an_exhaustive_search_goes_on_past_a_grasp_that_is_enough() {
     );
 
     setup.scene.search.exhaustive = true;
-    let all = plan(&setup, &Control::new(), &mut |_| {}).unwrap();
+    let all = plan(&setup, &Control::new(), &mut Silent).unwrap();
     let all = all.search.expect("a search section");
     assert_eq!(all.approaches.len(), 2);
     let json = |a: &grasp_viz::plan::report::SearchApproach| serde_json::to_string(a).unwrap();

@@ -17,6 +17,7 @@ use grasp_viz::model::robot::posture::PostureSpace;
 use grasp_viz::model::robot::Robot;
 use grasp_viz::model::scene::{PlanMethod, Scene};
 use grasp_viz::plan::control::Control;
+use grasp_viz::plan::observer::Silent;
 use grasp_viz::plan::report::PlanReport;
 use grasp_viz::plan::setup::Setup;
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
@@ -130,7 +131,7 @@ fn without_timing(report: &PlanReport) -> String {
 
 /// Plans twice: the results agree bit for bit, are collision-free, and name their method.
 fn deterministic_and_free(setup: &Setup) -> PlanReport {
-    let run = || plan(setup, &Control::new(), &mut |_| {}).unwrap();
+    let run = || plan(setup, &Control::new(), &mut Silent).unwrap();
     let (first, second) = (run(), run());
     assert_eq!(without_timing(&first), without_timing(&second));
     assert_eq!(first.method, setup.scene.method.name());

@@ -21,6 +21,7 @@ use grasp_viz::model::kinematics::{link_jacobians, Configuration, LinkJacobian};
 use grasp_viz::model::scene::Scene;
 use grasp_viz::model::scene::{KernelMethod, DEFAULT_TOLERANCE};
 use grasp_viz::plan::control::Control;
+use grasp_viz::plan::observer::Silent;
 use grasp_viz::plan::setup::Setup;
 use nalgebra::{Isometry3, Point3, Unit, Vector3};
 
@@ -496,7 +497,7 @@ fn a_short_plan_with_auto_matches_brute_force() {
         scene.kernel.alpha_stage_iterations = 6;
         scene.kernel.method = method;
         let setup = Setup::load(scene).unwrap();
-        baselines::plan(&setup, &Control::new(), &mut |_| {}).unwrap()
+        baselines::plan(&setup, &Control::new(), &mut Silent).unwrap()
     };
     let (brute, auto) = (plan(KernelMethod::Brute), plan(KernelMethod::Auto));
     let (q_brute, q_auto) = (brute.q_inf.final_, auto.q_inf.final_);

@@ -8,6 +8,7 @@ use grasp_viz::model::robot::Fingers;
 use grasp_viz::model::scene::{Scene, DEFAULT_APPROACHES};
 use grasp_viz::plan::control::Control;
 use grasp_viz::plan::iterate::Iterate;
+use grasp_viz::plan::observer::{Silent, Sink};
 use grasp_viz::plan::setup::Setup;
 
 fn setup(scene: &str, radius: f64, iterations: usize) -> Setup {
@@ -26,7 +27,7 @@ fn check_every_iterate(name: &str, iterations: usize) {
     setup.scene.search.approaches = 2;
     setup.scene.refine.states = 6;
     let mut checked = 0;
-    let mut check = |it: &Iterate| {
+    let check = |it: &Iterate| {
         let m = setup.grasp_metrics(&it.configuration, 1e-3);
         assert_eq!(m.max_penetration, 0.0, "{name} iteration {}", it.iteration);
         assert!(!m.self_collision, "{name} iteration {}", it.iteration);
@@ -37,7 +38,7 @@ fn check_every_iterate(name: &str, iterations: usize) {
         );
         checked += 1;
     };
-    let report = plan(&setup, &Control::new(), &mut check).unwrap();
+    let report = plan(&setup, &Control::new(), &mut Sink::every(check)).unwrap();
     // The observer sees every SQP iteration, then every closing round, then the grasp of an
     // earlier stage when that one is kept, then every grasp the refinement improved to.
     let improved = report.refinement.as_ref().map_or(0, |r| r.improved);
@@ -80,12 +81,39 @@ fn every_accepted_iterate_is_collision_free_on_every_scene() {
     }
 }
 
+/// An observer that is not shown the closing's rounds (a progress line) sees the SQP's
+/// iterates and the kept grasps, none of the rounds, and the plan is the same as with one that
+/// sees them all (a viewer): the rounds are made either way, only not evaluated for showing.
+#[test]
+fn the_closing_rounds_are_shown_only_to_an_observer_that_asks_and_change_nothing() {
+    let mut setup = setup("barrett_mug.toml", 0.01, 20);
+    setup.scene.search.approaches = 1;
+    setup.scene.refine.states = 0;
+    let mut shown = [0, 0];
+    let every = plan(
+        &setup,
+        &Control::new(),
+        &mut Sink::every(|_: &Iterate| shown[0] += 1),
+    );
+    let sqp = plan(
+        &setup,
+        &Control::new(),
+        &mut Sink::sqp(|_: &Iterate| shown[1] += 1),
+    );
+    let (every, sqp) = (every.unwrap().to_json(), sqp.unwrap().to_json());
+    assert_eq!(without_timing(&every), without_timing(&sqp));
+    let report: serde_json::Value = serde_json::from_str(&sqp).unwrap();
+    let rounds = report["closing"]["rounds"].as_u64().unwrap() as usize;
+    assert!(rounds > 0, "no closing round");
+    assert_eq!(shown[0], shown[1] + rounds, "{shown:?}, {rounds} rounds");
+}
+
 /// The README's default scene as it is (r = 5 mm): about 20 s of planning.
 #[test]
 #[ignore = "slow tier: `cargo test --release -- --ignored` (CI runs it)"]
 fn the_default_scene_ends_in_a_touching_grasp() {
     let setup = setup("barrett_mug.toml", 0.005, 300);
-    let report = plan(&setup, &Control::new(), &mut |_| {}).unwrap();
+    let report = plan(&setup, &Control::new(), &mut Silent).unwrap();
     assert!(
         matches!(
             report.status.as_str(),
@@ -125,7 +153,7 @@ fn without_timing(json: &str) -> String {
 #[test]
 fn the_default_scene_result_is_pinned() {
     let setup = setup("barrett_mug.toml", 0.01, 40);
-    let json = plan(&setup, &Control::new(), &mut |_| {})
+    let json = plan(&setup, &Control::new(), &mut Silent)
         .unwrap()
         .to_json();
     let mut v: serde_json::Value = serde_json::from_str(&json).unwrap();
@@ -150,7 +178,7 @@ fn the_default_scene_result_is_pinned() {
 fn same_scene_and_seed_give_the_same_result() {
     let run = || {
         let setup = setup("barrett_torus.toml", 0.012, 15);
-        plan(&setup, &Control::new(), &mut |_| {})
+        plan(&setup, &Control::new(), &mut Silent)
             .unwrap()
             .to_json()
     };
@@ -162,7 +190,7 @@ fn a_stop_request_ends_the_run_after_one_iteration() {
     let setup = setup("barrett_bottle.toml", 0.012, 50);
     let control = Control::new();
     control.stop();
-    let report = plan(&setup, &control, &mut |_| {}).unwrap();
+    let report = plan(&setup, &control, &mut Silent).unwrap();
     assert_eq!(report.status, "interrupted");
     assert_eq!(report.iterations, 1);
 }
@@ -360,9 +388,13 @@ fn an_end_stage_request_ends_the_stage_and_the_next_alpha_is_the_one_asked_for()
     control.end_stage();
     control.set_next_alpha(2e-4).unwrap();
     let mut notes: Vec<(usize, String)> = Vec::new();
-    plan(&setup, &control, &mut |it| {
-        notes.extend(it.notes.iter().map(|n| (it.iteration, n.clone())));
-    })
+    plan(
+        &setup,
+        &control,
+        &mut Sink::every(|it: &Iterate| {
+            notes.extend(it.notes.iter().map(|n| (it.iteration, n.clone())));
+        }),
+    )
     .unwrap();
     let at = |text: &str| {
         notes

@@ -7,6 +7,7 @@ use crate::common;
 use grasp_viz::baselines::{plan, plan_on_the_pool};
 use grasp_viz::model::scene::Scene;
 use grasp_viz::plan::control::Control;
+use grasp_viz::plan::observer::Silent;
 use grasp_viz::plan::report::PlanReport;
 use grasp_viz::plan::setup::Setup;
 
@@ -26,7 +27,7 @@ fn the_refine_table_sets_the_budget_and_names_a_bad_step() {
 
 /// The default scene, coarse and short, with `states` refinement states.
 fn coarse_plan(states: usize) -> PlanReport {
-    plan(&coarse_setup(states), &Control::new(), &mut |_| {}).unwrap()
+    plan(&coarse_setup(states), &Control::new(), &mut Silent).unwrap()
 }
 
 fn coarse_setup(states: usize) -> Setup {
@@ -82,8 +83,8 @@ fn two_states_at_a_time_walk_as_one_at_a_time() {
     let mut setup = coarse_setup(16);
     setup.scene.search.approaches = 1;
     let (one, two) = (
-        plan(&setup, &Control::new(), &mut |_| {}).unwrap(),
-        plan_on_the_pool(&setup, &Control::new(), &mut |_| {}).unwrap(),
+        plan(&setup, &Control::new(), &mut Silent).unwrap(),
+        plan_on_the_pool(&setup, &Control::new(), &mut Silent).unwrap(),
     );
     let r = one.refinement.as_ref().unwrap();
     assert!(

@@ -6,6 +6,7 @@ use grasp_viz::baselines::plan;
 use grasp_viz::judge::{Judgement, AMPLE_MULTIPLE, ENOUGH_Q1, MULTIPLE_TIE};
 use grasp_viz::model::scene::Scene;
 use grasp_viz::plan::control::Control;
+use grasp_viz::plan::observer::Silent;
 use grasp_viz::plan::selection::{best, continuation_done, Candidate, ABANDON_AFTER};
 use grasp_viz::plan::setup::Setup;
 
@@ -187,7 +188,7 @@ fn a_plan_that_stops_early_judges_the_full_plans_first_stage_ends() {
         scene.refine.states = 0;
         scene.closing.stop_early = stop;
         let setup = Setup::load(scene).unwrap();
-        plan(&setup, &Control::new(), &mut |_| {}).unwrap()
+        plan(&setup, &Control::new(), &mut Silent).unwrap()
     };
     let (stopped, full) = (plan_with(true), plan_with(false));
     assert_eq!(stopped.status, "judged", "the mug's grasp holds early");
@@ -225,7 +226,7 @@ fn a_plan_reports_the_best_judged_stage_end() {
     // The kept stage end is the result (no refinement moves it on).
     scene.refine.states = 0;
     let setup = Setup::load(scene).unwrap();
-    let report = plan(&setup, &Control::new(), &mut |_| {}).unwrap();
+    let report = plan(&setup, &Control::new(), &mut Silent).unwrap();
     let selection = report.selection.as_ref().expect("a selection section");
     assert!(selection.candidates.len() >= 3, "one candidate per stage");
     let evaluation = report.evaluation.as_ref().unwrap();
@@ -274,6 +275,6 @@ fn keep_best_can_be_switched_off() {
     assert!(!scene.closing.keep_best);
     scene.sampling.radius = 0.015;
     scene.solver.max_iterations = 2;
-    let report = plan(&Setup::load(scene).unwrap(), &Control::new(), &mut |_| {}).unwrap();
+    let report = plan(&Setup::load(scene).unwrap(), &Control::new(), &mut Silent).unwrap();
     assert!(report.selection.is_none());
 }

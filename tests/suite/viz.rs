@@ -10,6 +10,8 @@ use std::time::{Duration, Instant};
 use grasp_viz::baselines::plan;
 use grasp_viz::model::scene::Scene;
 use grasp_viz::plan::control::Control;
+use grasp_viz::plan::iterate::Iterate;
+use grasp_viz::plan::observer::{Observer, Silent, Sink};
 use grasp_viz::plan::setup::Setup;
 use grasp_viz::viz::{SceneData, Stream, Viewer, METRICS};
 
@@ -40,10 +42,14 @@ fn a_recorded_plan_holds_every_entity() {
     let mut observed = 0;
     let report = {
         let mut to_viewer = viewer.observer();
-        plan(&setup, &Control::new(), &mut |it| {
-            observed += 1;
-            to_viewer(it)
-        })
+        plan(
+            &setup,
+            &Control::new(),
+            &mut Sink::every(|it: &Iterate| {
+                observed += 1;
+                to_viewer.observe(it)
+            }),
+        )
         .unwrap()
     };
     let with_viewer = report.to_json();
@@ -132,7 +138,7 @@ fn a_recorded_plan_holds_every_entity() {
     }
 
     // The same plan without a viewer gives the same result.
-    let without = plan(&setup, &Control::new(), &mut |_| {})
+    let without = plan(&setup, &Control::new(), &mut Silent)
         .unwrap()
         .to_json();
     assert_eq!(without_timing(&with_viewer), without_timing(&without));

@@ -15,6 +15,7 @@ use super::BenchError;
 use crate::baselines;
 use crate::commands::{load, Error, Overrides};
 use crate::plan::control::Control;
+use crate::plan::observer::Silent;
 use crate::plan::report::{PhaseSeconds, PlanReport};
 
 /// One grasp's figures; times in s.
@@ -120,7 +121,7 @@ fn measured(path: &Path, overrides: &Overrides) -> Result<(GraspBenchRow, PlanRe
     let setup = load(path, overrides, 1)?;
     let sampling_s = clock.elapsed().as_secs_f64();
     let planning = Instant::now();
-    let report = baselines::plan_on_the_pool(&setup, &Control::new(), &mut |_| {})?;
+    let report = baselines::plan_on_the_pool(&setup, &Control::new(), &mut Silent)?;
     let wall = planning.elapsed().as_secs_f64();
     let p = report.timing.phases.clone();
     let accounted = p.search_s

@@ -26,6 +26,8 @@ use crate::baselines;
 use crate::model::scene::KernelMethod;
 use crate::model::scene::Scene;
 use crate::plan::control::Control;
+use crate::plan::iterate::Iterate;
+use crate::plan::observer::Sink;
 use crate::plan::pipeline::PlanError;
 use crate::plan::report::PlanReport;
 use crate::plan::setup::Setup;
@@ -104,9 +106,11 @@ pub fn plan_bench(
 /// the module docs).
 fn timed_plan(setup: &Setup) -> Result<(PlanReport, Option<(f64, f64)>), PlanError> {
     let mut accepted: Vec<(Instant, Duration)> = Vec::new();
-    let report = baselines::plan_on_the_pool(setup, &Control::new(), &mut |it| {
-        accepted.push((Instant::now(), it.kernel_time))
-    })?;
+    let report = baselines::plan_on_the_pool(
+        setup,
+        &Control::new(),
+        &mut Sink::sqp(|it: &Iterate| accepted.push((Instant::now(), it.kernel_time))),
+    )?;
     let n = report.iterations.min(accepted.len());
     let mean = (n >= 2).then(|| {
         let ((t0, k0), (t1, k1)) = (accepted[0], accepted[n - 1]);
