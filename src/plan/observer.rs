@@ -1,14 +1,14 @@
 //! The sink of a plan's iterates ([`Iterate`]): what an observer is shown, and what showing it
 //! costs the planner.
 //!
-//! The planner shows every observer each accepted SQP iterate and each grasp it keeps or
-//! refines. The closing stage's rounds (the fingers moving onto the object, round by round) it
-//! shows only to an observer that asks for them, a viewer or a recording: an iterate carries
-//! the problem's values at its configuration, so each round shown is one more evaluation of
-//! the kernel sums and the barriers on the planner's thread. On `shadow_scissors` the 80
-//! rounds of its closing cost 1.1 s of a 4.5 s plan, for a progress line that prints none of
-//! them. The plan does not depend on what is shown: the closing makes the same rounds, the
-//! same grasp and the same result file either way.
+//! The planner shows every observer each accepted SQP iterate, where the closing stage ended
+//! and each grasp it keeps or refines. The closing's rounds (the fingers moving onto the
+//! object, round by round) it shows only to an observer that asks for them, a viewer or a
+//! recording: an iterate carries the problem's values at its configuration, so each round
+//! shown is one more evaluation of the kernel sums and the barriers on the planner's thread.
+//! On `shadow_scissors` the 80 rounds of its closing cost 1.1 s of a 4.5 s plan, for a
+//! progress line that prints none of them. The plan does not depend on what is shown: the
+//! closing makes the same rounds, the same grasp and the same result file either way.
 
 use super::iterate::Iterate;
 
@@ -33,8 +33,8 @@ impl<F: FnMut(&Iterate)> Sink<F> {
         Sink::new(true, observe)
     }
 
-    /// Shown the SQP's iterates and the grasps the plan keeps, not the closing's rounds: a
-    /// progress line.
+    /// Shown the SQP's iterates, the closing's end and the grasps the plan keeps, not each of
+    /// the closing's rounds: a progress line.
     pub fn sqp(observe: F) -> Sink<F> {
         Sink::new(false, observe)
     }

@@ -297,7 +297,6 @@ impl<'a, O: Objective> Planner<'a, O> {
         run: &mut Run,
         observer: &mut dyn Observer,
     ) -> (Configuration, Vec<DofClosing>) {
-        use crate::ipcc::sqp::Problem;
         let pairs = self.problem.self_collision_pairs();
         let closer = Closer::new(
             self.problem.robot(),
@@ -306,19 +305,36 @@ impl<'a, O: Objective> Planner<'a, O> {
             settings,
         );
         let shown = observer.sees_closing_rounds();
-        closer.close(from, &mut |cfg: &Configuration| {
+        let rounds_before = run.closing_rounds;
+        let (closed, closing) = closer.close(from, &mut |cfg: &Configuration| {
             // Collision-free by the closer's exact check; the planes follow the fingers.
             self.problem.refit_planes(cfg);
             run.closing_rounds += 1;
-            if !shown {
-                return;
+            if shown {
+                self.show_closed(cfg, rho, run, observer);
             }
-            if let Some(point) = self.problem.evaluate(cfg) {
-                let q = min(&point.g).0;
-                let it = self.iterate(cfg, &point, q, rho, 1.0, run);
-                observer.observe(&it);
-            }
-        })
+        });
+        // An observer not shown the rounds is shown where they ended (and the notes so far).
+        if !shown && run.closing_rounds > rounds_before {
+            self.show_closed(&closed, rho, run, observer);
+        }
+        (closed, closing)
+    }
+
+    /// Shows `observer` the closed configuration `cfg` as an iterate (merit weight `rho`).
+    fn show_closed(
+        &mut self,
+        cfg: &Configuration,
+        rho: f64,
+        run: &mut Run,
+        observer: &mut dyn Observer,
+    ) {
+        use crate::ipcc::sqp::Problem;
+        if let Some(point) = self.problem.evaluate(cfg) {
+            let q = min(&point.g).0;
+            let it = self.iterate(cfg, &point, q, rho, 1.0, run);
+            observer.observe(&it);
+        }
     }
 
     /// With a judge and the closing stage on: starts closing the fingers from the stage's last

@@ -82,8 +82,9 @@ fn every_accepted_iterate_is_collision_free_on_every_scene() {
 }
 
 /// An observer that is not shown the closing's rounds (a progress line) sees the SQP's
-/// iterates and the kept grasps, none of the rounds, and the plan is the same as with one that
-/// sees them all (a viewer): the rounds are made either way, only not evaluated for showing.
+/// iterates, where the closing ended and the kept grasps, and the plan is the same as with one
+/// that sees every round (a viewer): the rounds are made either way, only not evaluated for
+/// showing.
 #[test]
 fn the_closing_rounds_are_shown_only_to_an_observer_that_asks_and_change_nothing() {
     let mut setup = setup("barrett_mug.toml", 0.01, 20);
@@ -105,7 +106,11 @@ fn the_closing_rounds_are_shown_only_to_an_observer_that_asks_and_change_nothing
     let report: serde_json::Value = serde_json::from_str(&sqp).unwrap();
     let rounds = report["closing"]["rounds"].as_u64().unwrap() as usize;
     assert!(rounds > 0, "no closing round");
-    assert_eq!(shown[0], shown[1] + rounds, "{shown:?}, {rounds} rounds");
+    assert_eq!(
+        shown[0],
+        shown[1] + rounds - 1,
+        "{shown:?}, {rounds} rounds"
+    );
 }
 
 /// The README's default scene as it is (r = 5 mm): about 20 s of planning.
