@@ -289,6 +289,20 @@ pub fn evaluate_grasp(
     verdict.evaluation(robot, params, simulated, q1)
 }
 
+/// Whether the grasp at `cfg` wraps the hand round the object ([`Judgement::envelops`]), from
+/// its contact set alone: what the judgement of its evaluation says of it when the evaluation
+/// succeeds (one that fails envelops nothing), for a fraction of the evaluation's cost. The multi-start search ranks its scouts by envelopment first
+/// ([`crate::plan::scout`]).
+pub fn envelops(
+    robot: &Robot,
+    object: &NormalizedMesh,
+    cfg: &Configuration,
+    params: &EvaluationParams,
+) -> bool {
+    Touching::of(robot, object, cfg, params)
+        .is_ok_and(|touching| touching.judgement(params, 0, &[], 0.0).envelops())
+}
+
 /// What the contact set alone shows of a grasp: its contacts, form closure and the fingers
 /// touching (the first part of a [`Verdict`]). [`screen::evaluate_against`] stops here when the
 /// grasp cannot rank above a bar even with the largest weight multiples, whatever its hold

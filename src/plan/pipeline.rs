@@ -328,9 +328,9 @@ pub fn plan_sqp<O: Objective>(
         }
         if k == 0 {
             let clock = Instant::now();
-            let ranked = scout::ranked(setup, judge, candidates(setup));
-            scouted = ranked.len();
-            approaches.extend(ranked.into_iter().take(count - 1));
+            let ranking = scout::ranked(setup, judge, candidates(setup), count - 1);
+            scouted = ranking.scouted;
+            approaches.extend(ranking.best);
             search = clock.elapsed();
         }
         k += 1;

@@ -7,7 +7,8 @@
 //! carried round the object, [`approach::approaches`], and the hand along the object's
 //! principal axes, [`approach::along_axes`]): the hand is slid toward the object until a link
 //! meets it (the move the refinement seats the palm with), the fingers closed ([`Closer`]) and
-//! the closed grasp judged. The search then plans the candidates in the order of those
+//! the closed grasp judged (when it can be planned: [`ranked`]). The search then plans the
+//! candidates in the order of those
 //! judgements ([`planning_order`]: enveloping grasps first, then [`Judgement::better_than`]),
 //! best first: the SQP starts where closing the hand already grasps, and the approaches that
 //! would only brush the object are planned last or not at all. An approach keeps its scout's
@@ -20,7 +21,7 @@
 use nalgebra::Isometry3;
 use rayon::prelude::*;
 
-use crate::judge::Judgement;
+use crate::judge::{self, EvaluationParams, Judgement};
 use crate::model::kinematics::Configuration;
 use crate::plan::approach::{self, Approach};
 use crate::plan::closing::{Closer, ClosingSettings, DofClosing};
@@ -45,9 +46,28 @@ pub struct Scout {
 const SAME_ANGLE: f64 = 5.0 * std::f64::consts::PI / 180.0;
 const SAME_DISTANCE: f64 = 0.005;
 
-/// `candidates` without the poses that repeat an earlier one, each scouted (its
-/// [`Approach::scout`] set), best first; ties keep the candidates' order.
-pub fn ranked(setup: &Setup, judge: Judge, candidates: Vec<Approach>) -> Vec<Approach> {
+/// The approaches to plan after the scene's pose, best first, and how many candidates were
+/// scouted ([`ranked`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ranking {
+    /// At most the number asked for, each with its [`Approach::scout`] set.
+    pub best: Vec<Approach>,
+    pub scouted: usize,
+}
+
+/// `candidates` without the poses that repeat an earlier one, each scouted, and the first
+/// `planned` of them in the order [`planning_order`] ranks their scouts; ties keep the
+/// candidates' order.
+///
+/// A scout's judgement is an evaluation of its grasp, whose simulated verdict is most of the
+/// search's time (on `barrett_book` the scouts' simulations were half of the plan's samples
+/// under `perf`), and a scout that does not wrap the hand round the object is seldom planned:
+/// when at least `planned` scouts envelop the object and one of them holds in some direction,
+/// every one of the first `planned` envelops ([`ranks_above`]), so the others are not judged.
+/// Envelopment is read from the contact set ([`judge::envelops`]); the selection among the
+/// enveloping scouts does not depend on the others, so the approaches are those the ranking of
+/// every scout gives.
+pub fn ranked(setup: &Setup, judge: Judge, candidates: Vec<Approach>, planned: usize) -> Ranking {
     let mut distinct: Vec<Approach> = Vec::new();
     for candidate in candidates {
         let repeats = |other: &Approach| same_pose(&candidate.initial.base, &other.initial.base);
@@ -56,24 +76,48 @@ pub fn ranked(setup: &Setup, judge: Judge, candidates: Vec<Approach>) -> Vec<App
             distinct.push(candidate);
         }
     }
-    let pairs = &setup.meeting_pairs;
-    let scouted = |a: Approach| Approach {
-        scout: scout(setup, pairs, judge, &a.initial),
-        ..a
+    let scouted = distinct.len();
+    let params = EvaluationParams::from_scene(&setup.scene);
+    let closed = on_the_pool(distinct.into_iter().enumerate().collect(), |(k, a)| {
+        let closed = close(setup, &a.initial);
+        let wraps = closed
+            .as_ref()
+            .is_some_and(|c| judge::envelops(&setup.robot, &setup.object, &c.grasp, &params));
+        (k, a, closed, wraps)
+    });
+    let (wrapping, others): (Vec<_>, Vec<_>) = closed.into_iter().partition(|c| c.3);
+    let judged = |(k, a, closed, _): (usize, Approach, Option<Closed>, bool)| {
+        let scout = closed.map(|c| c.judged(judge));
+        (k, Approach { scout, ..a })
     };
-    // On rayon's pool only when the plan has the machine to itself (as the refinement does):
-    // a batch's plans run side by side on threads of their own.
-    let scouted: Vec<Approach> = if rayon::current_thread_index().is_some() {
-        distinct.into_par_iter().map(scouted).collect()
-    } else {
-        distinct.into_iter().map(scouted).collect()
-    };
-    let judgements: Vec<Judgement> = scouted.iter().map(judged).collect();
-    let mut slots: Vec<Option<Approach>> = scouted.into_iter().map(Some).collect();
-    planning_order(&judgements)
+    let mut scouts = on_the_pool(wrapping, judged);
+    let enveloping = scouts.iter().filter(|(_, a)| judgement(a).envelops());
+    let one_holds = enveloping
+        .clone()
+        .any(|(_, a)| judgement(a).directions_held > 0);
+    if enveloping.count() < planned || !one_holds {
+        scouts.extend(on_the_pool(others, judged));
+        // In the candidates' order, which ties keep.
+        scouts.sort_by_key(|(k, _)| *k);
+    }
+    let judgements: Vec<Judgement> = scouts.iter().map(|(_, a)| judgement(a)).collect();
+    let mut slots: Vec<Option<Approach>> = scouts.into_iter().map(|(_, a)| Some(a)).collect();
+    let best = planning_order(&judgements)
         .into_iter()
+        .take(planned)
         .filter_map(|i| slots[i].take())
-        .collect()
+        .collect();
+    Ranking { best, scouted }
+}
+
+/// `f` of every item, on rayon's pool only when the plan has the machine to itself (as the
+/// refinement does): a batch's plans run side by side on threads of their own.
+fn on_the_pool<T: Send, U: Send>(items: Vec<T>, f: impl Fn(T) -> U + Sync + Send) -> Vec<U> {
+    if rayon::current_thread_index().is_some() {
+        items.into_par_iter().map(f).collect()
+    } else {
+        items.into_iter().map(f).collect()
+    }
 }
 
 /// The order in which the scouts' approaches are planned (indices into `judgements`), best
@@ -126,7 +170,7 @@ pub fn ranks_above(a: &Judgement, b: &Judgement) -> bool {
     }
 }
 
-fn judged(a: &Approach) -> Judgement {
+fn judgement(a: &Approach) -> Judgement {
     a.scout.as_ref().map_or(Judgement::NOTHING, |s| s.judgement)
 }
 
@@ -135,18 +179,31 @@ fn same_pose(a: &Isometry3<f64>, b: &Isometry3<f64>) -> bool {
         && (a.translation.vector - b.translation.vector).norm() < SAME_DISTANCE
 }
 
+/// A scout's grasp before it is judged.
+struct Closed {
+    grasp: Configuration,
+    closing: Vec<DofClosing>,
+    rounds: usize,
+}
+
+impl Closed {
+    fn judged(self, judge: Judge) -> Scout {
+        Scout {
+            judgement: judge(&self.grasp),
+            grasp: self.grasp,
+            closing: self.closing,
+            rounds: self.rounds,
+        }
+    }
+}
+
 /// The grasp closed at `initial`: the hand slid toward the object's centre until a link comes
-/// within half the contact gap, then the fingers closed (`pairs`: the links that may meet,
-/// [`Setup::meeting_pairs`]), and judged; `None` when the pose is not free.
-fn scout(
-    setup: &Setup,
-    pairs: &[(usize, usize)],
-    judge: Judge,
-    initial: &Configuration,
-) -> Option<Scout> {
+/// within half the contact gap, then the fingers closed (the links that may meet:
+/// [`Setup::meeting_pairs`]); `None` when the pose is not free.
+fn close(setup: &Setup, initial: &Configuration) -> Option<Closed> {
     let robot = &setup.robot;
     let settings = ClosingSettings::of(&setup.scene.closing);
-    let closer = Closer::new(robot, &setup.object_shape, pairs, settings);
+    let closer = Closer::new(robot, &setup.object_shape, &setup.meeting_pairs, settings);
     let centre = approach::hand_centre(robot, initial);
     let mut delta = vec![0.0; initial.dimension()];
     for (d, c) in delta.iter_mut().zip(centre.coords.iter()) {
@@ -155,8 +212,7 @@ fn scout(
     let seated = moved_clear(&closer, robot, initial, &delta, 0.5 * settings.contact_gap)?;
     let mut rounds = 0;
     let (grasp, closing) = closer.close(&seated, &mut |_| rounds += 1);
-    Some(Scout {
-        judgement: judge(&grasp),
+    Some(Closed {
         grasp,
         closing,
         rounds,

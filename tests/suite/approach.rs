@@ -333,9 +333,11 @@ fn the_scouts_rank_the_candidates_alike_on_one_thread_and_on_the_pool() {
         ));
         list
     };
-    let alone = ranked(&setup, &judge, candidates());
-    let pooled = rayon::join(|| ranked(&setup, &judge, candidates()), || ()).0;
+    let alone = ranked(&setup, &judge, candidates(), usize::MAX);
+    let pooled = rayon::join(|| ranked(&setup, &judge, candidates(), usize::MAX), || ()).0;
     assert_eq!(alone, pooled);
+    assert_eq!(alone.scouted, alone.best.len());
+    let alone = alone.best;
     assert!(alone.len() > 10 && alone.len() <= candidates().len());
     let scout =
         |a: &grasp_viz::plan::approach::Approach| a.scout.as_ref().expect("scouted").judgement;
@@ -357,6 +359,56 @@ fn the_scouts_rank_the_candidates_alike_on_one_thread_and_on_the_pool() {
         scout(&alone[0]).directions_held > 0,
         "no scout of the torus holds"
     );
+}
+
+/// The first eight approaches of the ranking are those of the ranking of every scout, also
+/// when the scouts that do not wrap the hand round the object are not judged (the Shadow
+/// Hand's wine glass and banana: more than eight of the 32 scouts envelop, some do not).
+#[test]
+fn the_first_approaches_are_the_full_rankings_when_the_others_are_not_judged() {
+    for scene in ["shadow_wine_glass.toml", "shadow_banana.toml"] {
+        let setup = load_setup(scene, 0.008);
+        let params = EvaluationParams::from_scene(&setup.scene);
+        let judge = |cfg: &Configuration| {
+            evaluate_grasp(&setup.robot, &setup.object, cfg, &params)
+                .map(|e| e.judgement())
+                .unwrap_or(Judgement::NOTHING)
+        };
+        let candidates = || {
+            let axes = PrincipalAxes::of(&setup.object_samples.points).unwrap();
+            let size = setup.scene.object.size;
+            let mut list = approaches(
+                &setup.robot,
+                &setup.object_shape,
+                size,
+                &setup.initial,
+                MAX_APPROACHES,
+            );
+            list.remove(0);
+            list.extend(along_axes(
+                &setup.robot,
+                &setup.object_shape,
+                size,
+                &axes,
+                &setup.initial,
+            ));
+            list
+        };
+        let every = ranked(&setup, &judge, candidates(), usize::MAX);
+        let first = ranked(&setup, &judge, candidates(), 8);
+        let judgement = |a: &Approach| a.scout.as_ref().expect("scouted").judgement;
+        let enveloping = every.best.iter().filter(|a| judgement(a).envelops());
+        assert!(
+            enveloping.count() >= 8,
+            "{scene}: too few enveloping scouts"
+        );
+        assert!(
+            every.best.iter().any(|a| !judgement(a).envelops()),
+            "{scene}: every scout envelops, none is left out"
+        );
+        assert_eq!(first.scouted, every.scouted, "{scene}");
+        assert_eq!(first.best, every.best[..8], "{scene}");
+    }
 }
 
 /// A scout's judgement: `held` directions on `touching` of five fingers, Q1 `q1`.
