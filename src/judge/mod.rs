@@ -291,8 +291,8 @@ pub fn evaluate_grasp(
 
 /// Whether the grasp at `cfg` wraps the hand round the object ([`Judgement::envelops`]), from
 /// its contact set alone: what the judgement of its evaluation says of it when the evaluation
-/// succeeds (one that fails envelops nothing), for a fraction of the evaluation's cost. The multi-start search ranks its scouts by envelopment first
-/// ([`crate::plan::scout`]).
+/// succeeds (one that fails envelops nothing), for a fraction of the evaluation's cost. The
+/// multi-start search ranks its scouts by envelopment first ([`crate::plan::scout`]).
 pub fn envelops(
     robot: &Robot,
     object: &NormalizedMesh,

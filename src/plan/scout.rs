@@ -8,10 +8,10 @@
 //! principal axes, [`approach::along_axes`]): the hand is slid toward the object until a link
 //! meets it (the move the refinement seats the palm with), the fingers closed ([`Closer`]) and
 //! the closed grasp judged (when it can be planned: [`ranked`]). The search then plans the
-//! candidates in the order of those
-//! judgements ([`planning_order`]: enveloping grasps first, then [`Judgement::better_than`]),
-//! best first: the SQP starts where closing the hand already grasps, and the approaches that
-//! would only brush the object are planned last or not at all. An approach keeps its scout's
+//! candidates in the order of those judgements ([`planning_order`]: enveloping grasps first,
+//! then [`Judgement::better_than`]), best first: the SQP starts where closing the hand already
+//! grasps, and the approaches that would only brush the object are planned last or not at
+//! all. An approach keeps its scout's
 //! grasp when that ranks above its plan's (`pipeline::keep_the_better`).
 //!
 //! Every scout starts from the same pose with a fresh [`Closer`], so the ranking is the same
