@@ -28,9 +28,9 @@
 //! The moves are drawn from `ChaCha8Rng` seeded with the scene's `seed`: the same scene and
 //! seed give the same grasp, bit for bit.
 //!
-//! Every accepted state is reported as an [`Iterate`](crate::plan::iterate::Iterate): its closed grasp, with `merit` the
-//! energy, `step` the move scale `sqrt(T_k / T_0)` and `rho` the temperature; Q_inf is not
-//! computed per state (`NaN`), only at the end ([`Annealing`]).
+//! Every accepted state is reported as an [`Iterate`](crate::plan::iterate::Iterate): its
+//! closed grasp, with `merit` the energy, `step` the move scale `sqrt(T_k / T_0)` and `rho` the
+//! temperature; Q_inf is not computed per state (`NaN`), only at the end ([`Annealing`]).
 
 use crate::model::robot::posture::{PostureError, PostureSpace};
 
