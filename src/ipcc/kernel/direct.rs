@@ -1,12 +1,14 @@
 //! The pair loop of the truncated direct sum: one block of [`LANES`] targets against runs of
 //! sources, one target per lane, every source broadcast to all lanes.
 //!
-//! Per pair: the squared distance, `K = exp(-d^2 / alpha)` by [`exp_nonpositive`], zero
-//! beyond the reach (a compare and a select, no branch), and four fused multiply-adds into
-//! `a` and `u`. Each lane sums its sources in run order, so the sums do not depend on the
-//! vector width.
+//! Per pair: the squared distance, `K = exp(-d^2 / alpha)` by
+//! [`ExpConstants::exp_nonpositive`], zero beyond the reach (a compare and a select, no
+//! branch), and four fused multiply-adds into `a` and `u`. Each lane sums its sources in run
+//! order, so the sums do not depend on the vector width.
 
+#[cfg(test)]
 use super::exp::exp_nonpositive;
+use super::exp::ExpConstants;
 use super::lattice::LANES;
 use super::simd::multiversion;
 
@@ -29,7 +31,11 @@ fn accumulate_body<const W: usize>(
     inv_alpha: f64,
     reach2: f64,
 ) -> BlockSums {
-    let neg_inv_alpha = -inv_alpha;
+    // Opaque, so that the constants stay memory operands (see `ExpConstants`).
+    let constants = ExpConstants::<W>::new();
+    let exp = std::hint::black_box(&constants);
+    let bounds = [[-inv_alpha; W], [reach2; W]];
+    let [neg_inv_alpha, reach2] = std::hint::black_box(&bounds);
     let mut out = [[0.0; LANES]; 4];
     for h in (0..LANES).step_by(W) {
         let px: [f64; W] = std::array::from_fn(|l| targets.x[h + l]);
@@ -47,8 +53,8 @@ fn accumulate_body<const W: usize>(
                 for l in 0..W {
                     let (dx, dy, dz) = (px[l] - sx, py[l] - sy, pz[l] - sz);
                     let d2 = dx.mul_add(dx, dy.mul_add(dy, dz * dz));
-                    let k = exp_nonpositive(d2 * neg_inv_alpha);
-                    let k = if d2 < reach2 { k } else { 0.0 };
+                    let k = exp.exp_nonpositive(d2 * neg_inv_alpha[l], l);
+                    let k = if d2 < reach2[l] { k } else { 0.0 };
                     a[l] += k;
                     ux[l] = dx.mul_add(k, ux[l]);
                     uy[l] = dy.mul_add(k, uy[l]);

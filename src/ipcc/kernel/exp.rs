@@ -39,24 +39,73 @@ const POLY: [f64; 11] = [
     2.762_649_554_643_219_6e-7,
 ];
 
-/// `e^x` for `x <= 0` (see the module docs); for `x > 0` the result is wrong by design (the
-/// kernel never asks).
-#[inline(always)]
-pub(crate) fn exp_nonpositive(x: f64) -> f64 {
-    // `x > MIN_ARG` is false for NaN, so NaN is clamped too.
-    let x = if x > MIN_ARG { x } else { MIN_ARG };
-    let shifted = x.mul_add(LOG2E, SHIFTER);
-    let n = shifted - SHIFTER;
-    let r = n.mul_add(-LN2_HI, x);
-    let r = n.mul_add(-LN2_LO, r);
-    let mut p = POLY[10];
-    for &c in POLY[..10].iter().rev() {
-        p = p.mul_add(r, c);
+/// The constants of the exponential, each repeated over `W` lanes (`ln 2`'s parts negated, so
+/// that every step is a plain multiply-add; negation is exact, so the result is the same).
+///
+/// The vector loops read them through an opaque reference ([`std::hint::black_box`]), which
+/// keeps each one in memory as the operand of the instruction that uses it: AVX2 has 16 vector
+/// registers, too few for these 16 constants and a pair loop's dozen live values, and without
+/// it the compiler re-broadcasts every constant into a register on every pass (the direct sum's
+/// loop then has 62 instructions instead of 38, and is 15% slower).
+#[repr(C, align(64))]
+pub(crate) struct ExpConstants<const W: usize> {
+    min_arg: [f64; W],
+    log2e: [f64; W],
+    shifter: [f64; W],
+    neg_ln2_hi: [f64; W],
+    neg_ln2_lo: [f64; W],
+    poly: [[f64; W]; 11],
+}
+
+impl<const W: usize> ExpConstants<W> {
+    pub(crate) const fn new() -> ExpConstants<W> {
+        let mut poly = [[0.0; W]; 11];
+        let mut i = 0;
+        while i < POLY.len() {
+            poly[i] = [POLY[i]; W];
+            i += 1;
+        }
+        ExpConstants {
+            min_arg: [MIN_ARG; W],
+            log2e: [LOG2E; W],
+            shifter: [SHIFTER; W],
+            neg_ln2_hi: [-LN2_HI; W],
+            neg_ln2_lo: [-LN2_LO; W],
+            poly,
+        }
     }
-    // The low mantissa bits of `shifted` are `2^51 + n + 1023`; shifted up by 52 only the
-    // biased exponent `n + 1023` (in [13, 1023]) remains, with a zero sign and mantissa.
-    let scale = f64::from_bits(shifted.to_bits() << 52);
-    p * scale
+
+    /// `e^x` for `x <= 0` in lane `l` (see the module docs); for `x > 0` the result is wrong by
+    /// design (the kernel never asks).
+    #[inline(always)]
+    pub(crate) fn exp_nonpositive(&self, x: f64, l: usize) -> f64 {
+        // `x > MIN_ARG` is false for NaN, so NaN is clamped too.
+        let x = if x > self.min_arg[l] {
+            x
+        } else {
+            self.min_arg[l]
+        };
+        let shifted = x.mul_add(self.log2e[l], self.shifter[l]);
+        let n = shifted - self.shifter[l];
+        let r = n.mul_add(self.neg_ln2_hi[l], x);
+        let r = n.mul_add(self.neg_ln2_lo[l], r);
+        let mut p = self.poly[10][l];
+        for c in self.poly[..10].iter().rev() {
+            p = p.mul_add(r, c[l]);
+        }
+        // The low mantissa bits of `shifted` are `2^51 + n + 1023`; shifted up by 52 only the
+        // biased exponent `n + 1023` (in [13, 1023]) remains, with a zero sign and mantissa.
+        let scale = f64::from_bits(shifted.to_bits() << 52);
+        p * scale
+    }
+}
+
+/// `e^x` for `x <= 0` (see the module docs), one number at a time: the definition that the
+/// tests hold the vector loops and libm to.
+#[cfg(test)]
+pub(crate) fn exp_nonpositive(x: f64) -> f64 {
+    const SCALAR: ExpConstants<1> = ExpConstants::new();
+    SCALAR.exp_nonpositive(x, 0)
 }
 
 #[cfg(test)]
