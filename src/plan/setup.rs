@@ -132,28 +132,36 @@ impl Setup {
 
         let mut initial = initial_configuration(&scene, &robot)?;
 
-        let clock = Instant::now();
-        let hand_samples = robot.sample_hulls(scene.sampling.radius, scene.seed)?;
-        timing.robot_sampling = clock.elapsed();
-
-        let clock = Instant::now();
+        // The hand's samples, the object's and the link pairs that can meet depend on nothing
+        // of each other, so they are made side by side; each is deterministic on its own, so
+        // the setup is the same whatever the interleaving. A failure of the hand's sampling is
+        // reported before the object's, as when they ran one after the other.
+        let ((hand_samples, object), [meeting, plane_pairs]) = rayon::join(
+            || {
+                rayon::join(
+                    || {
+                        let clock = Instant::now();
+                        let samples = robot.sample_hulls(scene.sampling.radius, scene.seed);
+                        (samples, clock.elapsed())
+                    },
+                    || load_object(&scene, &robot, budget),
+                )
+            },
+            || link_pairs(&scene, &robot),
+        );
+        let (hand_samples, robot_sampling) = hand_samples;
+        let hand_samples = hand_samples?;
+        let SampledObject {
+            object,
+            samples: object_samples,
+            barrier_points,
+            load: object_load,
+            sampling: object_sampling,
+        } = object?;
+        timing.robot_sampling = robot_sampling;
+        timing.object_load = object_load;
+        timing.object_sampling = object_sampling;
         let mesh_path = scene.object.mesh.display().to_string();
-        let object = mesh::normalize(&TriMesh::load(&scene.object.mesh)?, scene.object.size)
-            .map_err(|e| e.with_origin(&mesh_path))?;
-        timing.object_load = clock.elapsed();
-        check_sample_budgets(&scene, &robot, &object, budget)?;
-
-        let clock = Instant::now();
-        let object_samples = mesh::poisson_disk(&object.mesh, scene.sampling.radius, scene.seed)
-            .map_err(|e| e.with_origin(&mesh_path))?;
-        // The barrier's samples are denser: between two of them a surface of curvature radius
-        // R bulges by about spacing^2 / (2 R), far less than d0 for any part a hand can hold,
-        // so the barrier sees the surface the exact check tests.
-        let spacing = barrier_spacing(&scene);
-        let barrier_points = mesh::poisson_disk(&object.mesh, spacing, scene.seed)
-            .map_err(|e| e.with_origin(format!("{mesh_path} (barrier samples)")))?
-            .points;
-        timing.object_sampling = clock.elapsed();
         let directions = match scene.wrench.directions {
             DirectionSet::Sphere => WrenchDirections::sphere(scene.wrench.count),
             DirectionSet::Force98 => WrenchDirections::force98(),
@@ -177,14 +185,6 @@ impl Setup {
                     })?;
         }
         let initial_clearance = initial_clearance(&scene, &robot, &object_shape, &initial)?;
-        let meeting = meeting_pairs(&robot, MEETING_MARGIN);
-        let reach = SelfCollision::reach(scene.barrier.self_d0);
-        let plane_pairs = if reach == MEETING_MARGIN {
-            meeting.clone()
-        } else {
-            meeting_pairs(&robot, reach)
-        };
-
         Ok(Setup {
             params: plan_params(&scene),
             scene,
@@ -224,6 +224,65 @@ impl Setup {
             .map(SurfaceSamples::len)
             .sum()
     }
+}
+
+/// The link pairs that can meet within [`MEETING_MARGIN`] (the closings' exact checks) and
+/// within the self-collision barrier's reach (the separating planes).
+fn link_pairs(scene: &Scene, robot: &Robot) -> [Vec<(usize, usize)>; 2] {
+    let meeting = meeting_pairs(robot, MEETING_MARGIN);
+    let reach = SelfCollision::reach(scene.barrier.self_d0);
+    let plane_pairs = if reach == MEETING_MARGIN {
+        meeting.clone()
+    } else {
+        meeting_pairs(robot, reach)
+    };
+    [meeting, plane_pairs]
+}
+
+/// The object mesh in the planning frame and its two sample sets, with the time each took.
+struct SampledObject {
+    object: NormalizedMesh,
+    samples: SurfaceSamples,
+    barrier_points: Vec<Point3<f64>>,
+    load: Duration,
+    sampling: Duration,
+}
+
+/// Loads and normalizes the scene's object, checks the samples the plan will make against
+/// `budget` (before any is allocated), then samples the object at the scene's radius and, more
+/// densely, for the barrier (the two side by side).
+fn load_object(
+    scene: &Scene,
+    robot: &Robot,
+    budget: MemoryBudget,
+) -> Result<SampledObject, SetupError> {
+    let clock = Instant::now();
+    let mesh_path = scene.object.mesh.display().to_string();
+    let object = mesh::normalize(&TriMesh::load(&scene.object.mesh)?, scene.object.size)
+        .map_err(|e| e.with_origin(&mesh_path))?;
+    let load = clock.elapsed();
+    check_sample_budgets(scene, robot, &object, budget)?;
+
+    let clock = Instant::now();
+    // The barrier's samples are denser: between two of them a surface of curvature radius R
+    // bulges by about spacing^2 / (2 R), far less than d0 for any part a hand can hold, so the
+    // barrier sees the surface the exact check tests.
+    let spacing = barrier_spacing(scene);
+    let (samples, barrier) = rayon::join(
+        || mesh::poisson_disk(&object.mesh, scene.sampling.radius, scene.seed),
+        || mesh::poisson_disk(&object.mesh, spacing, scene.seed),
+    );
+    let samples = samples.map_err(|e| e.with_origin(&mesh_path))?;
+    let barrier_points = barrier
+        .map_err(|e| e.with_origin(format!("{mesh_path} (barrier samples)")))?
+        .points;
+    Ok(SampledObject {
+        object,
+        samples,
+        barrier_points,
+        load,
+        sampling: clock.elapsed(),
+    })
 }
 
 /// The smallest distance between the object mesh and a link hull at the initial pose, and that

@@ -18,6 +18,7 @@ mod urdf;
 use std::path::PathBuf;
 
 use nalgebra::{Isometry3, Unit, Vector3};
+use rayon::prelude::*;
 
 pub use allowed::{AllowReason, AllowedPair};
 pub use fingers::Fingers;
@@ -203,14 +204,16 @@ impl Robot {
 
     /// Poisson-disk samples (radius `r`, m) of every link's hull surface, in the link frame;
     /// `None` for links without geometry. Each link's seed derives from `seed` and its index,
-    /// so a link's samples do not depend on the other links.
+    /// so a link's samples do not depend on the other links, and the links are sampled in
+    /// parallel (the first failing link in link order is the error).
     pub fn sample_hulls(
         &self,
         r: f64,
         seed: u64,
     ) -> Result<Vec<Option<SurfaceSamples>>, RobotError> {
-        self.links
-            .iter()
+        let per_link: Vec<Result<Option<SurfaceSamples>, RobotError>> = self
+            .links
+            .par_iter()
             .enumerate()
             .map(|(i, link)| {
                 link.hull
@@ -225,6 +228,7 @@ impl Robot {
                     })
                     .transpose()
             })
-            .collect()
+            .collect();
+        per_link.into_iter().collect()
     }
 }
