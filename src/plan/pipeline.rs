@@ -78,12 +78,20 @@ pub enum PlanError {
 /// alternating runs of one binary, 9 of the 12 pairs in its favour; the kernel sums 3.85
 /// against 3.37 ms). The result is the same: no sum depends on the threads. Batch and sweep run
 /// their plans on `--jobs` threads of their own, which the pool's workers would limit.
+///
+/// With a pool of one thread (`RAYON_NUM_THREADS=1`, or a machine or container with one CPU)
+/// the plan runs on the calling thread instead: the planner judges its stage ends on a thread of
+/// its own, whose sums wait for a worker of the pool, and the pool's only worker would be the
+/// planner waiting for that thread.
 pub fn plan_on_the_pool(
     setup: &Setup,
     driver: &dyn Driver,
     control: &Control,
     observer: &mut (dyn Observer + Send),
 ) -> Result<PlanReport, PlanError> {
+    if rayon::current_num_threads() < 2 {
+        return plan(setup, driver, control, observer);
+    }
     rayon::join(|| plan(setup, driver, control, observer), || ()).0
 }
 

@@ -266,6 +266,50 @@ fn plan_writes_a_complete_result_file() {
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
 }
 
+/// With one thread in rayon's pool (a machine or container with one CPU, or
+/// `RAYON_NUM_THREADS=1`) `plan` still ends, with the grasp it makes on the default pool: the
+/// planner judges its stage ends on a thread of its own whose sums need a worker of the pool,
+/// so the plan must not occupy the pool's only worker (it did, and waited for ever).
+#[test]
+fn a_plan_on_a_pool_of_one_thread_ends_with_the_same_grasp() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |threads: Option<&str>, name: &str| {
+        let out = dir.path().join(name);
+        let mut command = std::process::Command::new(env!("CARGO_BIN_EXE_grasp-viz"));
+        command
+            .args(["plan", "scenes/barrett_mug.toml", "--radius", "0.01"])
+            .args(["--max-iters", "60", "--refine-states", "4", "--out"])
+            .arg(&out)
+            .current_dir(common::repo())
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::null());
+        if let Some(threads) = threads {
+            command.env("RAYON_NUM_THREADS", threads);
+        }
+        let mut child = command.spawn().unwrap();
+        // A deadlock fails the test instead of hanging it (the plan takes a few seconds).
+        let started = std::time::Instant::now();
+        let status = loop {
+            if let Some(status) = child.try_wait().unwrap() {
+                break status;
+            }
+            if started.elapsed() > std::time::Duration::from_secs(300) {
+                child.kill().unwrap();
+                panic!("the plan with RAYON_NUM_THREADS={threads:?} did not end in 300 s");
+            }
+            std::thread::sleep(std::time::Duration::from_millis(100));
+        };
+        assert!(status.success(), "{status:?}");
+        let mut v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+        v.as_object_mut().unwrap().remove("timing");
+        v
+    };
+    let one = run(Some("1"), "one.json");
+    let default = run(None, "default.json");
+    assert_eq!(one, default);
+}
+
 /// `grasp-viz evaluate` on a result file gives the figures the planner wrote into it.
 #[test]
 fn evaluate_on_a_result_gives_the_planners_figures() {
