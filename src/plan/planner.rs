@@ -321,7 +321,8 @@ impl<'a, O: Objective> Planner<'a, O> {
         (closed, closing)
     }
 
-    /// Shows `observer` the closed configuration `cfg` as an iterate (merit weight `rho`).
+    /// Shows `observer` the closed configuration `cfg` as an iterate (merit weight `rho`): a
+    /// closing round, where a closing ended, or the earlier stage's grasp that is kept.
     fn show_closed(
         &mut self,
         cfg: &Configuration,
@@ -401,7 +402,6 @@ impl<'a, O: Objective> Planner<'a, O> {
         run: &mut Run,
         observer: &mut dyn Observer,
     ) -> (Configuration, Vec<DofClosing>) {
-        use crate::ipcc::sqp::Problem;
         let Some(judge) = self.input.judge else {
             return (cfg, closing);
         };
@@ -431,11 +431,7 @@ impl<'a, O: Objective> Planner<'a, O> {
                 final_stage.q1
             ));
             self.problem.refit_planes(&kept.configuration);
-            if let Some(point) = self.problem.evaluate(&kept.configuration) {
-                let q = min(&point.g).0;
-                let it = self.iterate(&kept.configuration, &point, q, state.rho, 1.0, run);
-                observer.observe(&it);
-            }
+            self.show_closed(&kept.configuration, state.rho, run, observer);
         }
         (kept.configuration, kept.closing)
     }
