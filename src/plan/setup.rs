@@ -153,6 +153,7 @@ impl Setup {
         let hand_samples = hand_samples?;
         let SampledObject {
             object,
+            shape: object_shape,
             samples: object_samples,
             barrier_points,
             load: object_load,
@@ -161,7 +162,6 @@ impl Setup {
         timing.robot_sampling = robot_sampling;
         timing.object_load = object_load;
         timing.object_sampling = object_sampling;
-        let mesh_path = scene.object.mesh.display().to_string();
         let directions = match scene.wrench.directions {
             DirectionSet::Sphere => WrenchDirections::sphere(scene.wrench.count),
             DirectionSet::Force98 => WrenchDirections::force98(),
@@ -173,8 +173,6 @@ impl Setup {
             scene.wrench.friction,
             scene.wrench.torque_length,
         );
-        let object_shape = ObjectShape::new(&object.mesh)
-            .map_err(|e| SetupError::Object(e.with_origin(&mesh_path)))?;
         if scene.robot.placement == Placement::Auto {
             let size = scene.object.size;
             initial =
@@ -239,9 +237,11 @@ fn link_pairs(scene: &Scene, robot: &Robot) -> [Vec<(usize, usize)>; 2] {
     [meeting, plane_pairs]
 }
 
-/// The object mesh in the planning frame and its two sample sets, with the time each took.
+/// The object mesh in the planning frame, its shape for the exact checks and its two sample
+/// sets, with the time the loading and the sampling took.
 struct SampledObject {
     object: NormalizedMesh,
+    shape: ObjectShape,
     samples: SurfaceSamples,
     barrier_points: Vec<Point3<f64>>,
     load: Duration,
@@ -250,7 +250,7 @@ struct SampledObject {
 
 /// Loads and normalizes the scene's object, checks the samples the plan will make against
 /// `budget` (before any is allocated), then samples the object at the scene's radius and, more
-/// densely, for the barrier (the two side by side).
+/// densely, for the barrier (the two side by side), and builds its shape.
 fn load_object(
     scene: &Scene,
     robot: &Robot,
@@ -276,12 +276,16 @@ fn load_object(
     let barrier_points = barrier
         .map_err(|e| e.with_origin(format!("{mesh_path} (barrier samples)")))?
         .points;
+    let sampling = clock.elapsed();
+    let shape = ObjectShape::new(&object.mesh)
+        .map_err(|e| SetupError::Object(e.with_origin(&mesh_path)))?;
     Ok(SampledObject {
         object,
+        shape,
         samples,
         barrier_points,
         load,
-        sampling: clock.elapsed(),
+        sampling,
     })
 }
 
