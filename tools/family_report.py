@@ -4,8 +4,8 @@
 Reads `families.csv` (from `grasp-viz families`) and the `summary.csv` of one or more batch
 folders whose results carry the physics columns (`tools/hold_in_mujoco.py --batch DIR`), and
 prints, per hand and split, a row per family: objects planned, the share holding in all six
-directions in MuJoCo, the share where the evaluation's verdict (all six or not) agrees with
-MuJoCo, and the median planning time; then the split's totals. Scenes are matched by name
+directions in MuJoCo, the share where the evaluation's verdict (the `holds` column; in a summary
+older than it, all six directions or not) agrees with MuJoCo, and the median planning time; then the split's totals. Scenes are matched by name
 (`<hand>_<object>`).
 
     python3 tools/family_report.py FAMILIES.csv BATCH_DIR... [--markdown OUT.md]
@@ -26,6 +26,13 @@ def read_rows(folders):
             for row in csv.DictReader(f):
                 rows[row["scene"]] = row
     return rows
+
+
+def verdict(row):
+    """The evaluation's verdict of a summary row: `holds`, or six directions in older files."""
+    if row.get("holds"):
+        return row["holds"] == "true"
+    return row["hold_directions"] == "6"
 
 
 def share(k, n):
@@ -65,7 +72,7 @@ def main():
                     total += group
                 sim = [r for r in group if r.get("mujoco_held")]
                 held = sum(r["mujoco_held"] == "6" for r in sim)
-                agree = sum((r["mujoco_held"] == "6") == (r["hold_directions"] == "6") for r in sim)
+                agree = sum((r["mujoco_held"] == "6") == verdict(r) for r in sim)
                 times = [float(r["time_s"]) for r in group if r["time_s"]]
                 median = f"{statistics.median(times):.1f}" if times else "–"
                 name = "**all**" if key is None else key[2]

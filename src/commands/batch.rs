@@ -433,12 +433,16 @@ fn describe_scene_run(run: &SceneRun) -> String {
     match (&row.figures, &row.error) {
         (_, Some(error)) => format!("{}: {what}: {error}", row.scene),
         (Some(f), None) => format!(
-            "{}: {what}, {} after {} iterations, {:.1} s, holds in {} of 6 directions",
+            "{}: {what}, {} after {} iterations, {:.1} s, holds in {} of 6 directions{}",
             row.scene,
             row.status,
             f.iterations,
             f.time_s,
-            f.hold_directions.map_or("?".into(), |n| n.to_string())
+            f.hold_directions.map_or("?".into(), |n| n.to_string()),
+            match (f.hold_directions, f.holds) {
+                (Some(6), Some(false)) => " (drops: held by friction alone, Q1 below the floor)",
+                _ => "",
+            }
         ),
         (None, None) => format!("{}: {what}", row.scene),
     }

@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use super::output::write_output;
 use super::{exit, Error};
 use crate::judge::result_file::evaluate_result_file;
-use crate::judge::Evaluation;
+use crate::judge::{Evaluation, FIRM_Q1};
 
 /// Judge a grasp by what keeps the object in the hand: contacts on the exact mesh, the
 /// Ferrari-Canny Q1 and the static hold test under gravity along six directions, for any
@@ -113,7 +113,8 @@ fn describe_evaluation(e: &Evaluation) -> String {
     }
     let _ = writeln!(
         out,
-        "holds in all six directions in the simulated squeeze and load (the verdict): {}",
+        "holds (the verdict: all six directions in the simulated squeeze and load, and form \
+         closure or Q1 of at least {FIRM_Q1}): {}",
         e.holds
     );
     out

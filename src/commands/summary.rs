@@ -38,6 +38,9 @@ pub struct Figures {
     /// Gravity directions (of six) in which the grasp holds its weight (in the simulated squeeze
     /// and load; by the squeezed or the static test in result files older than it).
     pub hold_directions: Option<usize>,
+    /// The verdict (`evaluation.holds`: all six directions, and form closure or Q1 of at least
+    /// [`crate::judge::FIRM_Q1`]; `None` when not evaluated).
+    pub holds: Option<bool>,
     /// Whether the contacts hold the object without friction (`None`: not evaluated, or a
     /// result file older than the form-closure test).
     pub form_closure: Option<bool>,
@@ -135,6 +138,8 @@ struct ResultEvaluation {
     #[serde(default)]
     simulated: Option<ResultSimulated>,
     form_closure: Option<bool>,
+    /// The verdict, as the evaluation that wrote the file judged it.
+    holds: Option<bool>,
 }
 
 #[derive(Deserialize)]
@@ -227,6 +232,7 @@ impl SummaryRow {
                     };
                     hold.iter().filter(|h| h.holds).count()
                 }),
+                holds: r.evaluation.as_ref().and_then(|e| e.holds),
                 form_closure: r.evaluation.as_ref().and_then(|e| e.form_closure),
                 iterations: r.iterations,
                 time_s: r.timing.total_s,
@@ -342,7 +348,7 @@ pub fn summarize(folders: &[PathBuf]) -> Result<Vec<SummaryRow>, SummaryError> {
 
 /// Column names of [`to_csv`].
 pub const CSV_COLUMNS: &str =
-    "scene,object,hand,method,status,q_inf,q1,hold_directions,form_closure,iterations,\
+    "scene,object,hand,method,status,q_inf,q1,hold_directions,holds,form_closure,iterations,\
                                time_s,radius_m,alpha_m2,min_gap_mm,penetration_mm,\
                                self_collision,error,mujoco_held,mujoco_displacement_mm";
 
@@ -363,6 +369,8 @@ pub fn to_csv(rows: &[SummaryRow]) -> String {
                 .map_or(String::new(), |q| format!("{q:e}")),
             f.and_then(|f| f.hold_directions)
                 .map_or(String::new(), |n| n.to_string()),
+            f.and_then(|f| f.holds)
+                .map_or(String::new(), |h| h.to_string()),
             f.and_then(|f| f.form_closure)
                 .map_or(String::new(), |c| c.to_string()),
             f.map_or(String::new(), |f| f.iterations.to_string()),
@@ -399,15 +407,15 @@ fn csv_field(s: &str) -> String {
 /// The rows as a markdown table, with a line of totals.
 pub fn to_markdown(rows: &[SummaryRow]) -> String {
     let mut out = String::from(
-        "| scene | object | hand | method | status | Q_inf | Q1 | holds (of 6) | form closure \
+        "| scene | object | hand | method | status | Q_inf | Q1 | holds (of 6) | verdict | form closure \
          | iterations | time (s) | min gap (mm) | penetration (mm) | self-collision \
          | MuJoCo holds (of 6) |\n\
-         |---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+         |---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for r in rows {
         let line = match &r.figures {
             Some(f) => format!(
-                "| {} | {} | {} | {} | {} | {:.3e} | {} | {} | {} | {} | {:.1} | {:.3} | {:.3} | {} | {} |\n",
+                "| {} | {} | {} | {} | {} | {:.3e} | {} | {} | {} | {} | {} | {:.1} | {:.3} | {:.3} | {} | {} |\n",
                 r.scene,
                 r.object,
                 r.hand,
@@ -416,6 +424,8 @@ pub fn to_markdown(rows: &[SummaryRow]) -> String {
                 f.q_inf,
                 f.q1.map_or("–".into(), |q| format!("{q:.3}")),
                 f.hold_directions.map_or("–".into(), |n| n.to_string()),
+                f.holds
+                    .map_or("–", |h| if h { "holds" } else { "drops" }),
                 f.form_closure
                     .map_or("–", |c| if c { "yes" } else { "no" }),
                 f.iterations,
@@ -426,7 +436,7 @@ pub fn to_markdown(rows: &[SummaryRow]) -> String {
                 f.physics.as_ref().map_or("–".into(), |p| p.held.to_string())
             ),
             None => format!(
-                "| {} | | | | error: {} | | | | | | | | | | |\n",
+                "| {} | | | | error: {} | | | | | | | | | | | |\n",
                 r.scene,
                 r.error.as_deref().unwrap_or("").replace('|', "\\|")
             ),
@@ -434,10 +444,7 @@ pub fn to_markdown(rows: &[SummaryRow]) -> String {
         out.push_str(&line);
     }
     let planned: Vec<&Figures> = rows.iter().filter_map(|r| r.figures.as_ref()).collect();
-    let holding = planned
-        .iter()
-        .filter(|f| f.hold_directions == Some(6))
-        .count();
+    let holding = planned.iter().filter(|f| f.holds == Some(true)).count();
     let caging = planned
         .iter()
         .filter(|f| f.form_closure == Some(true))
@@ -448,7 +455,7 @@ pub fn to_markdown(rows: &[SummaryRow]) -> String {
         .count();
     let time: f64 = planned.iter().map(|f| f.time_s).sum();
     out.push_str(&format!(
-        "\n{} scenes: {} planned, {} hold in all six directions, {} in form closure, {} \
+        "\n{} scenes: {} planned, {} hold (the verdict), {} in form closure, {} \
          collision-free; planning time {:.1} s in all.\n",
         rows.len(),
         planned.len(),
@@ -461,12 +468,12 @@ pub fn to_markdown(rows: &[SummaryRow]) -> String {
     if !simulated.is_empty() {
         let agree = planned
             .iter()
-            .filter_map(|f| Some((f.physics.as_ref()?.held == 6, f.hold_directions? == 6)))
+            .filter_map(|f| Some((f.physics.as_ref()?.held == 6, f.holds?)))
             .filter(|(physics, judged)| physics == judged)
             .count();
         out.push_str(&format!(
             "Physics: {} of {} simulated hold in all six directions; the evaluation's verdict \
-             (all six or not) agrees on {}.\n",
+             (holds or not) agrees on {}.\n",
             simulated.iter().filter(|p| p.held == 6).count(),
             simulated.len(),
             agree

@@ -1,8 +1,9 @@
 //! How a judge ranks grasps: the [`Judgement`] of an [`Evaluation`](super::Evaluation), the
 //! order the planner's stage selection, multi-start search and refinement keep grasps by.
 
-/// How well a closed grasp holds the object, as a judge ranks it: first the number of gravity
-/// directions it holds against, then whether it is in form closure, then whether it
+/// How well a closed grasp holds the object, as a judge ranks it: first whether it
+/// [holds](Judgement::holds) (the verdict), then the number of gravity directions it holds
+/// against, then whether it is in form closure, then whether it
 /// [envelops](Judgement::envelops) the object, then the weight multiple it carries in its
 /// weakest direction (up to [`AMPLE_MULTIPLE`]), then the Ferrari-Canny Q1.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -65,6 +66,14 @@ impl Judgement {
         self.fingers > 0 && self.fingers_touching + 1 >= self.fingers
     }
 
+    /// The verdict: the grasp holds in all six directions, and it is in form closure or resists
+    /// disturbing wrenches with Q1 of at least [`FIRM_Q1`]. Six axis directions are a sample
+    /// of "its weight from any direction"; a grasp held by friction with almost no Q1 carries
+    /// them and little else (see [`FIRM_Q1`]).
+    pub fn holds(&self) -> bool {
+        firm(self.directions_held, self.form_closure, self.q1)
+    }
+
     /// Whether the search for a grasp can stop here: it holds in all six directions, envelops
     /// the object, and is in form closure or resists disturbing wrenches with Q1 of at least
     /// [`ENOUGH_Q1`]. A surface of revolution (a bottle, a can, a glass) is never in form
@@ -77,7 +86,7 @@ impl Judgement {
     /// [`AMPLE_MULTIPLE`]; multiples within [`MULTIPLE_TIE`] of each other are a tie, which Q1
     /// decides.
     pub fn better_than(&self, other: &Judgement) -> bool {
-        let key = |j: &Judgement| (j.directions_held, j.form_closure, j.envelops());
+        let key = |j: &Judgement| (j.holds(), j.directions_held, j.form_closure, j.envelops());
         match key(self).cmp(&key(other)) {
             std::cmp::Ordering::Equal => {
                 // `clamp` keeps a NaN a NaN, which then ranks above nothing.
@@ -93,6 +102,24 @@ impl Judgement {
         }
     }
 }
+
+/// Whether a grasp that holds in `directions_held` of the six gravity directions, in form
+/// closure or not, with Q1 `q1`, holds: all six, and form closure or Q1 of at least
+/// [`FIRM_Q1`] (the verdict of [`Judgement::holds`] and of the result file's
+/// `evaluation.holds`).
+pub fn firm(directions_held: usize, form_closure: bool, q1: f64) -> bool {
+    directions_held == 6 && (form_closure || q1 >= FIRM_Q1)
+}
+
+/// The Q1 below which a grasp held by friction alone (no form closure) does not hold, though
+/// the simulated squeeze and loads say it does in all six directions: such a grasp nearly
+/// fails to resist some wrench, and in MuJoCo the squeeze's uneven forces find it (the
+/// object creeps out through its soft friction, or the pinch spits it out). Chosen on the
+/// tuning subsets of the generated families (variants 0 and 3 of each family: the bundled
+/// Barrett and coupled Shadow, 60 grasps; the dex-urdf Allegro and Inspire, 30 each;
+/// `tools/hold_in_mujoco.py`): the verdict agreed with MuJoCo on 108 of the 120 grasps without
+/// the floor, 109 at 1e-4 (force closure), 111 at 0.03, 112 at 0.05 and 0.07, 107 at 0.1.
+pub const FIRM_Q1: f64 = 0.05;
 
 /// The weight multiple (in the weakest gravity direction) beyond which more does not rank a
 /// grasp higher. A grasp that carries ten times the object's weight in every direction has

@@ -7,8 +7,8 @@
 //!   gravity along the six axis directions with exact friction cones and the URDF's effort
 //!   limits ([`hold`]), the same with the servos' squeeze ([`squeeze`]), and form closure:
 //!   whether the contacts hold the object without friction. The verdict is the squeeze and the
-//!   load simulated ([`settle`]), as the physics check does them. "A grasp is worth what it
-//!   holds."
+//!   load simulated ([`settle`]), as the physics check does them, with a floor on Q1 for a grasp
+//!   held by friction alone ([`firm`]). "A grasp is worth what it holds."
 //! - [`result_file`]: the same from a result file, written by the planner or by hand;
 //! - [`Judgement`]: how a judge ranks grasps (directions held, form closure, envelopment,
 //!   weight margin, Q1), the order the planner keeps its grasps by;
@@ -38,7 +38,7 @@ use crate::model::robot::{Fingers, Robot};
 use crate::model::scene::Scene;
 use contacts::{contact_set, Contact, ContactError, ContactRule};
 use hold::{gravity_directions, torque_bounds, HoldError, HoldProblem, GRAVITY};
-pub use judgement::{Judgement, AMPLE_MULTIPLE, ENOUGH_Q1, MULTIPLE_TIE};
+pub use judgement::{firm, Judgement, AMPLE_MULTIPLE, ENOUGH_Q1, FIRM_Q1, MULTIPLE_TIE};
 use mass::ObjectMass;
 use q1::Q1Error;
 use settle::{SettleError, Simulated, Simulation};
@@ -211,8 +211,9 @@ pub struct Evaluation {
     /// the verdict reads. None in result files older than it.
     #[serde(default)]
     pub simulated: Option<Simulated>,
-    /// The simulated grasp holds the object in all six directions (the verdict; in older result
-    /// files, the squeezed hold test's).
+    /// The verdict ([`firm`]): the simulated grasp holds the object in all six directions, and
+    /// it is in form closure or its Q1 is at least [`FIRM_Q1`] (in older result files, the
+    /// simulation's six directions alone, or the squeezed hold test's).
     pub holds: bool,
     pub mass_kg: f64,
     pub volume_m3: f64,
@@ -496,7 +497,11 @@ impl Verdict {
             force_closure: q1 > 0.0,
             q1_frictionless: touching.q1_frictionless,
             form_closure: touching.q1_frictionless > 0.0,
-            holds: simulated.directions_held() == 6,
+            holds: firm(
+                simulated.directions_held(),
+                touching.q1_frictionless > 0.0,
+                q1,
+            ),
             hold: hold_margins(hold),
             squeezed,
             simulated: Some(simulated),

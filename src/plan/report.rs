@@ -640,7 +640,11 @@ fn hold_verdict_markdown(e: &Evaluation) -> String {
          squeezed weight multiples: {}, \
          friction {}, mass {:.3} kg\n\
          - Q1 {:.4e}, force closure: {}, {} contacts on the exact mesh\n",
-        if e.holds { "holds" } else { "does not hold" },
+        match (e.holds, e.directions_held() == verdict.len()) {
+            (true, _) => "holds",
+            (false, true) => "does not hold (held by friction alone, Q1 below the floor)",
+            (false, false) => "does not hold",
+        },
         e.directions_held(),
         verdict.len(),
         margins.join(", "),

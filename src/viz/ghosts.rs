@@ -70,7 +70,7 @@ pub fn ghosts(robot: &Robot, judged: &[JudgedGrasp]) -> Vec<Ghost> {
                     if grasp.kept { ", kept" } else { "" }
                 ),
                 kept: grasp.kept,
-                holds: j.directions_held == 6,
+                holds: j.holds(),
                 link_poses: link_poses(robot, &grasp.configuration),
                 replaces,
             }

@@ -3,7 +3,7 @@
 use crate::common;
 
 use grasp_viz::baselines::plan;
-use grasp_viz::judge::{Judgement, AMPLE_MULTIPLE, ENOUGH_Q1, MULTIPLE_TIE};
+use grasp_viz::judge::{firm, Judgement, AMPLE_MULTIPLE, ENOUGH_Q1, FIRM_Q1, MULTIPLE_TIE};
 use grasp_viz::model::scene::Scene;
 use grasp_viz::plan::control::Control;
 use grasp_viz::plan::observer::Silent;
@@ -126,6 +126,33 @@ fn form_closure_ranks_above_envelopment_and_margins() {
     assert!(slight.is_enough(), "in form closure, any Q1 will do");
     assert!(!caged.is_enough(), "form closure alone does not envelop");
 }
+/// A grasp held by friction alone holds (the verdict) only with Q1 of at least `FIRM_Q1`, and
+/// one that holds ranks above one that does not, even when the other is in form closure on
+/// every finger; below the floor the six directions still rank above five.
+#[test]
+fn a_grasp_held_by_friction_with_almost_no_q1_does_not_hold() {
+    let loose = by_friction_only(judgement(6, 900.0, 0.99 * FIRM_Q1));
+    let firm_enough = on_fingers(2, 5, by_friction_only(judgement(6, 1.5, FIRM_Q1)));
+    assert!(!loose.holds());
+    assert!(firm_enough.holds());
+    assert!(
+        judgement(6, 1.5, 0.0).holds(),
+        "form closure holds at any Q1"
+    );
+    assert!(
+        !judgement(5, 900.0, 0.5).holds(),
+        "five directions do not hold"
+    );
+    assert!(firm_enough.better_than(&loose));
+    assert!(!loose.better_than(&firm_enough));
+    assert!(loose.better_than(&judgement(5, 900.0, 0.5)));
+    // The result file's verdict is the same rule.
+    assert!(firm(6, false, FIRM_Q1) && firm(6, true, 0.0));
+    assert!(!firm(6, false, 0.99 * FIRM_Q1) && !firm(5, true, 1.0));
+    let enough = on_fingers(5, 5, by_friction_only(judgement(6, 1.5, ENOUGH_Q1)));
+    assert!(enough.is_enough() && enough.holds(), "a grasp that is enough holds");
+}
+
 #[test]
 fn the_best_stage_end_is_kept_and_the_later_of_equals() {
     assert_eq!(best(&[]), None);

@@ -26,6 +26,7 @@ fn row(alpha: f64, radius: f64) -> SummaryRow {
             q_inf: 1e5 * alpha * alpha * radius / 0.01,
             q1: Some(0.1 + 50.0 * alpha),
             hold_directions: Some(6),
+            holds: Some(true),
             form_closure: Some(true),
             iterations: 10 + (alpha * 1e4) as usize,
             time_s: 100.0 * radius + 1e3 * alpha,
