@@ -150,7 +150,10 @@ fn a_grasp_held_by_friction_with_almost_no_q1_does_not_hold() {
     assert!(firm(6, false, FIRM_Q1) && firm(6, true, 0.0));
     assert!(!firm(6, false, 0.99 * FIRM_Q1) && !firm(5, true, 1.0));
     let enough = on_fingers(5, 5, by_friction_only(judgement(6, 1.5, ENOUGH_Q1)));
-    assert!(enough.is_enough() && enough.holds(), "a grasp that is enough holds");
+    assert!(
+        enough.is_enough() && enough.holds(),
+        "a grasp that is enough holds"
+    );
 }
 
 #[test]
