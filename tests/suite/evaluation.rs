@@ -663,6 +663,13 @@ fn the_verdict_fails_a_pinch_that_squeezes_a_plate_out_and_passes_a_wrap() {
     let open = evaluate("barrett_cylinder_open");
     assert_eq!(open.directions_held(), 0, "{:?}", open.simulated);
     assert!(!open.holds);
+    // The result file's verdict and the planner's ranking are one rule: the six directions,
+    // and form closure or Q1 of at least the floor.
+    for e in [&pinch, &wrap, &open] {
+        let rule = grasp_viz::judge::firm(e.directions_held(), e.form_closure, e.q1);
+        assert_eq!(e.holds, rule, "{e:?}");
+        assert_eq!(e.judgement().holds(), rule, "{e:?}");
+    }
 
     // The same grasp simulated again: the same figures, to the bit.
     assert_eq!(evaluate("barrett_cylinder_wrap").simulated, wrap.simulated);
