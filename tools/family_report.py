@@ -5,8 +5,8 @@ Reads `families.csv` (from `grasp-viz families`) and the `summary.csv` of one or
 folders whose results carry the physics columns (`tools/hold_in_mujoco.py --batch DIR`), and
 prints, per hand and split, a row per family: objects planned, the share holding in all six
 directions in MuJoCo, the share where the evaluation's verdict (the `holds` column; in a summary
-older than it, all six directions or not) agrees with MuJoCo, and the median planning time; then the split's totals. Scenes are matched by name
-(`<hand>_<object>`).
+older than it, all six directions or not) agrees with MuJoCo, and the median planning time;
+then the split's totals. Scenes are matched by name (`<hand>_<object>`).
 
     python3 tools/family_report.py FAMILIES.csv BATCH_DIR... [--markdown OUT.md]
 """

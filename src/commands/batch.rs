@@ -13,6 +13,7 @@ use super::overrides::count_flag;
 use super::summary::{self, write_summary, ErrorRecord, SummaryRow, ERROR_SUFFIX, RESULT_SUFFIX};
 use super::{catch_interrupts, exit, load, Error, OverrideError, Overrides, INTERRUPTED};
 use crate::baselines;
+use crate::judge::BELOW_THE_FLOOR;
 use crate::model::scene::PlanMethod;
 use crate::plan::control::Control;
 use crate::plan::observer::Silent;
@@ -440,8 +441,8 @@ fn describe_scene_run(run: &SceneRun) -> String {
             f.time_s,
             f.hold_directions.map_or("?".into(), |n| n.to_string()),
             match (f.hold_directions, f.holds) {
-                (Some(6), Some(false)) => " (drops: held by friction alone, Q1 below the floor)",
-                _ => "",
+                (Some(6), Some(false)) => format!(" (drops: {BELOW_THE_FLOOR})"),
+                _ => String::new(),
             }
         ),
         (None, None) => format!("{}: {what}", row.scene),

@@ -121,6 +121,9 @@ pub fn firm(directions_held: usize, form_closure: bool, q1: f64) -> bool {
 /// the floor, 109 at 1e-4 (force closure), 111 at 0.03, 112 at 0.05 and 0.07, 107 at 0.1.
 pub const FIRM_Q1: f64 = 0.05;
 
+/// Why a grasp that holds in all six simulated directions does not hold, for the reports.
+pub const BELOW_THE_FLOOR: &str = "held by friction alone, Q1 below the floor";
+
 /// The weight multiple (in the weakest gravity direction) beyond which more does not rank a
 /// grasp higher. A grasp that carries ten times the object's weight in every direction has
 /// margin for the accelerations of a moving hand many times over; between two such grasps,

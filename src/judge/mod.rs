@@ -38,7 +38,9 @@ use crate::model::robot::{Fingers, Robot};
 use crate::model::scene::Scene;
 use contacts::{contact_set, Contact, ContactError, ContactRule};
 use hold::{gravity_directions, torque_bounds, HoldError, HoldProblem, GRAVITY};
-pub use judgement::{firm, Judgement, AMPLE_MULTIPLE, ENOUGH_Q1, FIRM_Q1, MULTIPLE_TIE};
+pub use judgement::{
+    firm, Judgement, AMPLE_MULTIPLE, BELOW_THE_FLOOR, ENOUGH_Q1, FIRM_Q1, MULTIPLE_TIE,
+};
 use mass::ObjectMass;
 use q1::Q1Error;
 use settle::{SettleError, Simulated, Simulation};
@@ -487,6 +489,7 @@ impl Verdict {
             .margins()
             .map_err(EvaluationError::Hold)?;
         let contacts = &touching.contacts;
+        let form_closure = touching.q1_frictionless > 0.0;
         Ok(Evaluation {
             contacts: contacts.iter().map(|c| contact_point(robot, c)).collect(),
             links_in_contact: links_in_contact(robot, contacts),
@@ -496,12 +499,8 @@ impl Verdict {
             q1,
             force_closure: q1 > 0.0,
             q1_frictionless: touching.q1_frictionless,
-            form_closure: touching.q1_frictionless > 0.0,
-            holds: firm(
-                simulated.directions_held(),
-                touching.q1_frictionless > 0.0,
-                q1,
-            ),
+            form_closure,
+            holds: firm(simulated.directions_held(), form_closure, q1),
             hold: hold_margins(hold),
             squeezed,
             simulated: Some(simulated),

@@ -6,8 +6,8 @@ use std::collections::BTreeMap;
 use serde::Serialize;
 
 use crate::ipcc::kernel::plane_integral;
-use crate::judge::Judgement;
 use crate::judge::{Evaluation, EvaluationError, GraspMetrics};
+use crate::judge::{Judgement, BELOW_THE_FLOOR};
 use crate::model::robot::{AllowReason, Robot};
 use crate::model::scene::Scene;
 use crate::plan::closing::Stop;
@@ -641,9 +641,9 @@ fn hold_verdict_markdown(e: &Evaluation) -> String {
          friction {}, mass {:.3} kg\n\
          - Q1 {:.4e}, force closure: {}, {} contacts on the exact mesh\n",
         match (e.holds, e.directions_held() == verdict.len()) {
-            (true, _) => "holds",
-            (false, true) => "does not hold (held by friction alone, Q1 below the floor)",
-            (false, false) => "does not hold",
+            (true, _) => "holds".to_string(),
+            (false, true) => format!("does not hold ({BELOW_THE_FLOOR})"),
+            (false, false) => "does not hold".to_string(),
         },
         e.directions_held(),
         verdict.len(),

@@ -126,6 +126,7 @@ fn form_closure_ranks_above_envelopment_and_margins() {
     assert!(slight.is_enough(), "in form closure, any Q1 will do");
     assert!(!caged.is_enough(), "form closure alone does not envelop");
 }
+
 /// A grasp held by friction alone holds (the verdict) only with Q1 of at least `FIRM_Q1`, and
 /// one that holds ranks above one that does not, even when the other is in form closure on
 /// every finger; below the floor the six directions still rank above five.
