@@ -222,7 +222,7 @@ pub fn side_axis(a: &Unit<Vector3<f64>>) -> Unit<Vector3<f64>> {
 
 /// The smallest distance between a link hull and the object at `cfg`, m; 0 when some link
 /// intersects it.
-fn clearance(robot: &Robot, object: &ObjectShape, cfg: &Configuration) -> f64 {
+pub fn clearance(robot: &Robot, object: &ObjectShape, cfg: &Configuration) -> f64 {
     object
         .hand_clearance(robot, &link_poses(robot, cfg))
         .iter()

@@ -338,11 +338,14 @@ impl<'a> Closer<'a> {
     /// links of the pairs meet.
     pub fn is_clear(&self, cfg: &Configuration, margin: f64) -> bool {
         let poses = link_poses(self.robot, cfg);
-        !self.object.hand_within(self.robot, &poses, margin)
-            && !self
-                .pairs
-                .iter()
-                .any(|&(p, q)| self.hulls_intersect(&poses, p, q))
+        !self.object.hand_within(self.robot, &poses, margin) && !self.links_meet(&poses)
+    }
+
+    /// Whether two links of the pairs meet with the links at `poses`.
+    pub fn links_meet(&self, poses: &[Isometry3<f64>]) -> bool {
+        self.pairs
+            .iter()
+            .any(|&(p, q)| self.hulls_intersect(poses, p, q))
     }
 
     fn hulls_intersect(&self, poses: &[Isometry3<f64>], p: usize, q: usize) -> bool {

@@ -1,6 +1,6 @@
 //! From a scene to a chosen grasp: everything prepared once ([`setup`]) within a memory
 //! budget ([`memory`]), the approaches of the
-//! multi-start search ([`approach`]) and their ranking ([`scout`]), the driver of the SQP through the continuation
+//! multi-start search ([`approach`], [`pinch`]) and their ranking ([`scout`]), the driver of the SQP through the continuation
 //! ([`planner`]) and what a plan produced ([`outcome`]), the closing of the fingers
 //! ([`closing`]), which stage's grasp to keep ([`selection`]), the local search after the plan ([`refine`]), the whole run
 //! ([`pipeline`]), what watches it ([`observer`]) and the result file it writes ([`report`]).
@@ -12,6 +12,7 @@ pub mod iterate;
 pub mod memory;
 pub mod observer;
 pub mod outcome;
+pub mod pinch;
 pub mod pipeline;
 pub mod placement;
 pub mod planner;

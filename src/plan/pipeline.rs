@@ -16,10 +16,12 @@ use crate::model::mesh::PrincipalAxes;
 use crate::model::robot::posture::PostureError;
 use crate::model::scene::MAX_APPROACHES;
 use crate::plan::approach::{self, Approach, Attempt};
+use crate::plan::closing::{Closer, ClosingSettings};
 use crate::plan::control::Control;
 use crate::plan::iterate::Iterate;
 use crate::plan::observer::{Observer, Sink};
 use crate::plan::outcome::{Outcome, Phases, Status};
+use crate::plan::pinch;
 use crate::plan::planner::{PlanInput, Planner};
 use crate::plan::refine::refine;
 use crate::plan::report::PlanReport;
@@ -390,7 +392,7 @@ fn keep_the_better(
 }
 
 /// The search's candidates after the scene's pose: the scene's pose carried round the object,
-/// then the hand along the object's principal axes.
+/// the hand along the object's principal axes, then the pinches across them.
 fn candidates(setup: &Setup) -> Vec<Approach> {
     let (robot, object, size) = (&setup.robot, &setup.object_shape, setup.scene.object.size);
     let mut candidates = approach::approaches(robot, object, size, &setup.initial, MAX_APPROACHES);
@@ -402,6 +404,21 @@ fn candidates(setup: &Setup) -> Vec<Approach> {
             size,
             &axes,
             &setup.initial,
+        ));
+        let closer = Closer::new(
+            robot,
+            object,
+            &setup.meeting_pairs,
+            ClosingSettings::of(&setup.scene.closing),
+        );
+        candidates.extend(pinch::pinches(
+            robot,
+            object,
+            size,
+            &setup.object_samples.points,
+            &axes,
+            &setup.initial,
+            |poses| closer.links_meet(poses),
         ));
     }
     candidates

@@ -78,13 +78,19 @@ fn mean(points: &[Vector3<f64>]) -> Option<Vector3<f64>> {
 /// The finger DOFs of `robot` moved from `q` halfway to the far end of their range (the way
 /// URDF hands close, see the module docs); the others as they are.
 fn half_closed(robot: &Robot, fingers: &Fingers, q: &[f64]) -> Vec<f64> {
+    flexed(robot, fingers, q, 0.5)
+}
+
+/// The finger DOFs of `robot` moved from `q` the fraction `t` of the way to the far end of
+/// their range (0 open, 1 closed); the others as they are.
+pub fn flexed(robot: &Robot, fingers: &Fingers, q: &[f64], t: f64) -> Vec<f64> {
     robot
         .dofs
         .iter()
         .zip(q)
         .enumerate()
         .map(|(k, (d, &v))| match closing_sign(robot, fingers, k, v) {
-            Some(_) => v + 0.5 * (d.far_limit(v) - v),
+            Some(_) => v + t * (d.far_limit(v) - v),
             None => v,
         })
         .collect()

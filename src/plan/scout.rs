@@ -4,10 +4,11 @@
 //! continuation); closing the fingers at an approach's pose takes milliseconds. When the scene's
 //! own pose does not give a grasp that is enough, the multi-start search
 //! ([`crate::plan::pipeline::plan_sqp`]) scouts every other candidate pose (the scene's pose
-//! carried round the object, [`approach::approaches`], and the hand along the object's
-//! principal axes, [`approach::along_axes`]): the hand is slid toward the object until a link
-//! meets it (the move the refinement seats the palm with), the fingers closed ([`Closer`]) and
-//! the closed grasp judged (when it can be planned: [`ranked`]). The search then plans the
+//! carried round the object, [`approach::approaches`], the hand along the object's principal
+//! axes, [`approach::along_axes`], and the pinches, [`crate::plan::pinch`]): the hand is slid
+//! toward the object until a link meets it (the move the refinement seats the palm with), the
+//! fingers closed ([`Closer`]) and the closed grasp judged (when it can be planned:
+//! [`ranked`]). The search then plans the
 //! candidates in the order of those judgements ([`planning_order`]: enveloping grasps first,
 //! then [`Judgement::better_than`]), best first: the SQP starts where closing the hand already
 //! grasps, and the approaches that would only brush the object are planned last or not at

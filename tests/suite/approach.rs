@@ -445,3 +445,117 @@ fn scouts_that_hold_come_first_when_no_enveloping_scout_holds() {
     assert_eq!(order(&[(0, 2, 0.0); 3]), vec![0, 1, 2]);
     assert!(order(&[]).is_empty());
 }
+
+/// A pinch puts the object between the thumb's tip and the other fingers' tips: along the
+/// pinch's principal axis the thumb tip's hull lies wholly beyond one face of the object and
+/// the other tips' beyond the other, with no two links meeting and every link at the scene's
+/// gap from the object (the Barrett's mug, the Shadow Hand's duck and the coupled Shadow's
+/// gear, thin along one axis).
+#[test]
+fn a_pinch_puts_the_object_between_the_thumb_and_the_fingers() {
+    use grasp_viz::plan::closing::{Closer, ClosingSettings};
+    use grasp_viz::plan::pinch::{pinches, MARGIN};
+    for (scene, thumb_tip, tips) in [
+        (
+            "barrett_mug.toml",
+            "distal_3",
+            &["distal_1", "distal_2"][..],
+        ),
+        (
+            "shadow_duck.toml",
+            "thdistal",
+            &["ffdistal", "mfdistal", "rfdistal", "lfdistal"][..],
+        ),
+        (
+            "shadow_gear.toml",
+            "thdistal",
+            &["ffdistal", "mfdistal", "rfdistal", "lfdistal"][..],
+        ),
+    ] {
+        let setup = load_setup(scene, 0.01);
+        let robot = &setup.robot;
+        let axes = PrincipalAxes::of(&setup.object_samples.points).unwrap();
+        let closer = Closer::new(
+            robot,
+            &setup.object_shape,
+            &setup.meeting_pairs,
+            ClosingSettings::of(&setup.scene.closing),
+        );
+        let list = pinches(
+            robot,
+            &setup.object_shape,
+            setup.scene.object.size,
+            &setup.object_samples.points,
+            &axes,
+            &setup.initial,
+            |poses| closer.links_meet(poses),
+        );
+        assert!(
+            !list.is_empty() && list.len() <= 12,
+            "{scene}: {}",
+            list.len()
+        );
+        let labels: std::collections::BTreeSet<&str> =
+            list.iter().map(|a| a.label.as_str()).collect();
+        assert_eq!(labels.len(), list.len(), "{scene}: labels repeat");
+        let hull_points = |cfg: &Configuration, name: &str| {
+            let l = robot.link_index(name).unwrap();
+            let pose = link_poses(robot, cfg)[l];
+            let hull = robot.links[l].hull.as_ref().unwrap();
+            hull.mesh
+                .vertices
+                .iter()
+                .map(|v| pose * v)
+                .collect::<Vec<_>>()
+        };
+        for a in &list {
+            assert!(closer.is_free(&a.initial), "{scene}, {}", a.label);
+            let clearance = setup
+                .object_shape
+                .hand_clearance(robot, &link_poses(robot, &a.initial));
+            let closest = clearance
+                .iter()
+                .flatten()
+                .map(|c| c.distance)
+                .fold(f64::INFINITY, f64::min);
+            let gap = setup.initial_clearance.0;
+            assert!(
+                closest >= gap * (1.0 - 1e-9) && closest <= gap * 1.03 + 1e-4,
+                "{scene}, {}: closest link {closest} m, the scene's {gap} m",
+                a.label
+            );
+            // The pinch's axis: the principal axis named in the label.
+            let i = ["shortest", "middle", "longest"]
+                .iter()
+                .position(|n| a.label.contains(&format!("across the {n} axis")))
+                .unwrap();
+            let axis = axes.axes[i];
+            let span = |points: &[nalgebra::Point3<f64>]| {
+                points
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                        let s = axis.dot(&p.coords);
+                        (lo.min(s), hi.max(s))
+                    })
+            };
+            let object = span(&setup.object_samples.points);
+            let thumb = span(&hull_points(&a.initial, thumb_tip));
+            let fingers: Vec<_> = tips
+                .iter()
+                .flat_map(|t| hull_points(&a.initial, t))
+                .collect();
+            let fingers = span(&fingers);
+            let (below, above) = if thumb.1 <= object.0 {
+                (thumb, fingers)
+            } else {
+                (fingers, thumb)
+            };
+            let slack = 0.5 * MARGIN;
+            assert!(
+                below.1 <= object.0 + slack && above.0 >= object.1 - slack,
+                "{scene}, {}: tips {below:?} and {above:?} about the object's {object:?}",
+                a.label
+            );
+        }
+    }
+}
