@@ -200,11 +200,14 @@ pub struct Search {
 
 #[derive(Serialize)]
 pub struct SearchApproach {
-    /// How this approach's pose was made (the scene's pose turned, or the hand along the
-    /// object's principal axes).
+    /// How this approach's pose was made (the scene's pose turned, the hand along the
+    /// object's principal axes, or a pinch).
     pub approach: String,
     /// The initial base pose (planning frame, m), as `base` below.
     pub initial_base: Base,
+    /// The initial joint values by URDF joint name (rad or m), as `joints` below: the scene's,
+    /// or a pinch's pre-shaped hand ([`crate::plan::pinch`]).
+    pub initial_joints: BTreeMap<String, f64>,
     pub iterations: usize,
     /// How the grasp kept from this approach was judged.
     #[serde(flatten)]
@@ -219,13 +222,14 @@ pub struct SearchApproach {
 }
 
 impl Search {
-    fn of(outcome: &Outcome) -> Option<Search> {
+    fn of(robot: &Robot, outcome: &Outcome) -> Option<Search> {
         let approaches = outcome
             .approaches
             .iter()
             .map(|a| SearchApproach {
                 approach: a.label.to_string(),
                 initial_base: Base::of(&a.initial.base),
+                initial_joints: joint_values(robot, &a.initial.q),
                 iterations: a.iterations,
                 judgement: Judged::from(&a.judgement),
                 scout: a.scout.as_ref().map(Judged::from),
@@ -567,7 +571,7 @@ impl PlanReport {
             },
             closing: Closing::of(&setup.robot, outcome),
             selection: Selection::of(outcome),
-            search: Search::of(outcome),
+            search: Search::of(&setup.robot, outcome),
             refinement: outcome.refinement.clone(),
             evaluation_error: evaluation.as_ref().err().map(ToString::to_string),
             evaluation: evaluation.ok(),

@@ -185,6 +185,17 @@ fn the_search_plans_each_approach_and_keeps_the_best() {
     let search = report.search.as_ref().expect("a search section");
     assert_eq!(search.approaches.len(), 3);
     assert_eq!(search.approaches[0].approach, "the scene's pose");
+    // Every approach names the joints it started from: the scene's, but a pinch's own.
+    let scene_joints = grasp_viz::plan::report::joint_values(&setup.robot, &setup.initial.q);
+    for a in &search.approaches {
+        assert_eq!(
+            a.initial_joints.keys().collect::<Vec<_>>(),
+            scene_joints.keys().collect::<Vec<_>>()
+        );
+        if !a.approach.starts_with("a pinch") {
+            assert_eq!(a.initial_joints, scene_joints, "{}", a.approach);
+        }
+    }
     let total: usize = search.approaches.iter().map(|a| a.iterations).sum();
     assert_eq!(report.iterations, total);
     assert!(numbers.windows(2).all(|w| w[1] == w[0] + 1), "{numbers:?}");
