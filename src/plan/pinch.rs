@@ -28,7 +28,8 @@ use crate::plan::approach::{self, Approach};
 use crate::plan::placement;
 
 /// The room a pinch leaves between a tip and the object on either side before it closes, m
-/// (both sides together: twice this).
+/// (both sides together: twice this). On the Allegro's tuning subset of the generated families
+/// 3 mm held as many grasps in MuJoCo (25 of 30) and 8 mm fewer (23).
 pub const MARGIN: f64 = 0.005;
 
 /// The flexions tried, as fractions of the way from the open hand to the closed one (a grid
