@@ -94,15 +94,16 @@ pub fn pinches(
         };
         let along = (0..3).filter(|&j| j != i).max().unwrap_or(2);
         let l = axes.axes[along].into_inner();
+        // The middle of the object's extent along the axis, whichever side the thumb is on.
+        let (lo, hi) = samples
+            .iter()
+            .map(|s| a.dot(&s.coords))
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), s| {
+                (lo.min(s), hi.max(s))
+            });
+        let middle = a.into_inner() * (0.5 * (lo + hi));
         for (side, p) in [("negative", a.into_inner()), ("positive", -a.into_inner())] {
             for (turn, e) in [("", l), (", reversed", -l)] {
-                let (lo, hi) = samples
-                    .iter()
-                    .map(|s| p.dot(&s.coords))
-                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), s| {
-                        (lo.min(s), hi.max(s))
-                    });
-                let middle = p * (0.5 * (lo + hi));
                 poses.extend(
                     shape
                         .placed(robot, object, object_size, &p, &e, &middle, gap)
@@ -179,9 +180,13 @@ impl Shape {
                 h.mesh.vertices.iter().map(|v| poses[l] * v).collect()
             })
         };
+        // A tip's centroid from its vertices at their poses (not `placement::hull_centroid`,
+        // which averages before it transforms: the pinches were measured with this one, and a
+        // difference of an ulp moves the scouts' outcomes).
         let centroid = |l: usize| {
             let v = vertices(l);
-            Point3::from(v.iter().map(|p| p.coords).sum::<Vector3<f64>>() / v.len().max(1) as f64)
+            (!v.is_empty())
+                .then(|| v.iter().map(|p| p.coords).sum::<Vector3<f64>>() / v.len() as f64)
         };
         let t = tips[thumb]?;
         let others: Vec<usize> = (0..tips.len())
@@ -191,14 +196,12 @@ impl Shape {
         if others.is_empty() {
             return None;
         }
-        let from = centroid(t);
-        let to = Point3::from(
-            others
-                .iter()
-                .map(|&l| centroid(l).coords)
-                .sum::<Vector3<f64>>()
-                / others.len() as f64,
-        );
+        let from = centroid(t)?;
+        let to = others
+            .iter()
+            .map(|&l| centroid(l))
+            .sum::<Option<Vector3<f64>>>()?
+            / others.len() as f64;
         let pinch = Unit::try_new(to - from, 1e-6)?;
         // The thumb tip's face toward the others, and the nearest of theirs toward it.
         let thumb_face = vertices(t)
@@ -210,31 +213,18 @@ impl Shape {
             .flat_map(|&l| vertices(l))
             .map(|v| pinch.dot(&v.coords))
             .fold(f64::INFINITY, f64::min);
-        let palm = poses[fingers.palm]
-            * robot.links[fingers.palm]
-                .hull
-                .as_ref()
-                .map_or(Point3::origin(), |h| {
-                    Point3::from(
-                        h.mesh
-                            .vertices
-                            .iter()
-                            .map(|v| v.coords)
-                            .sum::<Vector3<f64>>()
-                            / h.mesh.vertices.len().max(1) as f64,
-                    )
-                });
+        let palm = placement::hull_centroid(robot, fingers.palm, &poses[fingers.palm])
+            .unwrap_or(poses[fingers.palm].translation.vector);
+        // Across the pinch, the tips' midpoint; along it, midway between the faces.
+        let mid = 0.5 * (from + to);
+        let centre =
+            mid + pinch.into_inner() * (0.5 * (thumb_face + finger_face) - pinch.dot(&mid));
         Some(Shape {
             q,
             poses,
-            centre: Point3::from(
-                0.5 * (from.coords + to.coords)
-                    + pinch.into_inner()
-                        * (0.5 * (thumb_face + finger_face)
-                            - pinch.dot(&(0.5 * (from.coords + to.coords)))),
-            ),
+            centre: Point3::from(centre),
             pinch,
-            palm,
+            palm: Point3::from(palm),
             opening: finger_face - thumb_face,
         })
     }

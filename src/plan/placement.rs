@@ -65,7 +65,8 @@ pub struct HandFrame {
 }
 
 /// The centroid of link `l`'s hull vertices at `pose`, if it has a hull.
-fn hull_centroid(robot: &Robot, l: usize, pose: &Isometry3<f64>) -> Option<Vector3<f64>> {
+/// The centroid of link `l`'s hull vertices at `pose` (m); `None` for a link without a hull.
+pub fn hull_centroid(robot: &Robot, l: usize, pose: &Isometry3<f64>) -> Option<Vector3<f64>> {
     let hull = robot.links[l].hull.as_ref()?;
     let sum: Vector3<f64> = hull.mesh.vertices.iter().map(|v| v.coords).sum();
     Some((pose * Point3::from(sum / hull.mesh.vertices.len() as f64)).coords)
